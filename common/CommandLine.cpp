@@ -1,0 +1,40 @@
+#include "common/CommandLine.h"
+
+#include <iostream>
+
+#include "common/Log.h"
+#include "common/Version.h"
+
+namespace po = boost::program_options;
+
+namespace fetchworld {
+
+std::optional<int> parseCommandLine(int argc, char** argv, const std::string& program,
+                                    const std::string& summary, po::options_description& options,
+                                    po::variables_map& values) {
+  options.add_options()("help,h", "print this help and exit")(
+      "version", "print the version and exit")(
+      "log-level", po::value<std::string>()->default_value("info"),
+      "error | warn | info | debug (logs go to stderr)");
+  try {
+    po::store(po::parse_command_line(argc, argv, options), values);
+    po::notify(values);
+    if (values.count("help")) {
+      std::cout << "Usage: " << program << " [options]\n" << summary << "\n\n" << options << "\n";
+      std::cout << "Exit codes: 0 success, 1 failure, 2 bad usage or input file.\n";
+      return kExitOk;
+    }
+    if (values.count("version")) {
+      std::cout << program << " " << kVersion << " (protocol " << kProtocolMajor << "."
+                << kProtocolMinor << ")\n";
+      return kExitOk;
+    }
+    log::setLevel(log::parseLevel(values["log-level"].as<std::string>()));
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << "\nTry '" << program << " --help'.\n";
+    return kExitUsage;
+  }
+  return std::nullopt;
+}
+
+}  // namespace fetchworld

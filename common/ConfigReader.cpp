@@ -1,0 +1,139 @@
+#include "common/ConfigReader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace fetchworld {
+
+nlohmann::json ConfigReader::loadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, "", "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseText(text.str(), path);
+}
+
+nlohmann::json ConfigReader::parseText(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(source, "", std::string("not valid JSON: ") + e.what());
+  }
+}
+
+ConfigReader::ConfigReader(const nlohmann::json& value, std::string file, std::string path)
+    : value_(&value), file_(std::move(file)), path_(std::move(path)) {
+  if (!value_->is_object()) {
+    throw ConfigError(file_, path_, "expected an object");
+  }
+}
+
+std::string ConfigReader::fieldName(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void ConfigReader::fail(const std::string& key, const std::string& what) const {
+  throw ConfigError(file_, fieldName(key), what);
+}
+
+bool ConfigReader::has(const std::string& key) const { return value_->contains(key); }
+
+const nlohmann::json& ConfigReader::at(const std::string& key) const {
+  auto it = value_->find(key);
+  if (it == value_->end()) fail(key, "missing (required)");
+  return *it;
+}
+
+ConfigReader ConfigReader::child(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_object()) fail(key, "expected an object");
+  return ConfigReader(v, file_, fieldName(key));
+}
+
+std::optional<ConfigReader> ConfigReader::optionalChild(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return child(key);
+}
+
+std::vector<ConfigReader> ConfigReader::array(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_array()) fail(key, "expected an array of objects");
+  std::vector<ConfigReader> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string item = fieldName(key) + "[" + std::to_string(i) + "]";
+    if (!v[i].is_object()) throw ConfigError(file_, item, "expected an object");
+    out.emplace_back(v[i], file_, item);
+  }
+  return out;
+}
+
+std::vector<ConfigReader> ConfigReader::optionalArray(const std::string& key) const {
+  if (!has(key)) return {};
+  return array(key);
+}
+
+std::string ConfigReader::string(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_string()) fail(key, "expected a string");
+  return v.get<std::string>();
+}
+
+std::string ConfigReader::string(const std::string& key, const std::string& fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+
+double ConfigReader::number(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_number()) fail(key, "expected a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) fail(key, "expected a finite number");
+  return d;
+}
+
+double ConfigReader::number(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+bool ConfigReader::boolean(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const auto& v = at(key);
+  if (!v.is_boolean()) fail(key, "expected true or false");
+  return v.get<bool>();
+}
+
+Eigen::Vector3d ConfigReader::vec3(const std::string& key) const {
+  const auto& v = at(key);
+  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+      !v[2].is_number()) {
+    fail(key, "expected an array of three numbers [x, y, z]");
+  }
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+Eigen::Vector3d ConfigReader::vec3(const std::string& key, const Eigen::Vector3d& fallback) const {
+  return has(key) ? vec3(key) : fallback;
+}
+
+std::string ConfigReader::choice(const std::string& key,
+                                 const std::vector<std::string>& choices) const {
+  const std::string value = string(key);
+  for (const auto& c : choices) {
+    if (c == value) return value;
+  }
+  std::string list;
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+  }
+  fail(key, "expected " + list + ", got '" + value + "'");
+}
+
+void ConfigReader::allowOnly(const std::vector<std::string>& known) const {
+  for (auto it = value_->begin(); it != value_->end(); ++it) {
+    bool ok = false;
+    for (const auto& k : known) ok = ok || k == it.key();
+    if (!ok) fail(it.key(), "unknown field");
+  }
+}
+
+}  // namespace fetchworld

@@ -1,0 +1,20 @@
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/worlds/fetch-room.json FETCH_ROOM_JSON)
+configure_file(DefaultWorld.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/DefaultWorld.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS worlds/fetch-room.json)
+
+add_library(fetchworld_simserver STATIC
+  WorldSpec.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/DefaultWorld.cpp
+  Mesh.cpp
+  World.cpp
+  PerceptBuilder.cpp
+  Connection.cpp
+  Simulation.cpp
+  Server.cpp
+)
+target_link_libraries(fetchworld_simserver
+  PUBLIC fetchworld_common PkgConfig::ODE
+  PRIVATE fetchworld_warnings)
+
+add_executable(simserver main.cpp)
+target_link_libraries(simserver PRIVATE fetchworld_simserver fetchworld_warnings)

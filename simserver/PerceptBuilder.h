@@ -1,0 +1,45 @@
+#pragma once
+// Fills wire::Percept messages from a World: polygon vision, object vision,
+// avatars, proprioception and what an avatar sensed. Reads the World only.
+
+#include <cstdint>
+#include <vector>
+
+#include "fetchworld.pb.h"
+#include "simserver/Mesh.h"
+#include "simserver/World.h"
+
+namespace fetchworld::sim {
+
+class PerceptBuilder {
+ public:
+  explicit PerceptBuilder(const World& world);
+
+  // Every polygon `viewer` can see: in range, inside its field of view,
+  // facing it, and (when the world enables occlusion) not behind another body.
+  void addPolygonVision(int viewer, wire::Percept& out) const;
+  // The objects `viewer` can see, under ids that are opaque unless
+  // `names` is set; viewer -1 sees every object.
+  void addObjectVision(int viewer, bool names, std::uint64_t id_salt, wire::Percept& out) const;
+  void addAvatars(wire::Percept& out) const;
+  void addProprioception(int avatar, wire::Percept& out) const;
+
+  // The id an agent session sees for an object under the given salt.
+  static std::string opaqueId(std::uint64_t salt, int object);
+
+ private:
+  bool inView(int viewer, const Eigen::Vector3d& eye, const Eigen::Vector3d& forward,
+              const Eigen::Vector3d& point, double radius) const;
+  void addBody(const Mesh& mesh, const BodyState& state, const Eigen::Vector3f& colour,
+               const Eigen::Vector3d& eye, wire::Percept& out) const;
+
+  const World& world_;
+  std::vector<Mesh> object_meshes_;
+  std::vector<Mesh> avatar_meshes_;
+  std::vector<double> object_radii_;  // bounding sphere radius
+  std::vector<double> avatar_radii_;
+  Mesh room_;  // the floor and the walls' inner faces, in world coordinates
+  double cos_half_fov_;
+};
+
+}  // namespace fetchworld::sim

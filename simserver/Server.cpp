@@ -1,0 +1,138 @@
+#include "simserver/Server.h"
+
+#include <map>
+#include <thread>
+
+#include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange
+#include <boost/asio.hpp>
+
+#include "common/Log.h"
+#include "common/Version.h"
+
+namespace asio = boost::asio;
+using asio::ip::tcp;
+
+namespace fetchworld::sim {
+
+struct Server::Impl {
+  ServerOptions options;
+  asio::io_context io;
+  tcp::acceptor acceptor{io};
+  asio::signal_set signals{io};
+  std::map<std::uint64_t, std::shared_ptr<Connection>> connections;
+  std::uint64_t next_id = 1;
+  std::unique_ptr<Simulation> simulation;
+
+  Impl(const WorldSpec& spec, ServerOptions opts) : options(std::move(opts)) {
+    Outbox outbox;
+    // Called on the simulation thread: hop onto the I/O thread.
+    outbox.send = [this](std::uint64_t id, std::shared_ptr<const std::string> frame,
+                         bool is_percept) {
+      asio::post(io, [this, id, frame = std::move(frame), is_percept]() mutable {
+        auto it = connections.find(id);
+        if (it != connections.end()) it->second->send(std::move(frame), is_percept);
+      });
+    };
+    outbox.fatal = [this](std::uint64_t id, const wire::Error& error) {
+      asio::post(io, [this, id, error] {
+        auto it = connections.find(id);
+        if (it != connections.end()) it->second->sendFatal(error);
+      });
+    };
+    simulation = std::make_unique<Simulation>(spec, options.simulation, std::move(outbox));
+
+    boost::system::error_code ec;
+    const auto address = asio::ip::make_address(options.bind, ec);
+    if (ec) throw std::runtime_error("bad --bind address '" + options.bind + "': " + ec.message());
+    const tcp::endpoint endpoint(address, options.port);
+    acceptor.open(endpoint.protocol(), ec);
+    if (!ec) acceptor.set_option(tcp::acceptor::reuse_address(true), ec);
+    if (!ec) acceptor.bind(endpoint, ec);
+    if (!ec) acceptor.listen(asio::socket_base::max_listen_connections, ec);
+    if (ec) {
+      throw std::runtime_error("cannot listen on " + options.bind + ":" +
+                               std::to_string(options.port) + ": " + ec.message());
+    }
+  }
+
+  void accept() {
+    acceptor.async_accept([this](const boost::system::error_code& ec, tcp::socket socket) {
+      if (ec) {
+        if (ec != asio::error::operation_aborted) {
+          FW_LOG(kWarn, "server") << "accept: " << ec.message();
+          accept();
+        }
+        return;
+      }
+      const std::uint64_t id = next_id++;
+      auto connection = std::make_shared<Connection>(
+          std::move(socket), id, options.limits,
+          [this](std::uint64_t cid, wire::Envelope&& e) { simulation->received(cid, std::move(e)); },
+          [this](std::uint64_t cid) {
+            // Erase later: the connection is still on the call stack.
+            asio::post(io, [this, cid] { connections.erase(cid); });
+            simulation->disconnected(cid);
+          });
+      if (connections.size() >= options.max_clients) {
+        wire::Error error;
+        error.set_code(wire::ERROR_NO_SLOT);
+        error.set_message("server is full (" + std::to_string(options.max_clients) + " clients)");
+        connections[id] = connection;
+        connection->sendFatal(error);
+      } else {
+        connections[id] = connection;
+        simulation->connected(id, connection->counters());
+        connection->start();
+      }
+      accept();
+    });
+  }
+};
+
+Server::Server(const WorldSpec& spec, ServerOptions options)
+    : impl_(std::make_unique<Impl>(spec, std::move(options))) {}
+
+Server::~Server() { stop(); }
+
+std::uint16_t Server::port() const { return impl_->acceptor.local_endpoint().port(); }
+std::string Server::address() const {
+  return impl_->acceptor.local_endpoint().address().to_string();
+}
+
+void Server::run(bool handle_signals) {
+  Impl& m = *impl_;
+  if (handle_signals) {
+    m.signals.add(SIGINT);
+    m.signals.add(SIGTERM);
+    m.signals.async_wait([this](const boost::system::error_code& ec, int signal) {
+      if (ec) return;
+      FW_LOG(kInfo, "server") << "signal " << signal << ": stopping";
+      stop();
+    });
+  }
+  m.accept();
+  std::thread sim([&m] {
+    try {
+      m.simulation->run();
+    } catch (const std::exception& e) {
+      FW_LOG(kError, "sim") << "simulation stopped: " << e.what();
+    }
+    // However the simulation ended, the server ends with it.
+    asio::post(m.io, [&m] {
+      boost::system::error_code ec;
+      m.acceptor.close(ec);
+      m.signals.cancel(ec);
+      for (auto& [id, c] : std::map(m.connections)) c->close();
+      m.io.stop();
+    });
+  });
+  m.io.run();
+  m.simulation->requestStop();
+  sim.join();
+}
+
+void Server::stop() { impl_->simulation->requestStop(); }
+
+SimulationStats Server::stats() const { return impl_->simulation->stats(); }
+
+}  // namespace fetchworld::sim

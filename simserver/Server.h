@@ -1,0 +1,48 @@
+#pragma once
+// simserver as a library: a TCP acceptor and the client connections on the
+// calling thread, the Simulation on a thread of its own. The executable only
+// parses flags and calls in; tests can run a Server in-process.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "simserver/Connection.h"
+#include "simserver/Simulation.h"
+#include "simserver/WorldSpec.h"
+
+namespace fetchworld::sim {
+
+struct ServerOptions {
+  std::string bind = "127.0.0.1";
+  std::uint16_t port = 0;  // 0 picks a free port; port() tells which
+  std::size_t max_clients = 64;
+  ConnectionLimits limits;
+  SimulationOptions simulation;
+};
+
+class Server {
+ public:
+  // Binds and listens; throws std::runtime_error when it cannot.
+  Server(const WorldSpec& spec, ServerOptions options);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  std::uint16_t port() const;
+  std::string address() const;
+
+  // Serves until stop(), SIGINT/SIGTERM (when handleSignals), or the
+  // simulation's duration ends.
+  void run(bool handle_signals = false);
+  // Thread-safe.
+  void stop();
+
+  SimulationStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fetchworld::sim

@@ -1,0 +1,467 @@
+#include "simserver/Simulation.h"
+
+#include <chrono>
+#include <thread>
+
+#include "common/Frame.h"
+#include "common/Log.h"
+#include "common/Version.h"
+
+namespace fetchworld::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Eigen::Vector3d toEigen(const wire::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+// The actions each role may send, as named in the world summary.
+const std::vector<std::string>& agentActions() {
+  static const std::vector<std::string> names = {"goto", "turn", "step", "stop", "lift", "drop",
+                                                 "say",  "jump", "sit",  "bark", "wait"};
+  return names;
+}
+const std::vector<std::string>& teacherActions() {
+  static const std::vector<std::string> names = {
+      "goto", "turn",  "step",   "stop",  "lift",         "drop",         "say",   "jump",
+      "sit",  "bark",  "wait",   "throw", "reward",       "place",        "reset_object",
+      "reset_episode"};
+  return names;
+}
+
+bool teacherOnly(wire::Command::ActionCase action) {
+  switch (action) {
+    case wire::Command::kThrow:
+    case wire::Command::kReward:
+    case wire::Command::kPlace:
+    case wire::Command::kResetObject:
+    case wire::Command::kResetEpisode: return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+struct Simulation::Client {
+  std::uint64_t id = 0;
+  std::shared_ptr<ConnectionCounters> counters;
+  bool welcomed = false;
+  wire::Role role = wire::ROLE_UNSPECIFIED;
+  std::string name;
+  wire::VisionLevel vision = wire::VISION_POLYGON;
+  int avatar = -1;
+  std::uint64_t salt = 0;
+  std::uint64_t last_frame_sent = 0;
+  std::uint64_t answered_frame = 0;
+  bool awaiting_answer = false;
+  bool warned_slow = false;
+};
+
+struct Simulation::Incoming {
+  enum class Kind { kConnected, kEnvelope, kDisconnected } kind;
+  std::uint64_t client = 0;
+  wire::Envelope envelope;
+  std::shared_ptr<ConnectionCounters> counters;
+};
+
+Simulation::Simulation(const WorldSpec& spec, SimulationOptions options, Outbox outbox)
+    : spec_(spec), options_(options), outbox_(std::move(outbox)) {}
+
+Simulation::~Simulation() = default;
+
+void Simulation::connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) {
+  std::lock_guard lock(mutex_);
+  inbox_.push_back({Incoming::Kind::kConnected, client, {}, std::move(counters)});
+  wake_.notify_one();
+}
+
+void Simulation::received(std::uint64_t client, wire::Envelope&& envelope) {
+  std::lock_guard lock(mutex_);
+  inbox_.push_back({Incoming::Kind::kEnvelope, client, std::move(envelope), nullptr});
+  wake_.notify_one();
+}
+
+void Simulation::disconnected(std::uint64_t client) {
+  std::lock_guard lock(mutex_);
+  inbox_.push_back({Incoming::Kind::kDisconnected, client, {}, nullptr});
+  wake_.notify_one();
+}
+
+void Simulation::requestStop() {
+  std::lock_guard lock(mutex_);
+  stop_ = true;
+  wake_.notify_one();
+}
+
+SimulationStats Simulation::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+bool Simulation::isController(const Client& c) const {
+  return c.welcomed && (c.role == wire::ROLE_AGENT || c.role == wire::ROLE_TEACHER);
+}
+
+void Simulation::sendError(const Client& client, std::uint64_t request_id, wire::ErrorCode code,
+                           const std::string& message, bool fatal) {
+  wire::Error error;
+  error.set_code(code);
+  error.set_message(message);
+  error.set_fatal(fatal);
+  if (fatal) {
+    FW_LOG(kInfo, "sim") << "closing client " << client.id << ": " << message;
+    outbox_.fatal(client.id, error);
+    return;
+  }
+  wire::Envelope envelope;
+  envelope.set_protocol_major(kProtocolMajor);
+  envelope.set_request_id(request_id);
+  *envelope.mutable_error() = error;
+  outbox_.send(client.id, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+}
+
+void Simulation::reply(const Client& client, std::uint64_t request_id, const CommandResult& r) {
+  wire::Envelope envelope;
+  envelope.set_protocol_major(kProtocolMajor);
+  envelope.set_request_id(request_id);
+  wire::CommandReply* reply = envelope.mutable_reply();
+  reply->set_accepted(r.accepted());
+  reply->set_code(r.code);
+  reply->set_reason(r.reason);
+  outbox_.send(client.id, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+}
+
+void Simulation::handle(Incoming& item) {
+  switch (item.kind) {
+    case Incoming::Kind::kConnected: {
+      auto c = std::make_unique<Client>();
+      c->id = item.client;
+      c->counters = std::move(item.counters);
+      c->salt = options_.seed * 0x100000001b3ull + item.client;
+      clients_[item.client] = std::move(c);
+      ++live_.clients_seen;
+      return;
+    }
+    case Incoming::Kind::kDisconnected: {
+      auto it = clients_.find(item.client);
+      if (it == clients_.end()) return;
+      if (it->second->avatar >= 0) {
+        FW_LOG(kInfo, "sim") << "client " << item.client << " (" << it->second->name
+                             << ") left; avatar '" << spec_.avatars[it->second->avatar].name
+                             << "' is free";
+        world_->stop(it->second->avatar, 0);
+        world_->takeInbox(it->second->avatar);
+      }
+      clients_.erase(it);
+      return;
+    }
+    case Incoming::Kind::kEnvelope: {
+      auto it = clients_.find(item.client);
+      if (it == clients_.end()) return;  // already gone
+      Client& c = *it->second;
+      const wire::Envelope& e = item.envelope;
+      switch (e.body_case()) {
+        case wire::Envelope::kHello: handleHello(c, e); return;
+        case wire::Envelope::kCommand:
+          if (!c.welcomed) {
+            sendError(c, e.request_id(), wire::ERROR_NOT_WELCOMED,
+                      "send Hello before any command", false);
+            return;
+          }
+          handleCommand(c, e);
+          return;
+        case wire::Envelope::BODY_NOT_SET:
+          sendError(c, e.request_id(), wire::ERROR_UNEXPECTED_MESSAGE,
+                    "envelope carries no message", false);
+          return;
+        default:
+          sendError(c, e.request_id(), wire::ERROR_UNEXPECTED_MESSAGE,
+                    "clients may send only Hello and Command", false);
+          return;
+      }
+    }
+  }
+}
+
+void Simulation::handleHello(Client& c, const wire::Envelope& e) {
+  const wire::Hello& hello = e.hello();
+  if (c.welcomed) {
+    sendError(c, e.request_id(), wire::ERROR_BAD_HELLO, "Hello was already accepted", false);
+    return;
+  }
+  if (hello.protocol_major() != kProtocolMajor) {
+    sendError(c, e.request_id(), wire::ERROR_VERSION_MISMATCH,
+              "server speaks protocol " + std::to_string(kProtocolMajor) + "." +
+                  std::to_string(kProtocolMinor) + ", client sent " +
+                  std::to_string(hello.protocol_major()) + "." +
+                  std::to_string(hello.protocol_minor()),
+              true);
+    return;
+  }
+  if (hello.role() != wire::ROLE_AGENT && hello.role() != wire::ROLE_TEACHER &&
+      hello.role() != wire::ROLE_OBSERVER) {
+    sendError(c, e.request_id(), wire::ERROR_BAD_HELLO,
+              "Hello needs a role: agent, teacher or observer", true);
+    return;
+  }
+  if (hello.name().size() > 128) {
+    sendError(c, e.request_id(), wire::ERROR_BAD_HELLO, "name longer than 128 bytes", true);
+    return;
+  }
+  if (hello.role() != wire::ROLE_OBSERVER) {
+    const AvatarRole wanted =
+        hello.role() == wire::ROLE_AGENT ? AvatarRole::kAgent : AvatarRole::kTeacher;
+    for (std::size_t i = 0; i < spec_.avatars.size() && c.avatar < 0; ++i) {
+      if (spec_.avatars[i].role != wanted) continue;
+      bool taken = false;
+      for (const auto& [id, other] : clients_) taken = taken || other->avatar == static_cast<int>(i);
+      if (!taken) c.avatar = static_cast<int>(i);
+    }
+    if (c.avatar < 0) {
+      sendError(c, e.request_id(), wire::ERROR_NO_SLOT,
+                std::string("no free ") + (wanted == AvatarRole::kAgent ? "agent" : "teacher") +
+                    " avatar in world '" + spec_.name + "'",
+                true);
+      return;
+    }
+    world_->takeInbox(c.avatar);  // nothing sensed before the session began
+  }
+  c.welcomed = true;
+  c.role = hello.role();
+  c.name = hello.name();
+  c.vision = hello.options().vision();
+  wire::Envelope out;
+  out.set_protocol_major(kProtocolMajor);
+  out.set_request_id(e.request_id());
+  wire::Welcome* w = out.mutable_welcome();
+  w->set_session_id(c.id);
+  w->set_protocol_major(kProtocolMajor);
+  w->set_protocol_minor(kProtocolMinor);
+  w->set_physics_step(spec_.physics.step);
+  w->set_percept_period(spec_.physics.step * spec_.stepsPerPercept());
+  w->set_lockstep(options_.lockstep);
+  w->set_server_version(kVersion);
+  if (c.avatar >= 0) w->set_avatar(spec_.avatars[c.avatar].name);
+  wire::WorldSummary* ws = w->mutable_world();
+  ws->set_name(spec_.name);
+  ws->set_object_count(static_cast<std::uint32_t>(spec_.objects.size()));
+  ws->mutable_room_size()->set_x(spec_.room.size.x());
+  ws->mutable_room_size()->set_y(spec_.room.size.y());
+  ws->mutable_room_size()->set_z(spec_.room.wall_height);
+  for (const auto& a : spec_.avatars) {
+    wire::AvatarSummary* s = ws->add_avatars();
+    s->set_name(a.name);
+    s->set_role(a.role == AvatarRole::kAgent ? wire::ROLE_AGENT : wire::ROLE_TEACHER);
+  }
+  const auto& actions = c.role == wire::ROLE_TEACHER ? teacherActions()
+                        : c.role == wire::ROLE_AGENT ? agentActions()
+                                                     : std::vector<std::string>{};
+  for (const auto& a : actions) ws->add_actions(a);
+  outbox_.send(c.id, std::make_shared<const std::string>(encodeFrame(out)), false);
+  FW_LOG(kInfo, "sim") << "client " << c.id << " '" << c.name << "' joined as "
+                       << wire::Role_Name(c.role)
+                       << (c.avatar >= 0 ? " controlling '" + spec_.avatars[c.avatar].name + "'"
+                                         : std::string());
+  // The current frame, so that the client can act before the world moves on.
+  std::vector<wire::WorldEvent> none;
+  sendPercept(c, none);
+}
+
+void Simulation::handleCommand(Client& c, const wire::Envelope& e) {
+  const wire::Command& command = e.command();
+  const CommandResult result = apply(c, command, e.request_id());
+  reply(c, e.request_id(), result);
+  if (!command.more() && c.awaiting_answer) {
+    c.awaiting_answer = false;
+    c.answered_frame = c.last_frame_sent;
+  }
+}
+
+CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64_t id) {
+  using wire::Command;
+  if (cmd.action_case() == Command::ACTION_NOT_SET) {
+    return CommandResult::reject(wire::REJECT_NO_ACTION, "the command carries no action");
+  }
+  if (cmd.action_case() == Command::kWait) return CommandResult::ok();
+  if (c.avatar < 0) {
+    return CommandResult::reject(wire::REJECT_NOT_ALLOWED, "observers may only wait");
+  }
+  if (teacherOnly(cmd.action_case()) && c.role != wire::ROLE_TEACHER) {
+    return CommandResult::reject(wire::REJECT_NOT_ALLOWED,
+                                 "only the teacher may throw, reward, place or reset");
+  }
+  World& w = *world_;
+  const int a = c.avatar;
+  switch (cmd.action_case()) {
+    case Command::kGoto: return w.goTo(a, toEigen(cmd.goto_().target()), cmd.goto_().timeout(), id);
+    case Command::kTurn: return w.turn(a, cmd.turn().angle(), id);
+    case Command::kStep: return w.stepBy(a, cmd.step().distance(), id);
+    case Command::kStop: return w.stop(a, id);
+    case Command::kLift: return w.lift(a, toEigen(cmd.lift().point()), id);
+    case Command::kDrop: return w.drop(a, id);
+    case Command::kSay: return w.say(a, cmd.say().text(), id);
+    case Command::kJump: return w.jump(a, id);
+    case Command::kSit: return w.sit(a, id);
+    case Command::kBark: return w.bark(a, id);
+    case Command::kThrow:
+      return w.throwObject(a, cmd.throw_().object(), toEigen(cmd.throw_().direction()),
+                           cmd.throw_().speed(), id);
+    case Command::kReward: return w.reward(a, cmd.reward().agent(), cmd.reward().value());
+    case Command::kPlace:
+      return w.place(a, cmd.place().object(), toEigen(cmd.place().position()));
+    case Command::kResetObject: return w.resetObject(a, cmd.reset_object().object());
+    case Command::kResetEpisode: w.resetEpisode(a); return CommandResult::ok();
+    default: break;
+  }
+  return CommandResult::reject(wire::REJECT_NO_ACTION, "unknown action");
+}
+
+void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& events) {
+  wire::Envelope envelope;
+  envelope.set_protocol_major(kProtocolMajor);
+  wire::Percept& p = *envelope.mutable_percept();
+  p.set_frame(frame_);
+  p.set_time(world_->time());
+  p.set_frames_dropped(c.counters ? c.counters->percepts_dropped.load() : 0);
+  if (c.role == wire::ROLE_AGENT) {
+    percepts_->addPolygonVision(c.avatar, p);
+    if (c.vision == wire::VISION_OBJECT) percepts_->addObjectVision(c.avatar, false, c.salt, p);
+  } else {
+    // Teachers and observers see every object by name, and every avatar.
+    percepts_->addObjectVision(-1, true, 0, p);
+    percepts_->addAvatars(p);
+    for (const auto& e : events) *p.add_events() = e;
+  }
+  if (c.avatar >= 0) {
+    percepts_->addProprioception(c.avatar, p);
+    AvatarInbox inbox = world_->takeInbox(c.avatar);
+    for (auto& s : inbox.statuses) *p.add_statuses() = std::move(s);
+    for (auto& h : inbox.heard) *p.add_heard() = std::move(h);
+    for (auto& r : inbox.rewards) *p.add_rewards() = std::move(r);
+    for (auto& t : inbox.touch) *p.add_touch() = std::move(t);
+  }
+  auto frame = std::make_shared<const std::string>(encodeFrame(envelope));
+  live_.percept_bytes += frame->size();
+  ++live_.percepts_sent;
+  c.last_frame_sent = frame_;
+  c.awaiting_answer = isController(c);
+  outbox_.send(c.id, std::move(frame), true);
+}
+
+bool Simulation::gatesOpen(bool& timed_out) const {
+  timed_out = false;
+  if (!options_.lockstep) return true;
+  bool all = true;
+  for (const auto& [id, c] : clients_) {
+    if (isController(*c) && c->awaiting_answer) all = false;
+  }
+  if (all) return true;
+  if (options_.lockstep_timeout > 0 &&
+      Clock::now() - frame_sent_at_ >
+          std::chrono::duration<double>(options_.lockstep_timeout)) {
+    timed_out = true;
+    return true;
+  }
+  return false;
+}
+
+void Simulation::advance() {
+  // Avatars nobody controls still sense things; forget it so it never piles up.
+  for (std::size_t a = 0; a < spec_.avatars.size(); ++a) {
+    bool owned = false;
+    for (const auto& [id, c] : clients_) owned = owned || c->avatar == static_cast<int>(a);
+    if (!owned) world_->takeInbox(static_cast<int>(a));
+  }
+  world_->advancePercept();
+  ++frame_;
+  const std::vector<wire::WorldEvent> events = world_->takeEvents();
+  for (auto& [id, c] : clients_) {
+    if (c->welcomed) sendPercept(*c, events);
+  }
+  frame_sent_at_ = Clock::now();
+}
+
+void Simulation::run() {
+  world_ = std::make_unique<World>(spec_, options_.seed);
+  percepts_ = std::make_unique<PerceptBuilder>(*world_);
+  const double period = spec_.physics.step * spec_.stepsPerPercept();
+  const auto wall_start = Clock::now();
+  auto next_frame = wall_start;
+  frame_sent_at_ = wall_start;
+  started_ = options_.wait_clients <= 0;
+  std::vector<Incoming> batch;
+  while (true) {
+    {
+      std::unique_lock lock(mutex_);
+      // Sleep until there is input, or until the next frame is due and allowed.
+      auto ready = [&] { return stop_ || !inbox_.empty(); };
+      bool timed_out = false;
+      const bool can_advance = started_ && gatesOpen(timed_out);
+      if (!ready()) {
+        if (!can_advance) {
+          if (options_.lockstep && options_.lockstep_timeout > 0 && started_) {
+            wake_.wait_until(lock, frame_sent_at_ + std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double>(
+                                                            options_.lockstep_timeout)),
+                             ready);
+          } else {
+            wake_.wait(lock, ready);
+          }
+        } else if (options_.speed > 0) {
+          wake_.wait_until(lock, next_frame, ready);
+        }
+      }
+      if (stop_) break;
+      batch.swap(inbox_);
+    }
+    for (auto& item : batch) handle(item);
+    batch.clear();
+
+    if (!started_) {
+      int controllers = 0;
+      for (const auto& [id, c] : clients_) controllers += isController(*c);
+      if (controllers >= options_.wait_clients) {
+        started_ = true;
+        FW_LOG(kInfo, "sim") << controllers << " clients connected; the world starts";
+        next_frame = Clock::now();
+      }
+      if (!started_) continue;
+    }
+    bool timed_out = false;
+    if (!gatesOpen(timed_out)) continue;
+    const auto now = Clock::now();
+    if (options_.speed > 0 && now < next_frame) continue;
+    if (timed_out) {
+      ++live_.lockstep_timeouts;
+      for (auto& [id, c] : clients_) {
+        if (isController(*c) && c->awaiting_answer && !c->warned_slow) {
+          FW_LOG(kWarn, "sim") << "client " << id << " '" << c->name << "' did not answer frame "
+                               << c->last_frame_sent << " within "
+                               << options_.lockstep_timeout << " s; the world moves on";
+          c->warned_slow = true;
+        }
+      }
+    }
+    advance();
+    if (options_.speed > 0) {
+      next_frame += std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(period / options_.speed));
+      // After a stall, do not race to catch up.
+      if (now - next_frame > std::chrono::seconds(1)) next_frame = now;
+    }
+    {
+      live_.frames = frame_;
+      live_.steps = world_->stepCount();
+      live_.sim_time = world_->time();
+      live_.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+      live_.world = world_->counters();
+      std::lock_guard lock(mutex_);
+      stats_ = live_;
+    }
+    if (options_.duration > 0 && world_->time() >= options_.duration - 1e-9) break;
+  }
+  live_.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  std::lock_guard lock(mutex_);
+  stats_ = live_;
+}
+
+}  // namespace fetchworld::sim

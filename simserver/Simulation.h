@@ -1,0 +1,102 @@
+#pragma once
+// The simulation thread's side of the server: it owns the World (and so every
+// ODE call), the table of client sessions, and the frame loop with its pacing
+// and lockstep. The I/O thread hands it envelopes through a queue; it hands
+// encoded frames back through an Outbox.
+
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "fetchworld.pb.h"
+#include "simserver/Connection.h"
+#include "simserver/PerceptBuilder.h"
+#include "simserver/World.h"
+
+namespace fetchworld::sim {
+
+struct SimulationOptions {
+  double speed = 1.0;           // multiples of real time; 0 runs as fast as possible
+  bool lockstep = false;        // advance only when every agent and teacher answered
+  int wait_clients = 0;         // agents and teachers to wait for before the world starts
+  double lockstep_timeout = 0;  // wall seconds to wait for an answer; 0 waits forever
+  std::uint64_t seed = 1;
+  double duration = 0;          // simulated seconds, then stop; 0 runs until stopped
+};
+
+struct SimulationStats {
+  std::uint64_t frames = 0;
+  std::uint64_t steps = 0;
+  double sim_time = 0;
+  double wall_seconds = 0;
+  std::uint64_t percepts_sent = 0;
+  std::uint64_t percept_bytes = 0;
+  std::uint64_t lockstep_timeouts = 0;
+  std::uint64_t clients_seen = 0;
+  WorldCounters world;
+};
+
+// Where the simulation sends encoded frames; called on the simulation thread.
+struct Outbox {
+  std::function<void(std::uint64_t client, std::shared_ptr<const std::string> frame,
+                     bool is_percept)>
+      send;
+  std::function<void(std::uint64_t client, const wire::Error& error)> fatal;
+};
+
+class Simulation {
+ public:
+  Simulation(const WorldSpec& spec, SimulationOptions options, Outbox outbox);
+  ~Simulation();
+
+  // Thread-safe: called from the I/O thread.
+  void connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters);
+  void received(std::uint64_t client, wire::Envelope&& envelope);
+  void disconnected(std::uint64_t client);
+  void requestStop();
+
+  // The frame loop; returns after requestStop() or when the duration is reached.
+  void run();
+
+  SimulationStats stats() const;
+
+ private:
+  struct Client;
+  struct Incoming;
+
+  void handle(Incoming& item);
+  void handleHello(Client& client, const wire::Envelope& envelope);
+  void handleCommand(Client& client, const wire::Envelope& envelope);
+  CommandResult apply(Client& client, const wire::Command& command, std::uint64_t request_id);
+  void reply(const Client& client, std::uint64_t request_id, const CommandResult& result);
+  void sendError(const Client& client, std::uint64_t request_id, wire::ErrorCode code,
+                 const std::string& message, bool fatal);
+  void sendPercept(Client& client, const std::vector<wire::WorldEvent>& events);
+  void advance();
+  bool gatesOpen(bool& timed_out) const;
+  bool isController(const Client& client) const;
+
+  const WorldSpec spec_;
+  SimulationOptions options_;
+  Outbox outbox_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<PerceptBuilder> percepts_;
+  std::map<std::uint64_t, std::unique_ptr<Client>> clients_;
+  std::uint64_t frame_ = 0;
+  bool started_ = false;
+  std::chrono::steady_clock::time_point frame_sent_at_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<Incoming> inbox_;
+  bool stop_ = false;
+  SimulationStats live_;   // the simulation thread's own counters
+  SimulationStats stats_;  // a copy published under mutex_ after each frame
+};
+
+}  // namespace fetchworld::sim

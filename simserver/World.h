@@ -1,0 +1,131 @@
+#pragma once
+// The live ODE world: bodies for the room, objects and avatars, the avatars'
+// motor actions, and what each avatar sensed since its last percept. Built
+// from a read-only WorldSpec. Not thread-safe: one thread owns a World and
+// makes every ODE call.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "fetchworld.pb.h"
+#include "simserver/WorldSpec.h"
+
+namespace fetchworld::sim {
+
+// The outcome of a command: accepted, or rejected with a reason.
+struct CommandResult {
+  wire::RejectCode code = wire::REJECT_UNSPECIFIED;
+  std::string reason;
+
+  bool accepted() const { return code == wire::REJECT_UNSPECIFIED; }
+  static CommandResult ok() { return {}; }
+  static CommandResult reject(wire::RejectCode c, std::string why) { return {c, std::move(why)}; }
+};
+
+struct BodyState {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
+};
+
+// What an avatar sensed since it was last drained.
+struct AvatarInbox {
+  std::vector<wire::ActionStatus> statuses;
+  std::vector<wire::Utterance> heard;
+  std::vector<wire::RewardNotice> rewards;
+  std::vector<wire::Touch> touch;
+};
+
+// Counted instead of fatal, as MuJoCo counts its warnings.
+struct WorldCounters {
+  std::uint64_t step_failures = 0;   // dWorldQuickStep reported an allocation failure
+  std::uint64_t nonfinite_resets = 0;  // a body blew up and was put back to its start pose
+};
+
+class World {
+ public:
+  World(const WorldSpec& spec, std::uint64_t seed);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldSpec& spec() const;
+  std::uint64_t seed() const;
+
+  // One physics step of spec().physics.step seconds.
+  void step();
+  // spec().stepsPerPercept() steps.
+  void advancePercept();
+  double time() const;
+  std::uint64_t stepCount() const;
+  const WorldCounters& counters() const;
+
+  // Index lookups; -1 when there is no such name.
+  int findObject(const std::string& name) const;
+  int findAvatar(const std::string& name) const;
+  std::size_t objectCount() const;
+  std::size_t avatarCount() const;
+
+  BodyState objectState(int object) const;
+  BodyState avatarState(int avatar) const;
+  double avatarYaw(int avatar) const;
+  Eigen::Vector3d avatarForward(int avatar) const;
+  // Where the avatar sees from: the top of its front face.
+  Eigen::Vector3d eyePosition(int avatar) const;
+  // Where a held object is carried.
+  Eigen::Vector3d handPosition(int avatar) const;
+  int holder(int object) const;  // avatar index or -1
+  int holding(int avatar) const;  // object index or -1
+  double energy(int avatar) const;
+  bool sitting(int avatar) const;
+  bool busy(int avatar) const;  // a persistent action is running
+
+  // Avatar commands. Bad arguments are rejected, never asserted on.
+  CommandResult goTo(int avatar, const Eigen::Vector3d& target, double timeout,
+                     std::uint64_t request_id);
+  CommandResult turn(int avatar, double angle, std::uint64_t request_id);
+  CommandResult stepBy(int avatar, double distance, std::uint64_t request_id);
+  CommandResult stop(int avatar, std::uint64_t request_id);
+  CommandResult lift(int avatar, const Eigen::Vector3d& point, std::uint64_t request_id);
+  CommandResult drop(int avatar, std::uint64_t request_id);
+  CommandResult say(int avatar, const std::string& text, std::uint64_t request_id);
+  CommandResult jump(int avatar, std::uint64_t request_id);
+  CommandResult sit(int avatar, std::uint64_t request_id);
+  CommandResult bark(int avatar, std::uint64_t request_id);
+
+  // World control, for the teacher role.
+  CommandResult throwObject(int avatar, const std::string& object, const Eigen::Vector3d& direction,
+                            double speed, std::uint64_t request_id);
+  CommandResult reward(int from_avatar, const std::string& agent, double value);
+  CommandResult place(int by_avatar, const std::string& object, const Eigen::Vector3d& position);
+  CommandResult resetObject(int by_avatar, const std::string& object);
+  void resetEpisode(int by_avatar);
+
+  // Test and benchmark hooks: set an object's pose and velocity directly.
+  void setObjectMotion(int object, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                       const Eigen::Vector3d& angular_velocity = Eigen::Vector3d::Zero());
+
+  // Drains what an avatar sensed, or the world events, since the last call.
+  AvatarInbox takeInbox(int avatar);
+  std::vector<wire::WorldEvent> takeEvents();
+
+  // True when a straight line from `from` to the target's centre hits some
+  // other geometry first. Target and viewer are not counted as obstacles.
+  bool occludedObject(const Eigen::Vector3d& from, int object, int viewer_avatar) const;
+  bool occludedAvatar(const Eigen::Vector3d& from, int avatar, int viewer_avatar) const;
+
+  // A hash of every body's pose and velocity, for determinism checks.
+  std::uint64_t stateHash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fetchworld::sim

@@ -1,0 +1,226 @@
+#include "simserver/WorldSpec.h"
+
+#include <cmath>
+#include <set>
+
+#include "common/ConfigReader.h"
+
+namespace fetchworld::sim {
+namespace {
+
+Eigen::Vector3f colour(const ConfigReader& r, const std::string& key, Eigen::Vector3f fallback) {
+  if (!r.has(key)) return fallback;
+  const Eigen::Vector3d c = r.vec3(key);
+  for (int i = 0; i < 3; ++i) {
+    if (c[i] < 0 || c[i] > 1) r.fail(key, "expected colour components in [0, 1]");
+  }
+  return c.cast<float>();
+}
+
+double positive(const ConfigReader& r, const std::string& key, double fallback) {
+  const double v = r.number(key, fallback);
+  if (!(v > 0)) r.fail(key, "expected a positive number, got " + std::to_string(v));
+  return v;
+}
+
+double requiredPositive(const ConfigReader& r, const std::string& key) {
+  const double v = r.number(key);
+  if (!(v > 0)) r.fail(key, "expected a positive number, got " + std::to_string(v));
+  return v;
+}
+
+double unit(const ConfigReader& r, const std::string& key, double fallback) {
+  const double v = r.number(key, fallback);
+  if (v < 0 || v > 1) r.fail(key, "expected a number in [0, 1], got " + std::to_string(v));
+  return v;
+}
+
+RoomSpec parseRoom(const ConfigReader& r) {
+  r.allowOnly({"size", "wall_height", "wall_thickness", "floor_colour", "wall_colour", "friction",
+               "restitution"});
+  RoomSpec room;
+  if (!r.has("size")) r.fail("size", "missing (required)");
+  const auto& size = r.json().at("size");
+  if (!size.is_array() || size.size() != 2 || !size[0].is_number() || !size[1].is_number() ||
+      !(size[0].get<double>() > 0) || !(size[1].get<double>() > 0)) {
+    r.fail("size", "expected two positive numbers [x, y]");
+  }
+  room.size = {size[0].get<double>(), size[1].get<double>()};
+  room.wall_height = positive(r, "wall_height", room.wall_height);
+  room.wall_thickness = positive(r, "wall_thickness", room.wall_thickness);
+  room.floor_colour = colour(r, "floor_colour", room.floor_colour);
+  room.wall_colour = colour(r, "wall_colour", room.wall_colour);
+  room.friction = r.number("friction", room.friction);
+  room.restitution = unit(r, "restitution", room.restitution);
+  return room;
+}
+
+PhysicsSpec parsePhysics(const ConfigReader& r) {
+  r.allowOnly({"step", "gravity", "iterations", "rolling_friction", "angular_damping"});
+  PhysicsSpec p;
+  p.step = positive(r, "step", p.step);
+  if (p.step > 0.05) r.fail("step", "expected at most 0.05 s for a stable simulation");
+  p.gravity = r.vec3("gravity", p.gravity);
+  p.iterations = static_cast<int>(positive(r, "iterations", p.iterations));
+  p.rolling_friction = r.number("rolling_friction", p.rolling_friction);
+  if (p.rolling_friction < 0) r.fail("rolling_friction", "expected a non-negative number");
+  p.angular_damping = unit(r, "angular_damping", p.angular_damping);
+  return p;
+}
+
+PerceptionSpec parsePerception(const ConfigReader& r) {
+  r.allowOnly({"percept_period", "field_of_view", "range", "hearing_range", "occlusion",
+               "sphere_segments"});
+  PerceptionSpec p;
+  p.percept_period = positive(r, "percept_period", p.percept_period);
+  p.field_of_view = positive(r, "field_of_view", p.field_of_view);
+  if (p.field_of_view > 360) r.fail("field_of_view", "expected at most 360 degrees");
+  p.range = positive(r, "range", p.range);
+  p.hearing_range = positive(r, "hearing_range", p.hearing_range);
+  p.occlusion = r.boolean("occlusion", p.occlusion);
+  p.sphere_segments = static_cast<int>(r.number("sphere_segments", p.sphere_segments));
+  if (p.sphere_segments < 4 || p.sphere_segments > 64) {
+    r.fail("sphere_segments", "expected a whole number from 4 to 64");
+  }
+  return p;
+}
+
+ActionSpec parseActions(const ConfigReader& r) {
+  r.allowOnly({"goto_timeout", "blocked_after", "lift_tolerance", "sit_duration", "jump_speed",
+               "max_say_length"});
+  ActionSpec a;
+  a.goto_timeout = positive(r, "goto_timeout", a.goto_timeout);
+  a.blocked_after = positive(r, "blocked_after", a.blocked_after);
+  a.lift_tolerance = positive(r, "lift_tolerance", a.lift_tolerance);
+  a.sit_duration = positive(r, "sit_duration", a.sit_duration);
+  a.jump_speed = positive(r, "jump_speed", a.jump_speed);
+  a.max_say_length = static_cast<std::size_t>(positive(r, "max_say_length", 256));
+  return a;
+}
+
+ObjectSpec parseObject(const ConfigReader& r) {
+  r.allowOnly({"name", "shape", "radius", "length", "size", "mass", "colour", "friction",
+               "restitution", "liftable", "position", "yaw"});
+  ObjectSpec o;
+  o.name = r.string("name");
+  if (o.name.empty()) r.fail("name", "expected a non-empty name");
+  const std::string shape = r.choice("shape", {"sphere", "box", "cylinder"});
+  if (shape == "sphere") {
+    o.shape = Shape::kSphere;
+    o.radius = requiredPositive(r, "radius");
+  } else if (shape == "cylinder") {
+    o.shape = Shape::kCylinder;
+    o.radius = requiredPositive(r, "radius");
+    o.length = requiredPositive(r, "length");
+  } else {
+    o.shape = Shape::kBox;
+    o.box_size = r.vec3("size");
+    if (!(o.box_size.minCoeff() > 0)) r.fail("size", "expected three positive extents");
+  }
+  o.mass = positive(r, "mass", o.mass);
+  o.colour = colour(r, "colour", o.colour);
+  o.friction = r.number("friction", o.friction);
+  if (o.friction < 0) r.fail("friction", "expected a non-negative number");
+  o.restitution = unit(r, "restitution", o.restitution);
+  o.liftable = r.boolean("liftable", o.liftable);
+  o.position = r.vec3("position");
+  o.yaw = r.number("yaw", 0.0);
+  return o;
+}
+
+AvatarSpec parseAvatar(const ConfigReader& r) {
+  r.allowOnly({"name", "role", "position", "yaw", "size", "mass", "colour", "speed", "turn_rate",
+               "reach"});
+  AvatarSpec a;
+  a.name = r.string("name");
+  if (a.name.empty()) r.fail("name", "expected a non-empty name");
+  a.role = r.choice("role", {"agent", "teacher"}) == "agent" ? AvatarRole::kAgent
+                                                             : AvatarRole::kTeacher;
+  a.position = r.vec3("position");
+  a.yaw = r.number("yaw", 0.0);
+  a.size = r.vec3("size", a.size);
+  if (!(a.size.minCoeff() > 0)) r.fail("size", "expected three positive extents");
+  a.mass = positive(r, "mass", a.mass);
+  a.colour = colour(r, "colour", a.colour);
+  a.speed = positive(r, "speed", a.speed);
+  a.turn_rate = positive(r, "turn_rate", a.turn_rate);
+  a.reach = positive(r, "reach", a.reach);
+  return a;
+}
+
+void checkInside(const ConfigReader& r, const RoomSpec& room, const Eigen::Vector3d& p) {
+  if (std::abs(p.x()) > room.size.x() / 2 || std::abs(p.y()) > room.size.y() / 2 || p.z() < 0) {
+    r.fail("position", "lies outside the room (interior x in +-" + std::to_string(room.size.x() / 2) +
+                           ", y in +-" + std::to_string(room.size.y() / 2) + ", z >= 0)");
+  }
+}
+
+}  // namespace
+
+const char* shapeName(Shape shape) {
+  switch (shape) {
+    case Shape::kSphere: return "sphere";
+    case Shape::kBox: return "box";
+    case Shape::kCylinder: return "cylinder";
+  }
+  return "?";
+}
+
+Eigen::Vector3d ObjectSpec::extents() const {
+  switch (shape) {
+    case Shape::kSphere: return Eigen::Vector3d::Constant(2 * radius);
+    case Shape::kCylinder: return {2 * radius, 2 * radius, length};
+    case Shape::kBox: return box_size;
+  }
+  return box_size;
+}
+
+int WorldSpec::stepsPerPercept() const {
+  return std::max(1, static_cast<int>(std::lround(perception.percept_period / physics.step)));
+}
+
+WorldSpec WorldSpec::parse(const std::string& json_text, const std::string& source) {
+  const nlohmann::json doc = ConfigReader::parseText(json_text, source);
+  if (!doc.is_object()) throw ConfigError(source, "", "expected a JSON object at the top level");
+  const ConfigReader r(doc, source);
+  r.allowOnly({"name", "room", "physics", "perception", "actions", "objects", "avatars"});
+  WorldSpec w;
+  w.name = r.string("name", w.name);
+  w.room = parseRoom(r.child("room"));
+  if (auto p = r.optionalChild("physics")) w.physics = parsePhysics(*p);
+  if (auto p = r.optionalChild("perception")) w.perception = parsePerception(*p);
+  if (auto p = r.optionalChild("actions")) w.actions = parseActions(*p);
+  if (w.perception.percept_period < w.physics.step) {
+    r.fail("perception.percept_period", "expected at least one physics step");
+  }
+  std::set<std::string> names;
+  for (const auto& o : r.optionalArray("objects")) {
+    w.objects.push_back(parseObject(o));
+    checkInside(o, w.room, w.objects.back().position);
+    if (!names.insert(w.objects.back().name).second) {
+      o.fail("name", "duplicates another object or avatar name '" + w.objects.back().name + "'");
+    }
+  }
+  int teachers = 0;
+  int agents = 0;
+  for (const auto& a : r.array("avatars")) {
+    w.avatars.push_back(parseAvatar(a));
+    checkInside(a, w.room, w.avatars.back().position);
+    if (!names.insert(w.avatars.back().name).second) {
+      a.fail("name", "duplicates another object or avatar name '" + w.avatars.back().name + "'");
+    }
+    (w.avatars.back().role == AvatarRole::kTeacher ? teachers : agents)++;
+  }
+  if (teachers > 1) r.fail("avatars", "expected at most one teacher avatar");
+  if (agents == 0) r.fail("avatars", "expected at least one avatar with role 'agent'");
+  return w;
+}
+
+WorldSpec WorldSpec::load(const std::string& path) {
+  const nlohmann::json doc = ConfigReader::loadFile(path);
+  return parse(doc.dump(), path);
+}
+
+WorldSpec WorldSpec::defaultWorld() { return parse(defaultWorldJson(), "<default world>"); }
+
+}  // namespace fetchworld::sim

@@ -1,0 +1,111 @@
+// simserver: the fetchworld ODE world server.
+#include <iostream>
+
+#include "common/CommandLine.h"
+#include "common/ConfigReader.h"
+#include "common/Log.h"
+#include "simserver/Server.h"
+
+namespace po = boost::program_options;
+using namespace fetchworld;
+
+int main(int argc, char** argv) {
+  po::options_description options("Options");
+  options.add_options()
+    ("world", po::value<std::string>(), "world file (JSON); default: the embedded fetch room")
+    ("bind", po::value<std::string>()->default_value("127.0.0.1"), "address to listen on")
+    ("port", po::value<unsigned>()->default_value(0), "TCP port; 0 picks a free one")
+    ("speed", po::value<std::string>()->default_value("realtime"),
+     "realtime | N (times real time) | max")
+    ("lockstep", "advance one percept period only when every agent and teacher has answered")
+    ("wait-clients", po::value<int>()->default_value(0),
+     "keep the world paused until this many agents and teachers have joined")
+    ("lockstep-timeout", po::value<double>()->default_value(0),
+     "wall seconds to wait for a lockstep answer before moving on; 0 waits forever")
+    ("seed", po::value<std::uint64_t>()->default_value(1), "seed for repeatable runs")
+    ("duration", po::value<double>()->default_value(0),
+     "simulated seconds to run, then exit; 0 runs until SIGINT or SIGTERM")
+    ("print-world", "print the world file in use (JSON) and exit")
+    ("stats", "print run statistics as JSON on stdout at exit");
+  po::variables_map vm;
+  const std::string summary =
+      "Serves an ODE world to agents, a teacher and observers over TCP (length-prefixed\n"
+      "protobuf frames, proto/fetchworld.proto). Prints 'listening on HOST:PORT' once ready.";
+  if (auto exit = parseCommandLine(argc, argv, "simserver", summary, options, vm)) return *exit;
+
+  try {
+    sim::WorldSpec spec = vm.count("world") ? sim::WorldSpec::load(vm["world"].as<std::string>())
+                                            : sim::WorldSpec::defaultWorld();
+    if (vm.count("print-world")) {
+      std::cout << (vm.count("world") ? ConfigReader::loadFile(vm["world"].as<std::string>()).dump(2)
+                                      : std::string(sim::defaultWorldJson()))
+                << "\n";
+      return kExitOk;
+    }
+    sim::ServerOptions o;
+    o.bind = vm["bind"].as<std::string>();
+    const unsigned port = vm["port"].as<unsigned>();
+    if (port > 65535) throw po::error("--port must be at most 65535");
+    o.port = static_cast<std::uint16_t>(port);
+    const std::string speed = vm["speed"].as<std::string>();
+    if (speed == "realtime") {
+      o.simulation.speed = 1.0;
+    } else if (speed == "max") {
+      o.simulation.speed = 0.0;
+    } else {
+      std::size_t used = 0;
+      double n = 0;
+      try {
+        n = std::stod(speed, &used);
+      } catch (const std::exception&) {
+      }
+      if (used != speed.size() || !(n > 0)) {
+        throw po::error("--speed must be realtime, max or a positive number, not '" + speed + "'");
+      }
+      o.simulation.speed = n;
+    }
+    o.simulation.lockstep = vm.count("lockstep") > 0;
+    o.simulation.wait_clients = vm["wait-clients"].as<int>();
+    o.simulation.lockstep_timeout = vm["lockstep-timeout"].as<double>();
+    o.simulation.seed = vm["seed"].as<std::uint64_t>();
+    o.simulation.duration = vm["duration"].as<double>();
+    if (o.simulation.duration < 0 || o.simulation.lockstep_timeout < 0) {
+      throw po::error("--duration and --lockstep-timeout must not be negative");
+    }
+
+    sim::Server server(spec, o);
+    std::cout << "listening on " << server.address() << ":" << server.port() << std::endl;
+    FW_LOG(kInfo, "simserver") << "world '" << spec.name << "' with " << spec.objects.size()
+                               << " objects, speed " << speed
+                               << (o.simulation.lockstep ? ", lockstep" : "") << ", seed "
+                               << o.simulation.seed;
+    server.run(true);
+    const sim::SimulationStats s = server.stats();
+    FW_LOG(kInfo, "simserver") << "stopped after " << s.frames << " frames, " << s.sim_time
+                               << " simulated s in " << s.wall_seconds << " wall s";
+    if (vm.count("stats")) {
+      nlohmann::json j = {{"frames", s.frames},
+                          {"steps", s.steps},
+                          {"sim_seconds", s.sim_time},
+                          {"wall_seconds", s.wall_seconds},
+                          {"realtime_factor", s.wall_seconds > 0 ? s.sim_time / s.wall_seconds : 0},
+                          {"percepts_sent", s.percepts_sent},
+                          {"percept_bytes", s.percept_bytes},
+                          {"lockstep_timeouts", s.lockstep_timeouts},
+                          {"clients_seen", s.clients_seen},
+                          {"step_failures", s.world.step_failures},
+                          {"nonfinite_resets", s.world.nonfinite_resets}};
+      std::cout << j.dump() << std::endl;
+    }
+    return kExitOk;
+  } catch (const ConfigError& e) {
+    FW_LOG(kError, "simserver") << e.what();
+    return kExitUsage;
+  } catch (const po::error& e) {
+    FW_LOG(kError, "simserver") << e.what();
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    FW_LOG(kError, "simserver") << e.what();
+    return kExitFailure;
+  }
+}

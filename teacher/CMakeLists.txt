@@ -1,0 +1,1 @@
+# teacher library: see issue 5
