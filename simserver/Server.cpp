@@ -40,6 +40,12 @@ struct Server::Impl {
       });
     };
     simulation = std::make_unique<Simulation>(spec, options.simulation, std::move(outbox));
+    // Registered now, before anyone learns the port: a signal that comes
+    // before run() is queued rather than killing the process.
+    if (options.handle_signals) {
+      signals.add(SIGINT);
+      signals.add(SIGTERM);
+    }
 
     boost::system::error_code ec;
     const auto address = asio::ip::make_address(options.bind, ec);
@@ -99,11 +105,9 @@ std::string Server::address() const {
   return impl_->acceptor.local_endpoint().address().to_string();
 }
 
-void Server::run(bool handle_signals) {
+void Server::run() {
   Impl& m = *impl_;
-  if (handle_signals) {
-    m.signals.add(SIGINT);
-    m.signals.add(SIGTERM);
+  if (m.options.handle_signals) {
     m.signals.async_wait([this](const boost::system::error_code& ec, int signal) {
       if (ec) return;
       FW_LOG(kInfo, "server") << "signal " << signal << ": stopping";

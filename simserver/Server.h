@@ -17,6 +17,7 @@ struct ServerOptions {
   std::string bind = "127.0.0.1";
   std::uint16_t port = 0;  // 0 picks a free port; port() tells which
   std::size_t max_clients = 64;
+  bool handle_signals = false;  // SIGINT and SIGTERM stop the server cleanly
   ConnectionLimits limits;
   SimulationOptions simulation;
 };
@@ -32,9 +33,9 @@ class Server {
   std::uint16_t port() const;
   std::string address() const;
 
-  // Serves until stop(), SIGINT/SIGTERM (when handleSignals), or the
+  // Serves until stop(), SIGINT/SIGTERM (with handle_signals), or the
   // simulation's duration ends.
-  void run(bool handle_signals = false);
+  void run();
   // Thread-safe.
   void stop();
 

@@ -73,13 +73,14 @@ int main(int argc, char** argv) {
       throw po::error("--duration and --lockstep-timeout must not be negative");
     }
 
+    o.handle_signals = true;
     sim::Server server(spec, o);
     std::cout << "listening on " << server.address() << ":" << server.port() << std::endl;
     FW_LOG(kInfo, "simserver") << "world '" << spec.name << "' with " << spec.objects.size()
                                << " objects, speed " << speed
                                << (o.simulation.lockstep ? ", lockstep" : "") << ", seed "
                                << o.simulation.seed;
-    server.run(true);
+    server.run();
     const sim::SimulationStats s = server.stats();
     FW_LOG(kInfo, "simserver") << "stopped after " << s.frames << " frames, " << s.sim_time
                                << " simulated s in " << s.wall_seconds << " wall s";

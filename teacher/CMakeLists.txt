@@ -1,1 +1,10 @@
-# teacher library: see issue 5
+add_library(fetchworld_teacher STATIC
+  PolygonClusters.cpp
+  ScriptedFetcher.cpp
+  ScriptedTeacher.cpp
+  ScriptedDemo.cpp
+)
+target_link_libraries(fetchworld_teacher PUBLIC fetchworld_common PRIVATE fetchworld_warnings)
+
+add_executable(scripted-demo scripted_demo_main.cpp)
+target_link_libraries(scripted-demo PRIVATE fetchworld_teacher fetchworld_warnings)

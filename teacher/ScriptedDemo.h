@@ -1,0 +1,34 @@
+#pragma once
+// Runs a ScriptedTeacher and a ScriptedFetcher as two clients of one server.
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "teacher/ScriptedFetcher.h"
+#include "teacher/ScriptedTeacher.h"
+
+namespace fetchworld::teacher {
+
+struct ScriptedDemoOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 0;
+  ScriptedTeacherOptions teacher;
+  FetcherOptions fetcher;
+  double max_wall_seconds = 300;
+};
+
+struct ScriptedDemoResult {
+  int episodes = 0;
+  int successes = 0;
+  int lifts = 0;
+  int rewards_received = 0;
+  double sim_seconds = 0;
+  double wall_seconds = 0;
+  bool agent_saw_only_polygons = true;
+};
+
+// Plays until the teacher's episodes are done; writes a line per episode to `progress`.
+ScriptedDemoResult runScriptedDemo(const ScriptedDemoOptions& options, std::ostream& progress);
+
+}  // namespace fetchworld::teacher

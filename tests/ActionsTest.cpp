@@ -1,0 +1,148 @@
+// Tests the avatars' motor actions in simserver/World: goto, lift, drop, and
+// their failures.
+#include <catch2/catch.hpp>
+
+#include "TestWorlds.h"
+#include "simserver/World.h"
+
+using namespace fetchworld;
+using Eigen::Vector3d;
+
+namespace {
+// Steps until the avatar's action reports done or failed; returns the final status.
+wire::ActionStatus runAction(sim::World& world, int avatar, std::uint64_t id, double max_seconds) {
+  const int steps = static_cast<int>(max_seconds / world.spec().physics.step);
+  for (int i = 0; i < steps; ++i) {
+    world.step();
+    for (const auto& s : world.takeInbox(avatar).statuses) {
+      if (s.request_id() == id && s.state() != wire::ACTION_STARTED) return s;
+    }
+  }
+  return {};
+}
+
+const char* kBlock =
+    R"({"name": "block", "shape": "box", "size": [0.2, 0.2, 0.2], "mass": 0.5,
+        "position": [0.7, 0, 0.1]})";
+}  // namespace
+
+TEST_CASE("goto walks to its target and reports done") {
+  sim::World world(test::roomWith(""), 1);
+  const int dog = world.findAvatar("dog");
+  REQUIRE(world.goTo(dog, Vector3d(3, 2, 0), 0, 11).accepted());
+  const auto status = runAction(world, dog, 11, 20);
+  CHECK(status.state() == wire::ACTION_DONE);
+  CHECK(status.action() == "goto");
+  const Vector3d at = world.avatarState(dog).position;
+  CHECK((at - Vector3d(3, 2, 0)).head<2>().norm() < 0.8);
+  CHECK(world.energy(dog) < 1.0);  // walking costs energy
+}
+
+TEST_CASE("goto fails as blocked when a wall is in the way") {
+  sim::World world(test::roomWith(""), 1);
+  const int dog = world.findAvatar("dog");
+  REQUIRE(world.goTo(dog, Vector3d(8, 0, 0), 0, 5).accepted());  // beyond the +x wall
+  const auto status = runAction(world, dog, 5, 30);
+  CHECK(status.state() == wire::ACTION_FAILED);
+  CHECK(status.reason() == wire::FAIL_BLOCKED);
+  CHECK(world.avatarState(dog).position.x() < 5.0);
+}
+
+TEST_CASE("goto fails with a timeout when it takes too long") {
+  sim::World world(test::roomWith(""), 1);
+  const int dog = world.findAvatar("dog");
+  REQUIRE(world.goTo(dog, Vector3d(4, 4, 0), 1.0, 3).accepted());
+  const auto status = runAction(world, dog, 3, 5);
+  CHECK(status.state() == wire::ACTION_FAILED);
+  CHECK(status.reason() == wire::FAIL_TIMEOUT);
+}
+
+TEST_CASE("a newer action cancels the running one") {
+  sim::World world(test::roomWith(""), 1);
+  const int dog = world.findAvatar("dog");
+  world.goTo(dog, Vector3d(4, 4, 0), 0, 1);
+  world.step();
+  world.turn(dog, 1.0, 2);
+  const auto statuses = world.takeInbox(dog).statuses;
+  bool cancelled = false;
+  for (const auto& s : statuses) {
+    cancelled = cancelled || (s.request_id() == 1 && s.reason() == wire::FAIL_CANCELLED);
+  }
+  CHECK(cancelled);
+}
+
+TEST_CASE("lift takes an object within reach and it follows the avatar; drop puts it in front") {
+  sim::World world(test::roomWith(kBlock), 1);
+  const int dog = world.findAvatar("dog");
+  const int block = world.findObject("block");
+  for (int i = 0; i < 20; ++i) world.step();  // settle
+  REQUIRE(world.lift(dog, world.objectState(block).position, 1).accepted());
+  CHECK(world.holding(dog) == block);
+  CHECK(world.holder(block) == dog);
+  REQUIRE(world.goTo(dog, Vector3d(-3, 3, 0), 0, 2).accepted());
+  REQUIRE(runAction(world, dog, 2, 20).state() == wire::ACTION_DONE);
+  const Vector3d hand = world.handPosition(dog);
+  CHECK((world.objectState(block).position - hand).norm() < 0.05);
+  CHECK((world.objectState(block).position - Vector3d(-3, 3, 0)).head<2>().norm() < 1.5);
+
+  REQUIRE(world.drop(dog, 3).accepted());
+  CHECK(world.holding(dog) == -1);
+  for (int i = 0; i < 100; ++i) world.step();
+  const Vector3d p = world.objectState(block).position;
+  const Vector3d me = world.avatarState(dog).position;
+  CHECK((p - me).dot(world.avatarForward(dog)) > 0.4);  // in front of the body
+  CHECK((p - me).head<2>().norm() < 1.0);
+  CHECK(p.z() == Approx(0.1).margin(0.02));  // resting on the floor
+  CHECK(world.objectState(block).velocity.norm() < 0.05);
+
+  const auto events = world.takeEvents();
+  REQUIRE(events.size() == 2);
+  CHECK(events[0].kind() == wire::WorldEvent::LIFTED);
+  CHECK(events[0].object() == "block");
+  CHECK(events[1].kind() == wire::WorldEvent::DROPPED);
+}
+
+TEST_CASE("lift fails beyond reach, with full hands, and with nothing at the point") {
+  sim::World world(test::roomWith(
+                       R"({"name": "far", "shape": "box", "size": [0.2, 0.2, 0.2], "position": [3, 0, 0.1]},
+                          {"name": "near", "shape": "box", "size": [0.2, 0.2, 0.2], "position": [0.7, 0, 0.1]},
+                          {"name": "heavy", "shape": "box", "size": [0.3, 0.3, 0.3], "position": [0, 0.7, 0.15], "liftable": false})"),
+                   1);
+  const int dog = world.findAvatar("dog");
+  for (int i = 0; i < 20; ++i) world.step();
+  auto far = world.lift(dog, Vector3d(3, 0, 0.1), 1);
+  CHECK(far.code == wire::REJECT_OUT_OF_REACH);
+  CHECK_THAT(far.reason, Catch::Contains("beyond reach"));
+  CHECK(world.lift(dog, Vector3d(0, -2, 0), 2).code == wire::REJECT_OUT_OF_REACH);
+  CHECK(world.lift(dog, Vector3d(0, 0.7, 0.15), 3).code == wire::REJECT_OUT_OF_REACH);  // not liftable
+  CHECK(world.drop(dog, 4).code == wire::REJECT_NOT_HOLDING);
+  REQUIRE(world.lift(dog, Vector3d(0.7, 0, 0.1), 5).accepted());
+  CHECK(world.lift(dog, Vector3d(0.7, 0, 0.1), 6).code == wire::REJECT_HANDS_FULL);
+}
+
+TEST_CASE("bad arguments are rejected, not asserted on") {
+  sim::World world(test::roomWith(""), 1);
+  const int dog = world.findAvatar("dog");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK(world.goTo(dog, Vector3d(nan, 0, 0), 0, 1).code == wire::REJECT_BAD_ARGUMENT);
+  CHECK(world.turn(dog, nan, 2).code == wire::REJECT_BAD_ARGUMENT);
+  CHECK(world.say(dog, std::string(1000, 'a'), 3).code == wire::REJECT_BAD_ARGUMENT);
+  CHECK(world.throwObject(dog, "nothing", Vector3d(1, 0, 0), 3, 4).code ==
+        wire::REJECT_UNKNOWN_TARGET);
+  CHECK(world.reward(dog, "nobody", 1).code == wire::REJECT_UNKNOWN_TARGET);
+}
+
+TEST_CASE("speech reaches other avatars in range; rewards reach the named agent") {
+  sim::World world(test::roomWith("", true), 1);
+  const int dog = world.findAvatar("dog");
+  const int teacher = world.findAvatar("teacher");
+  REQUIRE(world.say(teacher, "fetch", 1).accepted());
+  REQUIRE(world.reward(teacher, "dog", 0.5).accepted());
+  const auto inbox = world.takeInbox(dog);
+  REQUIRE(inbox.heard.size() == 1);
+  CHECK(inbox.heard[0].text() == "fetch");
+  CHECK(inbox.heard[0].speaker_position().x() == Approx(-3));
+  REQUIRE(inbox.rewards.size() == 1);
+  CHECK(inbox.rewards[0].value() == 0.5);
+  CHECK(world.takeInbox(teacher).heard.empty());  // a speaker does not hear itself
+}

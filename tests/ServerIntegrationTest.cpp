@@ -1,0 +1,297 @@
+// Socket-level integration tests against the real simserver process on an
+// ephemeral port, with real clients. No mocks.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <thread>
+
+#include "ServerProcess.h"
+#include "common/Client.h"
+#include "common/Frame.h"
+#include "teacher/ScriptedDemo.h"
+
+using namespace fetchworld;
+using namespace std::chrono_literals;
+using test::ServerProcess;
+
+namespace {
+
+wire::Percept nextPercept(Client& c, std::chrono::milliseconds timeout = 5000ms) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    auto e = c.receive(200ms);
+    if (e && e->has_percept()) return e->percept();
+    if (e && e->has_error()) FAIL("unexpected error: " << e->error().message());
+  }
+  FAIL("no percept within the timeout");
+  return {};
+}
+
+// The next envelope that is an Error (skipping percepts and replies).
+wire::Error nextError(Client& c) {
+  for (int i = 0; i < 200; ++i) {
+    auto e = c.receive(100ms);
+    if (e && e->has_error()) return e->error();
+  }
+  FAIL("no Error envelope arrived");
+  return {};
+}
+
+wire::Command waitCommand() {
+  wire::Command w;
+  w.mutable_wait();
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("handshake: Welcome describes the world, then percepts arrive", "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client agent;
+  agent.connect("127.0.0.1", server.port());
+  const wire::Welcome w = agent.hello(wire::ROLE_AGENT, "test-agent");
+  CHECK(w.avatar() == "dog");
+  CHECK(w.world().name() == "fetch-room");
+  CHECK(w.world().object_count() == 4);
+  CHECK(w.protocol_major() == 1);
+  CHECK(w.percept_period() == Approx(0.1));
+  bool lists_lift = false;
+  for (const auto& a : w.world().actions()) lists_lift = lists_lift || a == "lift";
+  CHECK(lists_lift);
+  const wire::Percept p1 = nextPercept(agent);
+  const wire::Percept p2 = nextPercept(agent);
+  CHECK(p2.frame() > p1.frame());
+  CHECK(p2.time() > p1.time());
+  CHECK(p1.polygons_size() > 0);  // polygon vision by default...
+  CHECK(p1.objects_size() == 0);  // ...with no object names or ids
+  CHECK(p1.self().energy() > 0.9);
+}
+
+TEST_CASE("a protocol major mismatch is refused with a clear error", "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client c;
+  c.connect("127.0.0.1", server.port());
+  wire::Envelope e;
+  e.set_protocol_major(2);
+  e.mutable_hello()->set_protocol_major(2);
+  e.mutable_hello()->set_role(wire::ROLE_AGENT);
+  c.sendEnvelope(e);
+  const wire::Error err = nextError(c);
+  CHECK(err.code() == wire::ERROR_VERSION_MISMATCH);
+  CHECK(err.fatal());
+  CHECK_THAT(err.message(), Catch::Contains("server speaks protocol 1.0, client sent 2.0"));
+  CHECK_THROWS_AS(c.receive(2000ms), ClientError);  // the server closed the connection
+}
+
+TEST_CASE("a second agent finds no free slot; an observer is still welcome", "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client first, second, observer;
+  first.connect("127.0.0.1", server.port());
+  first.hello(wire::ROLE_AGENT, "one");
+  second.connect("127.0.0.1", server.port());
+  CHECK_THROWS_WITH(second.hello(wire::ROLE_AGENT, "two"),
+                    Catch::Contains("ERROR_NO_SLOT") && Catch::Contains("no free agent avatar"));
+  observer.connect("127.0.0.1", server.port());
+  CHECK(observer.hello(wire::ROLE_OBSERVER, "viewer").avatar().empty());
+  const wire::Percept p = nextPercept(observer);
+  CHECK(p.objects_size() == 4);
+  CHECK(p.avatars_size() == 2);
+}
+
+TEST_CASE("a teacher throws the ball and grants a reward the agent receives", "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client teacher, agent;
+  teacher.connect("127.0.0.1", server.port());
+  teacher.hello(wire::ROLE_TEACHER, "teacher");
+  agent.connect("127.0.0.1", server.port());
+  agent.hello(wire::ROLE_AGENT, "agent");
+
+  wire::Command toss;
+  toss.mutable_throw_()->set_object("ball");
+  toss.mutable_throw_()->mutable_direction()->set_x(1);
+  toss.mutable_throw_()->mutable_direction()->set_z(0.5);
+  toss.mutable_throw_()->set_speed(4);
+  REQUIRE(teacher.awaitReply(teacher.send(toss)).accepted());
+  bool thrown_event = false, ball_flew = false;
+  for (int i = 0; i < 10 && !(thrown_event && ball_flew); ++i) {
+    const wire::Percept p = nextPercept(teacher);
+    for (const auto& e : p.events()) thrown_event = thrown_event || e.kind() == wire::WorldEvent::THROWN;
+    for (const auto& o : p.objects()) {
+      if (o.id() == "ball" && o.position().z() > 0.5 && o.velocity().x() > 2) ball_flew = true;
+    }
+  }
+  CHECK(thrown_event);
+  CHECK(ball_flew);
+
+  wire::Command reward;
+  reward.mutable_reward()->set_agent("dog");
+  reward.mutable_reward()->set_value(0.75);
+  REQUIRE(teacher.awaitReply(teacher.send(reward)).accepted());
+  double got = 0;
+  for (int i = 0; i < 20 && got == 0; ++i) {
+    const wire::Percept p = nextPercept(agent);
+    for (const auto& r : p.rewards()) got += r.value();
+  }
+  CHECK(got == 0.75);
+
+  wire::Command bad = reward;
+  bad.mutable_reward()->set_agent("nobody");
+  const auto reply = teacher.awaitReply(teacher.send(bad));
+  CHECK_FALSE(reply.accepted());
+  CHECK(reply.code() == wire::REJECT_UNKNOWN_TARGET);
+  CHECK_THAT(reply.reason(), Catch::Contains("nobody"));
+}
+
+TEST_CASE("a polygon-vision agent fetches the thrown ball to the teacher's feet", "[integration]") {
+  ServerProcess server({"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed", "3"});
+  teacher::ScriptedDemoOptions o;
+  o.port = server.port();
+  o.teacher.episodes = 2;
+  o.teacher.seed = 3;
+  o.max_wall_seconds = 120;
+  std::ostringstream progress;
+  const teacher::ScriptedDemoResult r = teacher::runScriptedDemo(o, progress);
+  INFO(progress.str());
+  CHECK(r.episodes == 2);
+  CHECK(r.successes == 2);
+  CHECK(r.lifts >= 2);
+  CHECK(r.rewards_received >= 4);  // a lift reward and a return reward per episode
+  CHECK(r.agent_saw_only_polygons);
+}
+
+TEST_CASE("a garbage frame closes only its own connection", "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client good, bad;
+  good.connect("127.0.0.1", server.port());
+  good.hello(wire::ROLE_AGENT, "good");
+  bad.connect("127.0.0.1", server.port());
+  bad.hello(wire::ROLE_OBSERVER, "bad");
+  bad.sendRaw(std::string("\0\0\0\x06", 4) + "\xff\xff\xff\xff\xff\xff");
+  const wire::Error err = nextError(bad);
+  CHECK(err.code() == wire::ERROR_BAD_FRAME);
+  CHECK(err.fatal());
+  CHECK_THROWS_AS(
+      [&] {
+        for (int i = 0; i < 100; ++i) bad.receive(100ms);
+      }(),
+      ClientError);
+  // The other client is undisturbed.
+  const auto first = nextPercept(good).frame();
+  for (int i = 0; i < 5; ++i) nextPercept(good);
+  CHECK(nextPercept(good).frame() > first);
+  CHECK(server.running());
+}
+
+TEST_CASE("an oversized frame is refused and closes only that connection", "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client c, other;
+  other.connect("127.0.0.1", server.port());
+  other.hello(wire::ROLE_OBSERVER, "other");
+  c.connect("127.0.0.1", server.port());
+  c.sendRaw(std::string("\x7f\xff\xff\xff", 4));
+  const wire::Error err = nextError(c);
+  CHECK(err.code() == wire::ERROR_FRAME_TOO_LARGE);
+  CHECK_THAT(err.message(), Catch::Contains("exceeds the limit"));
+  nextPercept(other);
+  CHECK(server.running());
+}
+
+TEST_CASE("commands the role may not send are rejected and the connection stays open",
+          "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client agent, observer, early;
+  agent.connect("127.0.0.1", server.port());
+  agent.hello(wire::ROLE_AGENT, "agent");
+  wire::Command toss;
+  toss.mutable_throw_()->set_object("ball");
+  toss.mutable_throw_()->mutable_direction()->set_x(1);
+  toss.mutable_throw_()->set_speed(3);
+  auto reply = agent.awaitReply(agent.send(toss));
+  CHECK_FALSE(reply.accepted());
+  CHECK(reply.code() == wire::REJECT_NOT_ALLOWED);
+  wire::Command reset;
+  reset.mutable_reset_episode();
+  CHECK(agent.awaitReply(agent.send(reset)).code() == wire::REJECT_NOT_ALLOWED);
+  // Still connected: a legal command is accepted.
+  wire::Command turn;
+  turn.mutable_turn()->set_angle(0.5);
+  CHECK(agent.awaitReply(agent.send(turn)).accepted());
+  // An impossible action gets a reason.
+  wire::Command drop;
+  drop.mutable_drop();
+  reply = agent.awaitReply(agent.send(drop));
+  CHECK(reply.code() == wire::REJECT_NOT_HOLDING);
+  wire::Command empty;
+  CHECK(agent.awaitReply(agent.send(empty)).code() == wire::REJECT_NO_ACTION);
+
+  observer.connect("127.0.0.1", server.port());
+  observer.hello(wire::ROLE_OBSERVER, "observer");
+  CHECK(observer.awaitReply(observer.send(turn)).code() == wire::REJECT_NOT_ALLOWED);
+  CHECK(observer.awaitReply(observer.send(waitCommand())).accepted());
+
+  early.connect("127.0.0.1", server.port());
+  early.send(turn);
+  const wire::Error err = nextError(early);
+  CHECK(err.code() == wire::ERROR_NOT_WELCOMED);
+  CHECK_FALSE(err.fatal());
+  CHECK(early.hello(wire::ROLE_TEACHER, "late").avatar() == "teacher");
+}
+
+TEST_CASE("lockstep: the world waits for every agent's answer", "[integration]") {
+  ServerProcess server({"--lockstep", "--speed", "max"});
+  Client agent;
+  agent.connect("127.0.0.1", server.port());
+  agent.hello(wire::ROLE_AGENT, "agent");
+  const wire::Percept first = nextPercept(agent);
+  // No answer: no new frame.
+  auto e = agent.receive(300ms);
+  CHECK_FALSE((e && e->has_percept()));
+  // A command with `more` does not end the turn either.
+  wire::Command say;
+  say.mutable_say()->set_text("hello");
+  say.set_more(true);
+  agent.send(say);
+  for (int i = 0; i < 3; ++i) {
+    e = agent.receive(100ms);
+    CHECK_FALSE((e && e->has_percept()));
+  }
+  agent.send(waitCommand());
+  const wire::Percept second = nextPercept(agent);
+  CHECK(second.frame() == first.frame() + 1);
+  CHECK(second.time() == Approx(first.time() + 0.1));
+}
+
+TEST_CASE("a client that stops reading loses stale percepts but stalls nobody", "[integration]") {
+  ServerProcess server({"--speed", "max"});
+  Client slow, observer;
+  slow.connect("127.0.0.1", server.port());
+  slow.hello(wire::ROLE_AGENT, "slow");
+  observer.connect("127.0.0.1", server.port());
+  observer.hello(wire::ROLE_OBSERVER, "observer");
+  const auto before = nextPercept(observer).frame();
+  // The slow client reads nothing for a while; the observer keeps up.
+  std::uint64_t latest = before;
+  const auto until = std::chrono::steady_clock::now() + 1500ms;
+  while (std::chrono::steady_clock::now() < until) latest = nextPercept(observer).frame();
+  CHECK(latest > before + 1000);  // the world kept running at full speed
+  // Now the slow client reads: frames were skipped and counted.
+  std::uint64_t dropped = 0, last_frame = 0;
+  for (int i = 0; i < 2000 && dropped == 0; ++i) {
+    const wire::Percept p = nextPercept(slow);
+    dropped = p.frames_dropped();
+    last_frame = p.frame();
+  }
+  CHECK(dropped > 0);
+  CHECK(last_frame > 0);
+  CHECK(server.running());
+}
+
+TEST_CASE("the server exits cleanly after --duration and on SIGTERM", "[integration]") {
+  ServerProcess timed({"--speed", "max", "--duration", "5"});
+  for (int i = 0; i < 100 && timed.running(); ++i) std::this_thread::sleep_for(50ms);
+  CHECK_FALSE(timed.running());
+  CHECK(timed.stop() == 0);
+  ServerProcess forever({"--speed", "20"});
+  CHECK(forever.running());
+  CHECK(forever.stop() == 0);
+}
