@@ -3,8 +3,7 @@
 #include <array>
 #include <deque>
 
-#include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange
-#include <boost/asio.hpp>
+#include "common/Asio.h"
 
 #include "common/Frame.h"
 #include "common/Version.h"
@@ -40,9 +39,12 @@ struct Client::Impl {
   std::optional<wire::Envelope> decodeOne() {
     wire::Envelope envelope;
     switch (decoder.next(envelope)) {
-      case FrameDecoder::Status::kFrame: return envelope;
-      case FrameDecoder::Status::kNeedMore: return std::nullopt;
-      default: throw ClientError("bad frame from server: " + decoder.error());
+      case FrameDecoder::Status::kFrame:
+        return envelope;
+      case FrameDecoder::Status::kNeedMore:
+        return std::nullopt;
+      default:
+        throw ClientError("bad frame from server: " + decoder.error());
     }
   }
 };
@@ -104,7 +106,9 @@ std::uint64_t Client::send(const wire::Command& command) {
   return envelope.request_id();
 }
 
-void Client::sendEnvelope(const wire::Envelope& envelope) { sendRaw(encodeFrame(envelope)); }
+void Client::sendEnvelope(const wire::Envelope& envelope) {
+  sendRaw(encodeFrame(envelope));
+}
 
 void Client::sendRaw(const std::string& bytes) {
   boost::system::error_code ec;
@@ -180,7 +184,9 @@ wire::CommandReply Client::awaitReply(std::uint64_t request_id, Duration timeout
   }
 }
 
-bool Client::isOpen() const { return impl_->socket.is_open(); }
+bool Client::isOpen() const {
+  return impl_->socket.is_open();
+}
 
 void Client::close() {
   boost::system::error_code ec;

@@ -13,9 +13,9 @@ std::optional<int> parseCommandLine(int argc, char** argv, const std::string& pr
                                     const std::string& summary, po::options_description& options,
                                     po::variables_map& values) {
   options.add_options()("help,h", "print this help and exit")(
-      "version", "print the version and exit")(
-      "log-level", po::value<std::string>()->default_value("info"),
-      "error | warn | info | debug (logs go to stderr)");
+      "version", "print the version and exit")("log-level",
+                                               po::value<std::string>()->default_value("info"),
+                                               "error | warn | info | debug (logs go to stderr)");
   try {
     po::store(po::parse_command_line(argc, argv, options), values);
     po::notify(values);

@@ -37,7 +37,9 @@ void ConfigReader::fail(const std::string& key, const std::string& what) const {
   throw ConfigError(file_, fieldName(key), what);
 }
 
-bool ConfigReader::has(const std::string& key) const { return value_->contains(key); }
+bool ConfigReader::has(const std::string& key) const {
+  return value_->contains(key);
+}
 
 const nlohmann::json& ConfigReader::at(const std::string& key) const {
   auto it = value_->find(key);

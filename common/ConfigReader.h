@@ -32,7 +32,7 @@ class ConfigReader {
   const nlohmann::json& json() const { return *value_; }
   bool has(const std::string& key) const;
 
-  ConfigReader child(const std::string& key) const;           // required object
+  ConfigReader child(const std::string& key) const;  // required object
   std::optional<ConfigReader> optionalChild(const std::string& key) const;
   std::vector<ConfigReader> array(const std::string& key) const;  // required array
   std::vector<ConfigReader> optionalArray(const std::string& key) const;

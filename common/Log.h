@@ -37,8 +37,8 @@ class Line {
 }  // namespace fetchworld::log
 
 // The message is only formatted when its level is enabled.
-#define FW_LOG(LEVEL, COMPONENT)                                   \
+#define FW_LOG(LEVEL, COMPONENT)                                    \
   if (::fetchworld::log::Level::LEVEL > ::fetchworld::log::level()) \
-    ;                                                              \
-  else                                                             \
+    ;                                                               \
+  else                                                              \
     ::fetchworld::log::Line(::fetchworld::log::Level::LEVEL, COMPONENT)

@@ -25,8 +25,8 @@ void Connection::start() {
 void Connection::readMore() {
   if (closing_ || closed_) return;
   socket_.async_read_some(
-      asio::buffer(buffer_), [self = shared_from_this()](const boost::system::error_code& ec,
-                                                         std::size_t n) {
+      asio::buffer(buffer_),
+      [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
         if (self->closed_ || self->closing_) return;
         if (ec) {
           if (ec != asio::error::eof && ec != asio::error::operation_aborted) {
@@ -45,8 +45,8 @@ void Connection::readMore() {
             error.set_code(status == FrameDecoder::Status::kTooLarge ? wire::ERROR_FRAME_TOO_LARGE
                                                                      : wire::ERROR_BAD_FRAME);
             error.set_message(self->decoder_.error());
-            FW_LOG(kWarn, "connection") << "client " << self->id_ << ": " << error.message()
-                                        << "; closing its connection";
+            FW_LOG(kWarn, "connection")
+                << "client " << self->id_ << ": " << error.message() << "; closing its connection";
             self->sendFatal(error);
             return;
           }
@@ -119,19 +119,19 @@ void Connection::writeNext() {
   }
   writing_ = true;
   auto frame = queue_.front().frame;
-  asio::async_write(socket_, asio::buffer(*frame),
-                    [self = shared_from_this(), frame](const boost::system::error_code& ec,
-                                                       std::size_t n) {
-                      if (self->closed_) return;
-                      self->counters_->bytes_sent.fetch_add(n, std::memory_order_relaxed);
-                      self->queued_bytes_ -= self->queue_.front().frame->size();
-                      self->queue_.pop_front();
-                      if (ec) {
-                        self->close();
-                        return;
-                      }
-                      self->writeNext();
-                    });
+  asio::async_write(
+      socket_, asio::buffer(*frame),
+      [self = shared_from_this(), frame](const boost::system::error_code& ec, std::size_t n) {
+        if (self->closed_) return;
+        self->counters_->bytes_sent.fetch_add(n, std::memory_order_relaxed);
+        self->queued_bytes_ -= self->queue_.front().frame->size();
+        self->queue_.pop_front();
+        if (ec) {
+          self->close();
+          return;
+        }
+        self->writeNext();
+      });
 }
 
 void Connection::close() {

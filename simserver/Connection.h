@@ -10,8 +10,7 @@
 #include <memory>
 #include <string>
 
-#include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange
-#include <boost/asio.hpp>
+#include "common/Asio.h"
 
 #include "common/Frame.h"
 #include "fetchworld.pb.h"

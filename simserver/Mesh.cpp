@@ -7,8 +7,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 MeshPolygon polygon(std::vector<Eigen::Vector3d> corners) {
-  const Eigen::Vector3d n =
-      (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalized();
+  const Eigen::Vector3d n = (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalized();
   return {std::move(corners), n};
 }
 }  // namespace
@@ -78,9 +77,12 @@ Mesh sphereMesh(double radius, int segments) {
 
 Mesh meshFor(const ObjectSpec& object, int sphere_segments) {
   switch (object.shape) {
-    case Shape::kSphere: return sphereMesh(object.radius, sphere_segments);
-    case Shape::kCylinder: return cylinderMesh(object.radius, object.length, sphere_segments);
-    case Shape::kBox: return boxMesh(object.box_size);
+    case Shape::kSphere:
+      return sphereMesh(object.radius, sphere_segments);
+    case Shape::kCylinder:
+      return cylinderMesh(object.radius, object.length, sphere_segments);
+    case Shape::kBox:
+      return boxMesh(object.box_size);
   }
   return {};
 }

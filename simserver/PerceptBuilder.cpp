@@ -87,7 +87,8 @@ void PerceptBuilder::addPolygonVision(int viewer, wire::Percept& out) const {
     visible = inView(viewer, eye, forward, centre, radius);
     if (!visible) continue;
     wire::Polygon* poly = out.add_polygons();
-    set(poly->mutable_colour(), p.normal.z() > 0.5 ? spec.room.floor_colour : spec.room.wall_colour);
+    set(poly->mutable_colour(),
+        p.normal.z() > 0.5 ? spec.room.floor_colour : spec.room.wall_colour);
     for (const auto& c : p.corners) set(poly->add_corners(), c);
   }
   for (std::size_t i = 0; i < object_meshes_.size(); ++i) {
@@ -114,7 +115,8 @@ std::string PerceptBuilder::opaqueId(std::uint64_t salt, int object) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   z ^= z >> 31;
   char text[20];
-  std::snprintf(text, sizeof text, "o%012llx", static_cast<unsigned long long>(z & 0xffffffffffffull));
+  std::snprintf(text, sizeof text, "o%012llx",
+                static_cast<unsigned long long>(z & 0xffffffffffffull));
   return text;
 }
 

@@ -3,8 +3,7 @@
 #include <map>
 #include <thread>
 
-#include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange
-#include <boost/asio.hpp>
+#include "common/Asio.h"
 
 #include "common/Log.h"
 #include "common/Version.h"
@@ -73,7 +72,9 @@ struct Server::Impl {
       const std::uint64_t id = next_id++;
       auto connection = std::make_shared<Connection>(
           std::move(socket), id, options.limits,
-          [this](std::uint64_t cid, wire::Envelope&& e) { simulation->received(cid, std::move(e)); },
+          [this](std::uint64_t cid, wire::Envelope&& e) {
+            simulation->received(cid, std::move(e));
+          },
           [this](std::uint64_t cid) {
             // Erase later: the connection is still on the call stack.
             asio::post(io, [this, cid] { connections.erase(cid); });
@@ -98,9 +99,13 @@ struct Server::Impl {
 Server::Server(const WorldSpec& spec, ServerOptions options)
     : impl_(std::make_unique<Impl>(spec, std::move(options))) {}
 
-Server::~Server() { stop(); }
+Server::~Server() {
+  stop();
+}
 
-std::uint16_t Server::port() const { return impl_->acceptor.local_endpoint().port(); }
+std::uint16_t Server::port() const {
+  return impl_->acceptor.local_endpoint().port();
+}
 std::string Server::address() const {
   return impl_->acceptor.local_endpoint().address().to_string();
 }
@@ -135,8 +140,12 @@ void Server::run() {
   sim.join();
 }
 
-void Server::stop() { impl_->simulation->requestStop(); }
+void Server::stop() {
+  impl_->simulation->requestStop();
+}
 
-SimulationStats Server::stats() const { return impl_->simulation->stats(); }
+SimulationStats Server::stats() const {
+  return impl_->simulation->stats();
+}
 
 }  // namespace fetchworld::sim

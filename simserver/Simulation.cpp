@@ -12,7 +12,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-Eigen::Vector3d toEigen(const wire::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d toEigen(const wire::Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 // The actions each role may send, as named in the world summary.
 const std::vector<std::string>& agentActions() {
@@ -22,9 +24,8 @@ const std::vector<std::string>& agentActions() {
 }
 const std::vector<std::string>& teacherActions() {
   static const std::vector<std::string> names = {
-      "goto", "turn",  "step",   "stop",  "lift",         "drop",         "say",   "jump",
-      "sit",  "bark",  "wait",   "throw", "reward",       "place",        "reset_object",
-      "reset_episode"};
+      "goto", "turn", "step", "stop",  "lift",   "drop",  "say",          "jump",
+      "sit",  "bark", "wait", "throw", "reward", "place", "reset_object", "reset_episode"};
   return names;
 }
 
@@ -34,8 +35,10 @@ bool teacherOnly(wire::Command::ActionCase action) {
     case wire::Command::kReward:
     case wire::Command::kPlace:
     case wire::Command::kResetObject:
-    case wire::Command::kResetEpisode: return true;
-    default: return false;
+    case wire::Command::kResetEpisode:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -160,11 +163,13 @@ void Simulation::handle(Incoming& item) {
       Client& c = *it->second;
       const wire::Envelope& e = item.envelope;
       switch (e.body_case()) {
-        case wire::Envelope::kHello: handleHello(c, e); return;
+        case wire::Envelope::kHello:
+          handleHello(c, e);
+          return;
         case wire::Envelope::kCommand:
           if (!c.welcomed) {
-            sendError(c, e.request_id(), wire::ERROR_NOT_WELCOMED,
-                      "send Hello before any command", false);
+            sendError(c, e.request_id(), wire::ERROR_NOT_WELCOMED, "send Hello before any command",
+                      false);
             return;
           }
           handleCommand(c, e);
@@ -213,7 +218,8 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
     for (std::size_t i = 0; i < spec_.avatars.size() && c.avatar < 0; ++i) {
       if (spec_.avatars[i].role != wanted) continue;
       bool taken = false;
-      for (const auto& [id, other] : clients_) taken = taken || other->avatar == static_cast<int>(i);
+      for (const auto& [id, other] : clients_)
+        taken = taken || other->avatar == static_cast<int>(i);
       if (!taken) c.avatar = static_cast<int>(i);
     }
     if (c.avatar < 0) {
@@ -292,27 +298,59 @@ CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64
   World& w = *world_;
   const int a = c.avatar;
   switch (cmd.action_case()) {
-    case Command::kGoto: return w.goTo(a, toEigen(cmd.goto_().target()), cmd.goto_().timeout(), id);
-    case Command::kTurn: return w.turn(a, cmd.turn().angle(), id);
-    case Command::kStep: return w.stepBy(a, cmd.step().distance(), id);
-    case Command::kStop: return w.stop(a, id);
-    case Command::kLift: return w.lift(a, toEigen(cmd.lift().point()), id);
-    case Command::kDrop: return w.drop(a, id);
-    case Command::kSay: return w.say(a, cmd.say().text(), id);
-    case Command::kJump: return w.jump(a, id);
-    case Command::kSit: return w.sit(a, id);
-    case Command::kBark: return w.bark(a, id);
+    case Command::kGoto: {
+      const wire::Goto& g = cmd.goto_();
+      if (g.object().empty()) return w.goTo(a, toEigen(g.target()), g.timeout(), id);
+      const int object = resolveObject(c, g.object());
+      if (object < 0) {
+        return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET,
+                                     "no object '" + g.object() + "' known to this client");
+      }
+      return w.goToObject(a, object, g.timeout(), id);
+    }
+    case Command::kTurn:
+      return w.turn(a, cmd.turn().angle(), id);
+    case Command::kStep:
+      return w.stepBy(a, cmd.step().distance(), id);
+    case Command::kStop:
+      return w.stop(a, id);
+    case Command::kLift:
+      return w.lift(a, toEigen(cmd.lift().point()), id);
+    case Command::kDrop:
+      return w.drop(a, id);
+    case Command::kSay:
+      return w.say(a, cmd.say().text(), id);
+    case Command::kJump:
+      return w.jump(a, id);
+    case Command::kSit:
+      return w.sit(a, id);
+    case Command::kBark:
+      return w.bark(a, id);
     case Command::kThrow:
       return w.throwObject(a, cmd.throw_().object(), toEigen(cmd.throw_().direction()),
                            cmd.throw_().speed(), id);
-    case Command::kReward: return w.reward(a, cmd.reward().agent(), cmd.reward().value());
+    case Command::kReward:
+      return w.reward(a, cmd.reward().agent(), cmd.reward().value());
     case Command::kPlace:
       return w.place(a, cmd.place().object(), toEigen(cmd.place().position()));
-    case Command::kResetObject: return w.resetObject(a, cmd.reset_object().object());
-    case Command::kResetEpisode: w.resetEpisode(a); return CommandResult::ok();
-    default: break;
+    case Command::kResetObject:
+      return w.resetObject(a, cmd.reset_object().object());
+    case Command::kResetEpisode:
+      w.resetEpisode(a);
+      return CommandResult::ok();
+    default:
+      break;
   }
   return CommandResult::reject(wire::REJECT_NO_ACTION, "unknown action");
+}
+
+int Simulation::resolveObject(const Client& c, const std::string& id) const {
+  if (c.role == wire::ROLE_TEACHER) return world_->findObject(id);
+  // Agents name objects only by the opaque ids their object vision showed them.
+  for (std::size_t i = 0; i < spec_.objects.size(); ++i) {
+    if (PerceptBuilder::opaqueId(c.salt, static_cast<int>(i)) == id) return static_cast<int>(i);
+  }
+  return -1;
 }
 
 void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& events) {
@@ -356,8 +394,7 @@ bool Simulation::gatesOpen(bool& timed_out) const {
   }
   if (all) return true;
   if (options_.lockstep_timeout > 0 &&
-      Clock::now() - frame_sent_at_ >
-          std::chrono::duration<double>(options_.lockstep_timeout)) {
+      Clock::now() - frame_sent_at_ > std::chrono::duration<double>(options_.lockstep_timeout)) {
     timed_out = true;
     return true;
   }
@@ -399,10 +436,11 @@ void Simulation::run() {
       if (!ready()) {
         if (!can_advance) {
           if (options_.lockstep && options_.lockstep_timeout > 0 && started_) {
-            wake_.wait_until(lock, frame_sent_at_ + std::chrono::duration_cast<Clock::duration>(
-                                                        std::chrono::duration<double>(
-                                                            options_.lockstep_timeout)),
-                             ready);
+            wake_.wait_until(
+                lock,
+                frame_sent_at_ + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(options_.lockstep_timeout)),
+                ready);
           } else {
             wake_.wait(lock, ready);
           }
@@ -435,8 +473,8 @@ void Simulation::run() {
       for (auto& [id, c] : clients_) {
         if (isController(*c) && c->awaiting_answer && !c->warned_slow) {
           FW_LOG(kWarn, "sim") << "client " << id << " '" << c->name << "' did not answer frame "
-                               << c->last_frame_sent << " within "
-                               << options_.lockstep_timeout << " s; the world moves on";
+                               << c->last_frame_sent << " within " << options_.lockstep_timeout
+                               << " s; the world moves on";
           c->warned_slow = true;
         }
       }

@@ -26,7 +26,7 @@ struct SimulationOptions {
   int wait_clients = 0;         // agents and teachers to wait for before the world starts
   double lockstep_timeout = 0;  // wall seconds to wait for an answer; 0 waits forever
   std::uint64_t seed = 1;
-  double duration = 0;          // simulated seconds, then stop; 0 runs until stopped
+  double duration = 0;  // simulated seconds, then stop; 0 runs until stopped
 };
 
 struct SimulationStats {
@@ -73,6 +73,8 @@ class Simulation {
   void handleHello(Client& client, const wire::Envelope& envelope);
   void handleCommand(Client& client, const wire::Envelope& envelope);
   CommandResult apply(Client& client, const wire::Command& command, std::uint64_t request_id);
+  // The object a client means by `id`: a name for a teacher, an opaque id for an agent.
+  int resolveObject(const Client& client, const std::string& id) const;
   void reply(const Client& client, std::uint64_t request_id, const CommandResult& result);
   void sendError(const Client& client, std::uint64_t request_id, wire::ErrorCode code,
                  const std::string& message, bool fatal);

@@ -39,7 +39,9 @@ double wrapAngle(double a) {
   return a;
 }
 
-Eigen::Vector3d toEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
+Eigen::Vector3d toEigen(const dReal* v) {
+  return {v[0], v[1], v[2]};
+}
 
 void odeError(int num, const char* msg, va_list ap) {
   char text[512];
@@ -70,6 +72,7 @@ struct Action {
   std::uint64_t request_id = 0;
   std::string name;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  int object = -1;       // goto: the object followed, if any
   double remaining = 0;  // turn: radians left; step: metres left (signed)
   double started = 0;
   double deadline = 0;
@@ -246,9 +249,9 @@ struct World::Impl {
 
   Eigen::Vector3d hand(int a) const {
     const AvatarSpec& s = *avatars[a].spec;
-    const double ahead = s.size.x() / 2 + (avatars[a].holding >= 0
-                                               ? heldOffset(a, avatars[a].holding) - s.size.x() / 2
-                                               : 0.15);
+    const double ahead =
+        s.size.x() / 2 +
+        (avatars[a].holding >= 0 ? heldOffset(a, avatars[a].holding) - s.size.x() / 2 : 0.15);
     return avatarPosition(a) + forward(a) * ahead + Eigen::Vector3d(0, 0, s.size.z() * 0.2);
   }
 
@@ -346,16 +349,17 @@ struct World::Impl {
       dGeomID self;
       bool hit = false;
     } probe{g};
-    dSpaceCollide2(g, reinterpret_cast<dGeomID>(space), &probe, [](void* data, dGeomID a, dGeomID b) {
-      auto* pr = static_cast<Probe*>(data);
-      if (pr->hit) return;
-      dGeomID other = a == pr->self ? b : a;
-      if (other == pr->self) return;
-      dContactGeom c[1];
-      if (dCollide(pr->self, other, 1, c, sizeof(dContactGeom)) > 0 && c[0].depth > 1e-4) {
-        pr->hit = true;
-      }
-    });
+    dSpaceCollide2(
+        g, reinterpret_cast<dGeomID>(space), &probe, [](void* data, dGeomID a, dGeomID b) {
+          auto* pr = static_cast<Probe*>(data);
+          if (pr->hit) return;
+          dGeomID other = a == pr->self ? b : a;
+          if (other == pr->self) return;
+          dContactGeom c[1];
+          if (dCollide(pr->self, other, 1, c, sizeof(dContactGeom)) > 0 && c[0].depth > 1e-4) {
+            pr->hit = true;
+          }
+        });
     dGeomSetPosition(g, saved.x(), saved.y(), saved.z());
     return probe.hit;
   }
@@ -453,6 +457,14 @@ struct World::Impl {
         break;
       }
       case ActionKind::kGoto: {
+        if (act.object >= 0) {
+          const int holder = objects[act.object].holder;
+          if (holder >= 0 && holder != a) {
+            finish(a, wire::ACTION_FAILED, wire::FAIL_TARGET_LOST);
+            break;
+          }
+          act.target = objectPosition(act.object);
+        }
         const Eigen::Vector2d to = (act.target - pos).head<2>();
         const double dist = to.norm();
         const double arrive = s.reach * kArriveFraction;
@@ -578,13 +590,27 @@ World::World(const WorldSpec& spec, std::uint64_t seed)
 
 World::~World() = default;
 
-const WorldSpec& World::spec() const { return impl_->spec; }
-std::uint64_t World::seed() const { return impl_->seed; }
-double World::time() const { return impl_->time; }
-std::uint64_t World::stepCount() const { return impl_->steps; }
-const WorldCounters& World::counters() const { return impl_->counters; }
-std::size_t World::objectCount() const { return impl_->objects.size(); }
-std::size_t World::avatarCount() const { return impl_->avatars.size(); }
+const WorldSpec& World::spec() const {
+  return impl_->spec;
+}
+std::uint64_t World::seed() const {
+  return impl_->seed;
+}
+double World::time() const {
+  return impl_->time;
+}
+std::uint64_t World::stepCount() const {
+  return impl_->steps;
+}
+const WorldCounters& World::counters() const {
+  return impl_->counters;
+}
+std::size_t World::objectCount() const {
+  return impl_->objects.size();
+}
+std::size_t World::avatarCount() const {
+  return impl_->avatars.size();
+}
 
 void World::step() {
   Impl& m = *impl_;
@@ -627,14 +653,30 @@ BodyState bodyState(dBodyID b) {
 }
 }  // namespace
 
-BodyState World::objectState(int object) const { return bodyState(impl_->objects.at(object).body); }
-BodyState World::avatarState(int avatar) const { return bodyState(impl_->avatars.at(avatar).body); }
-double World::avatarYaw(int avatar) const { return impl_->avatars.at(avatar).yaw; }
-Eigen::Vector3d World::avatarForward(int avatar) const { return impl_->forward(avatar); }
-Eigen::Vector3d World::handPosition(int avatar) const { return impl_->hand(avatar); }
-int World::holder(int object) const { return impl_->objects.at(object).holder; }
-int World::holding(int avatar) const { return impl_->avatars.at(avatar).holding; }
-double World::energy(int avatar) const { return impl_->avatars.at(avatar).energy; }
+BodyState World::objectState(int object) const {
+  return bodyState(impl_->objects.at(object).body);
+}
+BodyState World::avatarState(int avatar) const {
+  return bodyState(impl_->avatars.at(avatar).body);
+}
+double World::avatarYaw(int avatar) const {
+  return impl_->avatars.at(avatar).yaw;
+}
+Eigen::Vector3d World::avatarForward(int avatar) const {
+  return impl_->forward(avatar);
+}
+Eigen::Vector3d World::handPosition(int avatar) const {
+  return impl_->hand(avatar);
+}
+int World::holder(int object) const {
+  return impl_->objects.at(object).holder;
+}
+int World::holding(int avatar) const {
+  return impl_->avatars.at(avatar).holding;
+}
+double World::energy(int avatar) const {
+  return impl_->avatars.at(avatar).energy;
+}
 bool World::sitting(int avatar) const {
   return impl_->avatars.at(avatar).action.kind == ActionKind::kSit;
 }
@@ -649,15 +691,19 @@ Eigen::Vector3d World::eyePosition(int avatar) const {
 }
 
 namespace {
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool finite(const Eigen::Vector3d& v) {
+  return v.allFinite();
+}
 }  // namespace
 
 CommandResult World::goTo(int avatar, const Eigen::Vector3d& target, double timeout,
                           std::uint64_t request_id) {
   Impl& m = *impl_;
-  if (!finite(target)) return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "target is not finite");
+  if (!finite(target))
+    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "target is not finite");
   if (!std::isfinite(timeout) || timeout < 0) {
-    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "timeout must be a non-negative number");
+    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT,
+                                 "timeout must be a non-negative number");
   }
   Action act;
   act.kind = ActionKind::kGoto;
@@ -671,9 +717,20 @@ CommandResult World::goTo(int avatar, const Eigen::Vector3d& target, double time
   return CommandResult::ok();
 }
 
+CommandResult World::goToObject(int avatar, int object, double timeout, std::uint64_t request_id) {
+  Impl& m = *impl_;
+  if (object < 0 || object >= static_cast<int>(m.objects.size())) {
+    return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET, "no such object");
+  }
+  const CommandResult r = goTo(avatar, m.objectPosition(object), timeout, request_id);
+  if (r.accepted()) m.avatars[avatar].action.object = object;
+  return r;
+}
+
 CommandResult World::turn(int avatar, double angle, std::uint64_t request_id) {
   if (!std::isfinite(angle) || std::abs(angle) > 4 * kPi) {
-    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "angle must be finite and within +-4 pi");
+    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT,
+                                 "angle must be finite and within +-4 pi");
   }
   Action act;
   act.kind = ActionKind::kTurn;
@@ -687,7 +744,8 @@ CommandResult World::turn(int avatar, double angle, std::uint64_t request_id) {
 
 CommandResult World::stepBy(int avatar, double distance, std::uint64_t request_id) {
   if (!std::isfinite(distance) || std::abs(distance) > 10) {
-    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "distance must be finite and within +-10 m");
+    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT,
+                                 "distance must be finite and within +-10 m");
   }
   Action act;
   act.kind = ActionKind::kStep;
@@ -708,9 +766,11 @@ CommandResult World::stop(int avatar, std::uint64_t request_id) {
 
 CommandResult World::lift(int avatar, const Eigen::Vector3d& point, std::uint64_t request_id) {
   Impl& m = *impl_;
-  if (!finite(point)) return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "point is not finite");
+  if (!finite(point))
+    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "point is not finite");
   if (m.avatars[avatar].holding >= 0) {
-    return CommandResult::reject(wire::REJECT_HANDS_FULL, "already holding an object; drop it first");
+    return CommandResult::reject(wire::REJECT_HANDS_FULL,
+                                 "already holding an object; drop it first");
   }
   const Eigen::Vector3d me = m.avatarPosition(avatar);
   const double reach = m.avatars[avatar].spec->reach;
@@ -733,10 +793,10 @@ CommandResult World::lift(int avatar, const Eigen::Vector3d& point, std::uint64_
   if (best < 0) {
     return CommandResult::reject(
         wire::REJECT_OUT_OF_REACH,
-        any_near_point ? "the liftable object at that point is beyond reach (" +
-                             std::to_string(reach) + " m)"
-                       : "no liftable object within " +
-                             std::to_string(m.spec.actions.lift_tolerance) + " m of that point");
+        any_near_point
+            ? "the liftable object at that point is beyond reach (" + std::to_string(reach) + " m)"
+            : "no liftable object within " + std::to_string(m.spec.actions.lift_tolerance) +
+                  " m of that point");
   }
   m.grab(avatar, best);
   m.emitInstant(avatar, "lift", request_id);
@@ -780,7 +840,8 @@ CommandResult World::drop(int avatar, std::uint64_t request_id) {
   }
   if (!found) {
     m.grab(avatar, o);
-    return CommandResult::reject(wire::REJECT_BUSY, "no free floor in front of the avatar to drop on");
+    return CommandResult::reject(wire::REJECT_BUSY,
+                                 "no free floor in front of the avatar to drop on");
   }
   dBodySetPosition(ob.body, chosen.x(), chosen.y(), chosen.z());
   dBodySetLinearVel(ob.body, 0, 0, 0);
@@ -794,9 +855,9 @@ CommandResult World::say(int avatar, const std::string& text, std::uint64_t requ
   Impl& m = *impl_;
   if (text.empty()) return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "nothing to say");
   if (text.size() > m.spec.actions.max_say_length) {
-    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT,
-                                 "text longer than " +
-                                     std::to_string(m.spec.actions.max_say_length) + " bytes");
+    return CommandResult::reject(
+        wire::REJECT_BAD_ARGUMENT,
+        "text longer than " + std::to_string(m.spec.actions.max_say_length) + " bytes");
   }
   const Eigen::Vector3d from = m.avatarPosition(avatar);
   for (std::size_t i = 0; i < m.avatars.size(); ++i) {
@@ -861,7 +922,8 @@ CommandResult World::throwObject(int avatar, const std::string& object,
   int o = m.avatars[avatar].holding;
   if (!object.empty()) {
     const int named = findObject(object);
-    if (named < 0) return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET, "no object '" + object + "'");
+    if (named < 0)
+      return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET, "no object '" + object + "'");
     if (!m.objects[named].spec->liftable) {
       return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "'" + object + "' is not liftable");
     }
@@ -895,7 +957,8 @@ CommandResult World::reward(int from_avatar, const std::string& agent, double va
   if (a < 0 || m.avatars[a].spec->role != AvatarRole::kAgent) {
     return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET, "no agent avatar '" + agent + "'");
   }
-  if (!std::isfinite(value)) return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "value is not finite");
+  if (!std::isfinite(value))
+    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "value is not finite");
   wire::RewardNotice r;
   r.set_value(value);
   r.set_time(m.time);
@@ -904,13 +967,14 @@ CommandResult World::reward(int from_avatar, const std::string& agent, double va
   return CommandResult::ok();
 }
 
-CommandResult World::place(int by_avatar, const std::string& object, const Eigen::Vector3d& position) {
+CommandResult World::place(int by_avatar, const std::string& object,
+                           const Eigen::Vector3d& position) {
   Impl& m = *impl_;
   const int o = findObject(object);
-  if (o < 0) return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET, "no object '" + object + "'");
+  if (o < 0)
+    return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET, "no object '" + object + "'");
   if (!finite(position) || std::abs(position.x()) > m.spec.room.size.x() / 2 ||
-      std::abs(position.y()) > m.spec.room.size.y() / 2 || position.z() < 0 ||
-      position.z() > 10) {
+      std::abs(position.y()) > m.spec.room.size.y() / 2 || position.z() < 0 || position.z() > 10) {
     return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "position lies outside the room");
   }
   ObjectBody& ob = m.objects[o];
@@ -924,7 +988,8 @@ CommandResult World::place(int by_avatar, const std::string& object, const Eigen
 
 CommandResult World::resetObject(int by_avatar, const std::string& object) {
   const int o = findObject(object);
-  if (o < 0) return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET, "no object '" + object + "'");
+  if (o < 0)
+    return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET, "no object '" + object + "'");
   impl_->resetObjectPose(o);
   impl_->event(wire::WorldEvent::PLACED, by_avatar, o, impl_->objectPosition(o));
   return CommandResult::ok();
@@ -951,8 +1016,12 @@ void World::setObjectMotion(int object, const Eigen::Vector3d& position,
   dBodySetAngularVel(ob.body, angular.x(), angular.y(), angular.z());
 }
 
-AvatarInbox World::takeInbox(int avatar) { return std::exchange(impl_->avatars.at(avatar).inbox, {}); }
-std::vector<wire::WorldEvent> World::takeEvents() { return std::exchange(impl_->events, {}); }
+AvatarInbox World::takeInbox(int avatar) {
+  return std::exchange(impl_->avatars.at(avatar).inbox, {});
+}
+std::vector<wire::WorldEvent> World::takeEvents() {
+  return std::exchange(impl_->events, {});
+}
 
 bool World::occludedObject(const Eigen::Vector3d& from, int object, int viewer_avatar) const {
   const Impl& m = *impl_;

@@ -44,7 +44,7 @@ struct AvatarInbox {
 
 // Counted instead of fatal, as MuJoCo counts its warnings.
 struct WorldCounters {
-  std::uint64_t step_failures = 0;   // dWorldQuickStep reported an allocation failure
+  std::uint64_t step_failures = 0;     // dWorldQuickStep reported an allocation failure
   std::uint64_t nonfinite_resets = 0;  // a body blew up and was put back to its start pose
 };
 
@@ -80,7 +80,7 @@ class World {
   Eigen::Vector3d eyePosition(int avatar) const;
   // Where a held object is carried.
   Eigen::Vector3d handPosition(int avatar) const;
-  int holder(int object) const;  // avatar index or -1
+  int holder(int object) const;   // avatar index or -1
   int holding(int avatar) const;  // object index or -1
   double energy(int avatar) const;
   bool sitting(int avatar) const;
@@ -89,6 +89,8 @@ class World {
   // Avatar commands. Bad arguments are rejected, never asserted on.
   CommandResult goTo(int avatar, const Eigen::Vector3d& target, double timeout,
                      std::uint64_t request_id);
+  // Follows the object wherever it moves.
+  CommandResult goToObject(int avatar, int object, double timeout, std::uint64_t request_id);
   CommandResult turn(int avatar, double angle, std::uint64_t request_id);
   CommandResult stepBy(int avatar, double distance, std::uint64_t request_id);
   CommandResult stop(int avatar, std::uint64_t request_id);

@@ -129,13 +129,13 @@ ObjectSpec parseObject(const ConfigReader& r) {
 }
 
 AvatarSpec parseAvatar(const ConfigReader& r) {
-  r.allowOnly({"name", "role", "position", "yaw", "size", "mass", "colour", "speed", "turn_rate",
-               "reach"});
+  r.allowOnly(
+      {"name", "role", "position", "yaw", "size", "mass", "colour", "speed", "turn_rate", "reach"});
   AvatarSpec a;
   a.name = r.string("name");
   if (a.name.empty()) r.fail("name", "expected a non-empty name");
-  a.role = r.choice("role", {"agent", "teacher"}) == "agent" ? AvatarRole::kAgent
-                                                             : AvatarRole::kTeacher;
+  a.role =
+      r.choice("role", {"agent", "teacher"}) == "agent" ? AvatarRole::kAgent : AvatarRole::kTeacher;
   a.position = r.vec3("position");
   a.yaw = r.number("yaw", 0.0);
   a.size = r.vec3("size", a.size);
@@ -150,8 +150,9 @@ AvatarSpec parseAvatar(const ConfigReader& r) {
 
 void checkInside(const ConfigReader& r, const RoomSpec& room, const Eigen::Vector3d& p) {
   if (std::abs(p.x()) > room.size.x() / 2 || std::abs(p.y()) > room.size.y() / 2 || p.z() < 0) {
-    r.fail("position", "lies outside the room (interior x in +-" + std::to_string(room.size.x() / 2) +
-                           ", y in +-" + std::to_string(room.size.y() / 2) + ", z >= 0)");
+    r.fail("position", "lies outside the room (interior x in +-" +
+                           std::to_string(room.size.x() / 2) + ", y in +-" +
+                           std::to_string(room.size.y() / 2) + ", z >= 0)");
   }
 }
 
@@ -159,18 +160,24 @@ void checkInside(const ConfigReader& r, const RoomSpec& room, const Eigen::Vecto
 
 const char* shapeName(Shape shape) {
   switch (shape) {
-    case Shape::kSphere: return "sphere";
-    case Shape::kBox: return "box";
-    case Shape::kCylinder: return "cylinder";
+    case Shape::kSphere:
+      return "sphere";
+    case Shape::kBox:
+      return "box";
+    case Shape::kCylinder:
+      return "cylinder";
   }
   return "?";
 }
 
 Eigen::Vector3d ObjectSpec::extents() const {
   switch (shape) {
-    case Shape::kSphere: return Eigen::Vector3d::Constant(2 * radius);
-    case Shape::kCylinder: return {2 * radius, 2 * radius, length};
-    case Shape::kBox: return box_size;
+    case Shape::kSphere:
+      return Eigen::Vector3d::Constant(2 * radius);
+    case Shape::kCylinder:
+      return {2 * radius, 2 * radius, length};
+    case Shape::kBox:
+      return box_size;
   }
   return box_size;
 }
@@ -221,6 +228,8 @@ WorldSpec WorldSpec::load(const std::string& path) {
   return parse(doc.dump(), path);
 }
 
-WorldSpec WorldSpec::defaultWorld() { return parse(defaultWorldJson(), "<default world>"); }
+WorldSpec WorldSpec::defaultWorld() {
+  return parse(defaultWorldJson(), "<default world>");
+}
 
 }  // namespace fetchworld::sim

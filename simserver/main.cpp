@@ -11,22 +11,22 @@ using namespace fetchworld;
 
 int main(int argc, char** argv) {
   po::options_description options("Options");
-  options.add_options()
-    ("world", po::value<std::string>(), "world file (JSON); default: the embedded fetch room")
-    ("bind", po::value<std::string>()->default_value("127.0.0.1"), "address to listen on")
-    ("port", po::value<unsigned>()->default_value(0), "TCP port; 0 picks a free one")
-    ("speed", po::value<std::string>()->default_value("realtime"),
-     "realtime | N (times real time) | max")
-    ("lockstep", "advance one percept period only when every agent and teacher has answered")
-    ("wait-clients", po::value<int>()->default_value(0),
-     "keep the world paused until this many agents and teachers have joined")
-    ("lockstep-timeout", po::value<double>()->default_value(0),
-     "wall seconds to wait for a lockstep answer before moving on; 0 waits forever")
-    ("seed", po::value<std::uint64_t>()->default_value(1), "seed for repeatable runs")
-    ("duration", po::value<double>()->default_value(0),
-     "simulated seconds to run, then exit; 0 runs until SIGINT or SIGTERM")
-    ("print-world", "print the world file in use (JSON) and exit")
-    ("stats", "print run statistics as JSON on stdout at exit");
+  options.add_options()("world", po::value<std::string>(),
+                        "world file (JSON); default: the embedded fetch room")(
+      "bind", po::value<std::string>()->default_value("127.0.0.1"), "address to listen on")(
+      "port", po::value<unsigned>()->default_value(0), "TCP port; 0 picks a free one")(
+      "speed", po::value<std::string>()->default_value("realtime"),
+      "realtime | N (times real time) | max")(
+      "lockstep", "advance one percept period only when every agent and teacher has answered")(
+      "wait-clients", po::value<int>()->default_value(0),
+      "keep the world paused until this many agents and teachers have joined")(
+      "lockstep-timeout", po::value<double>()->default_value(0),
+      "wall seconds to wait for a lockstep answer before moving on; 0 waits forever")(
+      "seed", po::value<std::uint64_t>()->default_value(1), "seed for repeatable runs")(
+      "duration", po::value<double>()->default_value(0),
+      "simulated seconds to run, then exit; 0 runs until SIGINT or SIGTERM")(
+      "print-world", "print the world file in use (JSON) and exit")(
+      "stats", "print run statistics as JSON on stdout at exit");
   po::variables_map vm;
   const std::string summary =
       "Serves an ODE world to agents, a teacher and observers over TCP (length-prefixed\n"
@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
     sim::WorldSpec spec = vm.count("world") ? sim::WorldSpec::load(vm["world"].as<std::string>())
                                             : sim::WorldSpec::defaultWorld();
     if (vm.count("print-world")) {
-      std::cout << (vm.count("world") ? ConfigReader::loadFile(vm["world"].as<std::string>()).dump(2)
-                                      : std::string(sim::defaultWorldJson()))
+      std::cout << (vm.count("world")
+                        ? ConfigReader::loadFile(vm["world"].as<std::string>()).dump(2)
+                        : std::string(sim::defaultWorldJson()))
                 << "\n";
       return kExitOk;
     }

@@ -19,10 +19,10 @@ struct ScriptedTeacherOptions {
   std::string cue = "fetch";
   int episodes = 3;
   double speed_min = 3.0, speed_max = 4.5;  // m/s
-  double yaw_spread = 0.6;                   // radians either side of the teacher's facing
-  double elevation = 0.5;                    // upward component of the throw direction
-  double episode_timeout = 60.0;             // simulated seconds
-  double success_radius = 1.2;               // a drop this near the teacher counts
+  double yaw_spread = 0.6;                  // radians either side of the teacher's facing
+  double elevation = 0.5;                   // upward component of the throw direction
+  double episode_timeout = 60.0;            // simulated seconds
+  double success_radius = 1.2;              // a drop this near the teacher counts
   double lift_reward = 0.5;
   double return_reward = 1.0;
   std::uint64_t seed = 1;

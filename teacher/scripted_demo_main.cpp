@@ -12,11 +12,11 @@ using namespace fetchworld;
 
 int main(int argc, char** argv) {
   po::options_description options("Options");
-  options.add_options()
-    ("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host")
-    ("port", po::value<unsigned>(), "simserver port (required)")
-    ("episodes", po::value<int>()->default_value(3), "episodes to play")
-    ("seed", po::value<std::uint64_t>()->default_value(1), "seed of the teacher's throws");
+  options.add_options()("host", po::value<std::string>()->default_value("127.0.0.1"),
+                        "simserver host")("port", po::value<unsigned>(),
+                                          "simserver port (required)")(
+      "episodes", po::value<int>()->default_value(3), "episodes to play")(
+      "seed", po::value<std::uint64_t>()->default_value(1), "seed of the teacher's throws");
   po::variables_map vm;
   const std::string summary =
       "Connects as teacher and as agent, and plays fetch: the teacher throws and rewards, the\n"
@@ -33,9 +33,8 @@ int main(int argc, char** argv) {
     o.teacher.episodes = vm["episodes"].as<int>();
     o.teacher.seed = vm["seed"].as<std::uint64_t>();
     const teacher::ScriptedDemoResult r = teacher::runScriptedDemo(o, std::cout);
-    std::cout << "scripted demo: " << r.successes << " of " << r.episodes
-              << " episodes returned, " << r.sim_seconds << " simulated s in " << r.wall_seconds
-              << " wall s\n";
+    std::cout << "scripted demo: " << r.successes << " of " << r.episodes << " episodes returned, "
+              << r.sim_seconds << " simulated s in " << r.wall_seconds << " wall s\n";
     return r.successes == r.episodes ? kExitOk : kExitFailure;
   } catch (const std::exception& e) {
     FW_LOG(kError, "scripted-demo") << e.what();

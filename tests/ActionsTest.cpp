@@ -103,18 +103,20 @@ TEST_CASE("lift takes an object within reach and it follows the avatar; drop put
 }
 
 TEST_CASE("lift fails beyond reach, with full hands, and with nothing at the point") {
-  sim::World world(test::roomWith(
-                       R"({"name": "far", "shape": "box", "size": [0.2, 0.2, 0.2], "position": [3, 0, 0.1]},
+  sim::World world(
+      test::roomWith(
+          R"({"name": "far", "shape": "box", "size": [0.2, 0.2, 0.2], "position": [3, 0, 0.1]},
                           {"name": "near", "shape": "box", "size": [0.2, 0.2, 0.2], "position": [0.7, 0, 0.1]},
                           {"name": "heavy", "shape": "box", "size": [0.3, 0.3, 0.3], "position": [0, 0.7, 0.15], "liftable": false})"),
-                   1);
+      1);
   const int dog = world.findAvatar("dog");
   for (int i = 0; i < 20; ++i) world.step();
   auto far = world.lift(dog, Vector3d(3, 0, 0.1), 1);
   CHECK(far.code == wire::REJECT_OUT_OF_REACH);
   CHECK_THAT(far.reason, Catch::Contains("beyond reach"));
   CHECK(world.lift(dog, Vector3d(0, -2, 0), 2).code == wire::REJECT_OUT_OF_REACH);
-  CHECK(world.lift(dog, Vector3d(0, 0.7, 0.15), 3).code == wire::REJECT_OUT_OF_REACH);  // not liftable
+  CHECK(world.lift(dog, Vector3d(0, 0.7, 0.15), 3).code ==
+        wire::REJECT_OUT_OF_REACH);  // not liftable
   CHECK(world.drop(dog, 4).code == wire::REJECT_NOT_HOLDING);
   REQUIRE(world.lift(dog, Vector3d(0.7, 0, 0.1), 5).accepted());
   CHECK(world.lift(dog, Vector3d(0.7, 0, 0.1), 6).code == wire::REJECT_HANDS_FULL);
@@ -145,4 +147,27 @@ TEST_CASE("speech reaches other avatars in range; rewards reach the named agent"
   REQUIRE(inbox.rewards.size() == 1);
   CHECK(inbox.rewards[0].value() == 0.5);
   CHECK(world.takeInbox(teacher).heard.empty());  // a speaker does not hear itself
+}
+
+TEST_CASE("goto an object follows it as it moves, and fails when another avatar takes it") {
+  sim::World world(test::roomWith(test::kBallAt(3, 0, 0.1), true), 1);
+  const int dog = world.findAvatar("dog");
+  const int teacher = world.findAvatar("teacher");
+  const int ball = world.findObject("ball");
+  REQUIRE(world.goToObject(dog, ball, 0, 1).accepted());
+  for (int i = 0; i < 50; ++i) world.step();
+  world.setObjectMotion(ball, Vector3d(0, 3, 0.1), Vector3d::Zero());  // it moves away
+  const auto status = runAction(world, dog, 1, 20);
+  CHECK(status.state() == wire::ACTION_DONE);
+  CHECK((world.avatarState(dog).position - Vector3d(0, 3, 0)).head<2>().norm() < 0.8);
+
+  REQUIRE(world.goToObject(dog, ball, 0, 2).accepted());
+  world.setObjectMotion(ball, world.avatarState(teacher).position + Vector3d(0.5, 0, -0.8),
+                        Vector3d::Zero());
+  world.step();
+  REQUIRE(world.lift(teacher, world.objectState(ball).position, 3).accepted());
+  const auto lost = runAction(world, dog, 2, 5);
+  CHECK(lost.state() == wire::ACTION_FAILED);
+  CHECK(lost.reason() == wire::FAIL_TARGET_LOST);
+  CHECK(world.goToObject(dog, 99, 0, 4).code == wire::REJECT_UNKNOWN_TARGET);
 }

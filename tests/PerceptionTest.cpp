@@ -21,8 +21,8 @@ int countColoured(const wire::Percept& p, float r, float g, float b) {
 }  // namespace
 
 TEST_CASE("meshes are closed shapes with outward normals") {
-  for (const sim::Mesh& mesh : {sim::boxMesh(Vector3d(1, 2, 3)), sim::cylinderMesh(0.5, 1, 8),
-                                sim::sphereMesh(0.5, 8)}) {
+  for (const sim::Mesh& mesh :
+       {sim::boxMesh(Vector3d(1, 2, 3)), sim::cylinderMesh(0.5, 1, 8), sim::sphereMesh(0.5, 8)}) {
     REQUIRE(!mesh.empty());
     for (const auto& p : mesh) {
       Vector3d centre = Vector3d::Zero();
@@ -45,8 +45,8 @@ TEST_CASE("polygon vision shows what is in front and in range, and no names") {
   wire::Percept p;
   builder.addPolygonVision(dog, p);
   const int ball_polygons = countColoured(p, 0.9f, 0.1f, 0.1f);
-  CHECK(ball_polygons > 8);     // the near half of the sphere
-  CHECK(ball_polygons < 32);    // back faces are culled
+  CHECK(ball_polygons > 8);               // the near half of the sphere
+  CHECK(ball_polygons < 32);              // back faces are culled
   CHECK(countColoured(p, 0, 0, 1) == 0);  // behind the dog
   for (const auto& poly : p.polygons()) {
     CHECK(poly.corners_size() >= 3);
@@ -74,11 +74,11 @@ TEST_CASE("polygon vision shows what is in front and in range, and no names") {
 }
 
 TEST_CASE("an object behind another is occluded") {
-  sim::World world(test::roomWith(
-                       std::string(test::kBallAt(3, 0, 0.1)) + "," +
-                       R"({"name": "wall", "shape": "box", "size": [0.2, 2, 1], "colour": [0,1,0],
+  sim::World world(
+      test::roomWith(std::string(test::kBallAt(3, 0, 0.1)) + "," +
+                     R"({"name": "wall", "shape": "box", "size": [0.2, 2, 1], "colour": [0,1,0],
                            "mass": 100, "position": [1.5, 0, 0.5], "liftable": false})"),
-                   1);
+      1);
   sim::PerceptBuilder builder(world);
   wire::Percept p;
   builder.addPolygonVision(world.findAvatar("dog"), p);

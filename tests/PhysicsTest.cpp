@@ -44,7 +44,8 @@ TEST_CASE("a dropped ball bounces, rolls and comes to rest") {
     const double vz = world.objectState(ball).velocity.z();
     if (vz_before < -3) fell = true;
     if (fell && vz_before < 0 && vz > 1.0) bounced = true;
-    if (bounced) apex_after_bounce = std::max(apex_after_bounce, world.objectState(ball).position.z());
+    if (bounced)
+      apex_after_bounce = std::max(apex_after_bounce, world.objectState(ball).position.z());
   }
   CHECK(bounced);
   // Restitution 0.6 returns about 0.36 of the drop height (1.9 m above contact).

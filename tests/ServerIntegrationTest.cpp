@@ -67,6 +67,29 @@ TEST_CASE("handshake: Welcome describes the world, then percepts arrive", "[inte
   CHECK(p1.self().energy() > 0.9);
 }
 
+TEST_CASE("object vision gives opaque ids that goto can follow", "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client agent;
+  agent.connect("127.0.0.1", server.port());
+  wire::HelloOptions options;
+  options.set_vision(wire::VISION_OBJECT);
+  agent.hello(wire::ROLE_AGENT, "object-viewer", options);
+  wire::Percept p = nextPercept(agent);
+  for (int i = 0; i < 5 && p.objects_size() == 0; ++i) p = nextPercept(agent);
+  REQUIRE(p.objects_size() > 0);
+  for (const auto& o : p.objects()) {
+    CHECK(o.id().rfind("o", 0) == 0);
+    CHECK(o.id() != "ball");
+    CHECK_FALSE(o.shape().empty());
+  }
+  wire::Command go;
+  go.mutable_goto_()->set_object(p.objects(0).id());
+  CHECK(agent.awaitReply(agent.send(go)).accepted());
+  go.mutable_goto_()->set_object("ball");  // names are not the agent's to use
+  const auto reply = agent.awaitReply(agent.send(go));
+  CHECK(reply.code() == wire::REJECT_UNKNOWN_TARGET);
+}
+
 TEST_CASE("a protocol major mismatch is refused with a clear error", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client c;
@@ -115,7 +138,8 @@ TEST_CASE("a teacher throws the ball and grants a reward the agent receives", "[
   bool thrown_event = false, ball_flew = false;
   for (int i = 0; i < 10 && !(thrown_event && ball_flew); ++i) {
     const wire::Percept p = nextPercept(teacher);
-    for (const auto& e : p.events()) thrown_event = thrown_event || e.kind() == wire::WorldEvent::THROWN;
+    for (const auto& e : p.events())
+      thrown_event = thrown_event || e.kind() == wire::WorldEvent::THROWN;
     for (const auto& o : p.objects()) {
       if (o.id() == "ball" && o.position().z() > 0.5 && o.velocity().x() > 2) ball_flew = true;
     }

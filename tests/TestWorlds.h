@@ -20,8 +20,7 @@ inline sim::WorldSpec roomWith(const std::string& objects_json, bool with_teache
                      "size": [0.4, 0.5, 1.8], "mass": 70})";
   }
   const std::string text = R"({"name": "test-room", "room": {"size": [10, 10]},)" + extra +
-                           R"("objects": [)" + objects_json + R"(], "avatars": [)" + avatars +
-                           "]}";
+                           R"("objects": [)" + objects_json + R"(], "avatars": [)" + avatars + "]}";
   return sim::WorldSpec::parse(text, "test-room.json");
 }
 
