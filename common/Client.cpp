@@ -1,6 +1,10 @@
 #include "common/Client.h"
 
+#include <poll.h>
+
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <deque>
 
 #include "common/Asio.h"
@@ -123,27 +127,23 @@ std::optional<wire::Envelope> Client::receive(Duration timeout) {
     return front;
   }
   if (auto env = impl_->decodeOne()) return env;
+  // poll(2) and a plain read: a receive per percept frame is the agent's hot
+  // path, and this costs two system calls where an io_context round costs more.
+  const int fd = impl_->socket.native_handle();
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (true) {
-    const auto left =
-        std::chrono::duration_cast<Duration>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) return std::nullopt;
-    bool done = false;
-    boost::system::error_code ec;
-    std::size_t n = 0;
-    impl_->runFor(left, done, [&] {
-      impl_->socket.async_read_some(asio::buffer(impl_->buffer),
-                                    [&](const boost::system::error_code& e, std::size_t bytes) {
-                                      ec = e;
-                                      n = bytes;
-                                      done = true;
-                                    });
-    });
-    if (!done || ec == asio::error::operation_aborted) {
-      if (n > 0) impl_->decoder.feed({impl_->buffer.data(), n});
-      if (auto env = impl_->decodeOne()) return env;
-      return std::nullopt;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    pollfd pfd{fd, POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, static_cast<int>(std::max<long>(0, left.count())));
+    if (ready < 0 && errno != EINTR)
+      throw ClientError(std::string("poll: ") + std::strerror(errno));
+    if (ready <= 0) {
+      if (left.count() <= 0) return std::nullopt;
+      continue;
     }
+    boost::system::error_code ec;
+    const std::size_t n = impl_->socket.read_some(asio::buffer(impl_->buffer), ec);
     if (n > 0) impl_->decoder.feed({impl_->buffer.data(), n});
     if (auto env = impl_->decodeOne()) return env;
     if (ec) throw ClientError("connection closed: " + ec.message());

@@ -62,9 +62,8 @@ void Connection::send(std::shared_ptr<const std::string> frame, bool is_percept)
   if (is_percept) {
     // Keep at most max_queued_percepts waiting; the one being written stays.
     std::size_t waiting = 0;
-    for (std::size_t i = writing_ ? 1 : 0; i < queue_.size(); ++i) waiting += queue_[i].is_percept;
-    for (std::size_t i = writing_ ? 1 : 0;
-         waiting >= limits_.max_queued_percepts && i < queue_.size();) {
+    for (std::size_t i = in_flight_; i < queue_.size(); ++i) waiting += queue_[i].is_percept;
+    for (std::size_t i = in_flight_; waiting >= limits_.max_queued_percepts && i < queue_.size();) {
       if (queue_[i].is_percept) {
         queued_bytes_ -= queue_[i].frame->size();
         queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
@@ -86,7 +85,7 @@ void Connection::send(std::shared_ptr<const std::string> frame, bool is_percept)
   }
   queued_bytes_ += frame->size();
   queue_.push_back({std::move(frame), is_percept});
-  if (!writing_) writeNext();
+  if (in_flight_ == 0) writeNext();
 }
 
 void Connection::sendFatal(const wire::Error& error) {
@@ -96,42 +95,48 @@ void Connection::sendFatal(const wire::Error& error) {
   *envelope.mutable_error() = error;
   envelope.mutable_error()->set_fatal(true);
   // Whatever was waiting is dropped: only the Error still needs to reach the client.
-  if (writing_) {
-    queue_.erase(queue_.begin() + 1, queue_.end());
-  } else {
-    queue_.clear();
-  }
+  queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(in_flight_), queue_.end());
   queue_.push_back({std::make_shared<const std::string>(encodeFrame(envelope)), false});
   queued_bytes_ = 0;
   for (const auto& item : queue_) queued_bytes_ += item.frame->size();
   closing_ = true;
   boost::system::error_code ec;
   socket_.shutdown(asio::ip::tcp::socket::shutdown_receive, ec);
-  if (!writing_) writeNext();
+  if (in_flight_ == 0) writeNext();
 }
 
 void Connection::writeNext() {
   if (closed_) return;
   if (queue_.empty()) {
-    writing_ = false;
     if (closing_) close();
     return;
   }
-  writing_ = true;
-  auto frame = queue_.front().frame;
-  asio::async_write(
-      socket_, asio::buffer(*frame),
-      [self = shared_from_this(), frame](const boost::system::error_code& ec, std::size_t n) {
-        if (self->closed_) return;
-        self->counters_->bytes_sent.fetch_add(n, std::memory_order_relaxed);
-        self->queued_bytes_ -= self->queue_.front().frame->size();
-        self->queue_.pop_front();
-        if (ec) {
-          self->close();
-          return;
-        }
-        self->writeNext();
-      });
+  // Everything queued goes out in one gathered write: a reply and the
+  // percept that follows it cost one system call and one wake-up.
+  std::vector<asio::const_buffer> buffers;
+  std::vector<std::shared_ptr<const std::string>> frames;  // alive until the write ends
+  in_flight_ = std::min(queue_.size(), kMaxGather);
+  buffers.reserve(in_flight_);
+  for (std::size_t i = 0; i < in_flight_; ++i) {
+    buffers.push_back(asio::buffer(*queue_[i].frame));
+    frames.push_back(queue_[i].frame);
+  }
+  asio::async_write(socket_, buffers,
+                    [self = shared_from_this(), frames = std::move(frames)](
+                        const boost::system::error_code& ec, std::size_t n) {
+                      if (self->closed_) return;
+                      self->counters_->bytes_sent.fetch_add(n, std::memory_order_relaxed);
+                      for (std::size_t i = 0; i < self->in_flight_; ++i) {
+                        self->queued_bytes_ -= self->queue_.front().frame->size();
+                        self->queue_.pop_front();
+                      }
+                      self->in_flight_ = 0;
+                      if (ec) {
+                        self->close();
+                        return;
+                      }
+                      self->writeNext();
+                    });
 }
 
 void Connection::close() {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/Asio.h"
 
@@ -65,7 +66,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   std::array<char, 64 * 1024> buffer_{};
   std::deque<Outgoing> queue_;
   std::size_t queued_bytes_ = 0;
-  bool writing_ = false;
+  std::size_t in_flight_ = 0;  // frames at the front of queue_ being written now
+  static constexpr std::size_t kMaxGather = 64;
   bool closing_ = false;  // no more reads; close after the queue drains
   bool closed_ = false;
   std::shared_ptr<ConnectionCounters> counters_ = std::make_shared<ConnectionCounters>();

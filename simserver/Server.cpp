@@ -21,18 +21,34 @@ struct Server::Impl {
   std::map<std::uint64_t, std::shared_ptr<Connection>> connections;
   std::uint64_t next_id = 1;
   std::unique_ptr<Simulation> simulation;
+  struct Unsent {
+    std::uint64_t client;
+    std::shared_ptr<const std::string> frame;
+    bool is_percept;
+  };
+  std::vector<Unsent> unsent;  // touched only on the simulation thread
+  std::function<void()> unsentFlush;
 
   Impl(const WorldSpec& spec, ServerOptions opts) : options(std::move(opts)) {
     Outbox outbox;
-    // Called on the simulation thread: hop onto the I/O thread.
+    // Called on the simulation thread; the frames cross to the I/O thread in batches.
     outbox.send = [this](std::uint64_t id, std::shared_ptr<const std::string> frame,
                          bool is_percept) {
-      asio::post(io, [this, id, frame = std::move(frame), is_percept]() mutable {
-        auto it = connections.find(id);
-        if (it != connections.end()) it->second->send(std::move(frame), is_percept);
-      });
+      unsent.push_back({id, std::move(frame), is_percept});
     };
+    outbox.flush = [this] {
+      if (unsent.empty()) return;
+      asio::post(io, [this, batch = std::move(unsent)]() mutable {
+        for (auto& item : batch) {
+          auto it = connections.find(item.client);
+          if (it != connections.end()) it->second->send(std::move(item.frame), item.is_percept);
+        }
+      });
+      unsent = {};
+    };
+    unsentFlush = outbox.flush;
     outbox.fatal = [this](std::uint64_t id, const wire::Error& error) {
+      unsentFlush();
       asio::post(io, [this, id, error] {
         auto it = connections.find(id);
         if (it != connections.end()) it->second->sendFatal(error);

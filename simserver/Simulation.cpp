@@ -11,6 +11,7 @@ namespace fetchworld::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr auto kLockstepSpin = std::chrono::microseconds(200);
 
 Eigen::Vector3d toEigen(const wire::Vec3& v) {
   return {v.x(), v.y(), v.z()};
@@ -74,24 +75,28 @@ Simulation::~Simulation() = default;
 void Simulation::connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) {
   std::lock_guard lock(mutex_);
   inbox_.push_back({Incoming::Kind::kConnected, client, {}, std::move(counters)});
+  has_input_.store(true, std::memory_order_release);
   wake_.notify_one();
 }
 
 void Simulation::received(std::uint64_t client, wire::Envelope&& envelope) {
   std::lock_guard lock(mutex_);
   inbox_.push_back({Incoming::Kind::kEnvelope, client, std::move(envelope), nullptr});
+  has_input_.store(true, std::memory_order_release);
   wake_.notify_one();
 }
 
 void Simulation::disconnected(std::uint64_t client) {
   std::lock_guard lock(mutex_);
   inbox_.push_back({Incoming::Kind::kDisconnected, client, {}, nullptr});
+  has_input_.store(true, std::memory_order_release);
   wake_.notify_one();
 }
 
 void Simulation::requestStop() {
   std::lock_guard lock(mutex_);
   stop_ = true;
+  has_input_.store(true, std::memory_order_release);
   wake_.notify_one();
 }
 
@@ -427,12 +432,23 @@ void Simulation::run() {
   started_ = options_.wait_clients <= 0;
   std::vector<Incoming> batch;
   while (true) {
+    // Replies and percepts of the last pass go out together, before any wait.
+    outbox_.flush();
     {
+      bool timed_out = false;
+      const bool can_advance = started_ && gatesOpen(timed_out);
+      // In lockstep an answer usually comes within microseconds: spinning
+      // briefly saves the wake-up latency that would otherwise cap the
+      // real-time factor (see scripts/bench-world).
+      if (!can_advance && options_.lockstep && started_) {
+        const auto spin_until = Clock::now() + kLockstepSpin;
+        while (!has_input_.load(std::memory_order_acquire) && Clock::now() < spin_until) {
+          std::this_thread::yield();
+        }
+      }
       std::unique_lock lock(mutex_);
       // Sleep until there is input, or until the next frame is due and allowed.
       auto ready = [&] { return stop_ || !inbox_.empty(); };
-      bool timed_out = false;
-      const bool can_advance = started_ && gatesOpen(timed_out);
       if (!ready()) {
         if (!can_advance) {
           if (options_.lockstep && options_.lockstep_timeout > 0 && started_) {
@@ -450,6 +466,7 @@ void Simulation::run() {
       }
       if (stop_) break;
       batch.swap(inbox_);
+      has_input_.store(false, std::memory_order_relaxed);
     }
     for (auto& item : batch) handle(item);
     batch.clear();

@@ -4,6 +4,7 @@
 // and lockstep. The I/O thread hands it envelopes through a queue; it hands
 // encoded frames back through an Outbox.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -42,11 +43,14 @@ struct SimulationStats {
 };
 
 // Where the simulation sends encoded frames; called on the simulation thread.
+// Frames given to send() may wait until flush(), which the simulation calls
+// once per pass of its loop so that the I/O thread is woken once, not per frame.
 struct Outbox {
   std::function<void(std::uint64_t client, std::shared_ptr<const std::string> frame,
                      bool is_percept)>
       send;
   std::function<void(std::uint64_t client, const wire::Error& error)> fatal;
+  std::function<void()> flush;
 };
 
 class Simulation {
@@ -97,8 +101,9 @@ class Simulation {
   std::condition_variable wake_;
   std::vector<Incoming> inbox_;
   bool stop_ = false;
-  SimulationStats live_;   // the simulation thread's own counters
-  SimulationStats stats_;  // a copy published under mutex_ after each frame
+  std::atomic<bool> has_input_{false};  // inbox_ is not empty; read without the mutex
+  SimulationStats live_;                // the simulation thread's own counters
+  SimulationStats stats_;               // a copy published under mutex_ after each frame
 };
 
 }  // namespace fetchworld::sim

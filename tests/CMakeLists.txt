@@ -7,6 +7,12 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 #define FETCHWORLD_TEST_DATA_DIR \"${PROJECT_SOURCE_DIR}/tests/data\"
 ")
 
+# Helpers shared by the integration tests and the benchmarks.
+add_library(fetchworld_testsupport STATIC support/ServerProcess.cpp)
+target_include_directories(fetchworld_testsupport PUBLIC ${CMAKE_CURRENT_BINARY_DIR} support)
+target_link_libraries(fetchworld_testsupport PUBLIC fetchworld_simserver PRIVATE fetchworld_warnings)
+add_dependencies(fetchworld_testsupport simserver)
+
 add_executable(fetchworld_tests
   main.cpp
   FrameTest.cpp
@@ -15,13 +21,13 @@ add_executable(fetchworld_tests
   PhysicsTest.cpp
   ActionsTest.cpp
   PerceptionTest.cpp
-  ServerProcess.cpp
   ServerIntegrationTest.cpp
 )
-target_include_directories(fetchworld_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(fetchworld_tests PRIVATE
-  fetchworld_simserver fetchworld_teacher Catch2::Catch2 fetchworld_warnings)
-add_dependencies(fetchworld_tests simserver)
+  fetchworld_testsupport fetchworld_teacher Catch2::Catch2 fetchworld_warnings)
 
 include(Catch)
 catch_discover_tests(fetchworld_tests)
+
+add_executable(bench-world bench/bench_world.cpp)
+target_link_libraries(bench-world PRIVATE fetchworld_testsupport fetchworld_warnings)

@@ -23,12 +23,18 @@ class ServerProcess {
   bool running();
   // Sends SIGTERM and waits; returns the exit status (or -signal).
   int stop();
+  // Waits up to `seconds` for the process to exit by itself; true if it did.
+  bool waitForExit(double seconds);
+  // What the process printed on stdout after the "listening on" line.
+  std::string readStdout();
   const std::string& logPath() const { return log_path_; }
 
  private:
   pid_t pid_ = -1;
   std::uint16_t port_ = 0;
   std::string log_path_;
+  int stdout_fd_ = -1;
+  std::string stdout_rest_;
   int status_ = 0;
 };
 

@@ -46,7 +46,11 @@ ServerProcess::ServerProcess(std::vector<std::string> args) {
     if (n <= 0) break;
     line.append(buf, static_cast<std::size_t>(n));
   }
-  close(out[0]);
+  stdout_fd_ = out[0];
+  if (const auto nl = line.find('\n'); nl != std::string::npos) {
+    stdout_rest_ = line.substr(nl + 1);
+    line.resize(nl);
+  }
   const auto colon = line.rfind(':');
   if (line.rfind("listening on ", 0) != 0 || colon == std::string::npos) {
     stop();
@@ -58,6 +62,7 @@ ServerProcess::ServerProcess(std::vector<std::string> args) {
 
 ServerProcess::~ServerProcess() {
   stop();
+  if (stdout_fd_ >= 0) close(stdout_fd_);
   if (status_ == 0) unlink(log_path_.c_str());
 }
 
@@ -70,6 +75,29 @@ bool ServerProcess::running() {
     return false;
   }
   return true;
+}
+
+bool ServerProcess::waitForExit(double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (running()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    readStdout();  // keep the pipe drained so the child never blocks on it
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+std::string ServerProcess::readStdout() {
+  if (stdout_fd_ >= 0) {
+    pollfd pfd{stdout_fd_, POLLIN, 0};
+    while (poll(&pfd, 1, 0) > 0) {
+      char buf[4096];
+      const ssize_t n = read(stdout_fd_, buf, sizeof buf);
+      if (n <= 0) break;
+      stdout_rest_.append(buf, static_cast<std::size_t>(n));
+    }
+  }
+  return stdout_rest_;
 }
 
 int ServerProcess::stop() {
