@@ -183,6 +183,23 @@ TEST_CASE("a polygon-vision agent fetches the thrown ball to the teacher's feet"
   CHECK(r.agent_saw_only_polygons);
 }
 
+TEST_CASE("lockstep runs with the same seed are exactly repeatable", "[integration]") {
+  auto run = [](std::uint64_t seed) {
+    ServerProcess server({"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed",
+                          std::to_string(seed)});
+    teacher::ScriptedDemoOptions o;
+    o.port = server.port();
+    o.teacher.episodes = 2;
+    o.teacher.seed = seed;
+    std::ostringstream progress;
+    teacher::runScriptedDemo(o, progress);
+    return progress.str();
+  };
+  const std::string a = run(5), b = run(5), c = run(6);
+  CHECK(a == b);  // the same episode times to the last printed digit
+  CHECK(a != c);  // and a different seed throws differently
+}
+
 TEST_CASE("a garbage frame closes only its own connection", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client good, bad;
