@@ -28,6 +28,7 @@ target_compile_options(fetchworld_warnings INTERFACE -Wall -Wextra -Werror)
 add_subdirectory(proto)
 add_subdirectory(common)
 add_subdirectory(simserver)
+add_subdirectory(agent)
 add_subdirectory(teacher)
 
 enable_testing()

@@ -22,12 +22,19 @@ add_executable(fetchworld_tests
   ActionsTest.cpp
   PerceptionTest.cpp
   ServerIntegrationTest.cpp
+  TruthFormulasTest.cpp
+  AtomSpaceTest.cpp
+  BackwardChainerTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
-  fetchworld_testsupport fetchworld_teacher Catch2::Catch2 fetchworld_warnings)
+  fetchworld_testsupport fetchworld_teacher fetchworld_agent Catch2::Catch2 fetchworld_warnings)
 
 include(Catch)
 catch_discover_tests(fetchworld_tests)
 
 add_executable(bench-world bench/bench_world.cpp)
 target_link_libraries(bench-world PRIVATE fetchworld_testsupport fetchworld_warnings)
+
+add_executable(bench-reasoning bench/bench_reasoning.cpp)
+target_include_directories(bench-reasoning PRIVATE ${CMAKE_CURRENT_BINARY_DIR} support)
+target_link_libraries(bench-reasoning PRIVATE fetchworld_agent fetchworld_warnings)

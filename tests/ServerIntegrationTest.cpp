@@ -185,8 +185,8 @@ TEST_CASE("a polygon-vision agent fetches the thrown ball to the teacher's feet"
 
 TEST_CASE("lockstep runs with the same seed are exactly repeatable", "[integration]") {
   auto run = [](std::uint64_t seed) {
-    ServerProcess server({"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed",
-                          std::to_string(seed)});
+    ServerProcess server(
+        {"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed", std::to_string(seed)});
     teacher::ScriptedDemoOptions o;
     o.port = server.port();
     o.teacher.episodes = 2;

@@ -1,0 +1,19 @@
+# The agent's mind, in layers that depend only downward: atoms, then pln.
+add_library(fetchworld_agent STATIC
+  atoms/TruthValue.cpp
+  atoms/AtomType.cpp
+  atoms/AtomSpace.cpp
+  atoms/Atomese.cpp
+  pln/Formulas.cpp
+  pln/TemporalFormulas.cpp
+  pln/Unifier.cpp
+  pln/ProofTree.cpp
+  pln/BackwardChainer.cpp
+  pln/Schematizer.cpp
+  pln/TrajectoryPrinter.cpp
+)
+target_include_directories(fetchworld_agent PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fetchworld_agent PRIVATE fetchworld_warnings)
+
+add_executable(pln-query pln_query_main.cpp)
+target_link_libraries(pln-query PRIVATE fetchworld_agent fetchworld_common fetchworld_warnings)

@@ -1,0 +1,78 @@
+#include "agent/atoms/AtomSpace.h"
+
+#include <stdexcept>
+
+namespace fetchworld::agent {
+namespace {
+std::string nodeKey(AtomType type, std::string_view name) {
+  std::string key(1, static_cast<char>(type));
+  key.append(name);
+  return key;
+}
+}  // namespace
+
+std::size_t AtomSpace::LinkKeyHash::operator()(const LinkKey& k) const {
+  std::size_t h = static_cast<std::size_t>(k.type) * 0x9e3779b97f4a7c15ull;
+  for (Handle o : k.outgoing) h = (h ^ o.index()) * 0x100000001b3ull;
+  return h;
+}
+
+Handle AtomSpace::addNode(AtomType type, std::string_view name) {
+  if (!agent::isNode(type)) throw std::invalid_argument("addNode needs a node type");
+  auto [it, inserted] = nodes_.try_emplace(nodeKey(type, name), Handle());
+  if (!inserted) return it->second;
+  const Handle h(static_cast<std::uint32_t>(atoms_.size()));
+  Atom atom;
+  atom.type = type;
+  atom.name = std::string(name);
+  atom.has_variables = type == AtomType::kVariableNode;
+  if (atom.has_variables) with_variables_.push_back(h);
+  atoms_.push_back(std::move(atom));
+  by_type_[static_cast<std::size_t>(type)].push_back(h);
+  it->second = h;
+  return h;
+}
+
+Handle AtomSpace::addLink(AtomType type, std::vector<Handle> outgoing) {
+  if (agent::isNode(type)) throw std::invalid_argument("addLink needs a link type");
+  for (Handle o : outgoing) {
+    if (!o.valid() || o.index() >= atoms_.size()) {
+      throw std::invalid_argument("addLink: invalid outgoing handle");
+    }
+  }
+  LinkKey key{type, std::move(outgoing)};
+  if (auto it = links_.find(key); it != links_.end()) return it->second;
+  const Handle h(static_cast<std::uint32_t>(atoms_.size()));
+  Atom atom;
+  atom.type = type;
+  atom.outgoing = key.outgoing;
+  for (Handle o : atom.outgoing) {
+    atom.has_variables = atom.has_variables || atoms_[o.index()].has_variables;
+    std::vector<Handle>& in = atoms_[o.index()].incoming;
+    if (in.empty() || in.back() != h) in.push_back(h);
+  }
+  if (atom.has_variables) with_variables_.push_back(h);
+  atoms_.push_back(std::move(atom));
+  by_type_[static_cast<std::size_t>(type)].push_back(h);
+  links_.emplace(std::move(key), h);
+  return h;
+}
+
+Handle AtomSpace::findNode(AtomType type, std::string_view name) const {
+  auto it = nodes_.find(nodeKey(type, name));
+  return it == nodes_.end() ? Handle() : it->second;
+}
+
+Handle AtomSpace::findLink(AtomType type, const std::vector<Handle>& outgoing) const {
+  auto it = links_.find(LinkKey{type, outgoing});
+  return it == links_.end() ? Handle() : it->second;
+}
+
+std::vector<Handle> AtomSpace::all() const {
+  std::vector<Handle> out;
+  out.reserve(atoms_.size());
+  for (std::uint32_t i = 0; i < atoms_.size(); ++i) out.emplace_back(i);
+  return out;
+}
+
+}  // namespace fetchworld::agent

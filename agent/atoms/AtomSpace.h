@@ -1,0 +1,106 @@
+#pragma once
+// The agent's knowledge store: typed nodes, unique by type and name, and typed
+// links, unique by type and ordered outgoing set; each atom has a truth value
+// and an incoming set. Atoms are never removed during a run, so a Handle stays
+// valid for the AtomSpace's lifetime.
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "agent/atoms/AtomType.h"
+#include "agent/atoms/TruthValue.h"
+
+namespace fetchworld::agent {
+
+// A typed index into one AtomSpace.
+class Handle {
+ public:
+  constexpr Handle() = default;
+  constexpr explicit Handle(std::uint32_t index) : index_(index) {}
+  constexpr bool valid() const { return index_ != kInvalid; }
+  constexpr explicit operator bool() const { return valid(); }
+  constexpr std::uint32_t index() const { return index_; }
+  constexpr auto operator<=>(const Handle&) const = default;
+
+ private:
+  static constexpr std::uint32_t kInvalid = 0xffffffffu;
+  std::uint32_t index_ = kInvalid;
+};
+
+// Reserved for economic attention allocation; nothing reads it yet.
+struct AttentionValue {
+  std::int16_t sti = 0;
+  std::int16_t lti = 0;
+};
+
+class AtomSpace {
+ public:
+  // Adds a node, or returns the existing one of that type and name.
+  Handle addNode(AtomType type, std::string_view name);
+  // Adds a link, or returns the existing one. Throws std::invalid_argument for
+  // a node type or an invalid outgoing handle.
+  Handle addLink(AtomType type, std::vector<Handle> outgoing);
+
+  // Lookups that never add; an invalid Handle when absent.
+  Handle findNode(AtomType type, std::string_view name) const;
+  Handle findLink(AtomType type, const std::vector<Handle>& outgoing) const;
+
+  AtomType type(Handle h) const { return atoms_.at(h.index()).type; }
+  bool isNode(Handle h) const { return agent::isNode(type(h)); }
+  const std::string& name(Handle h) const { return atoms_.at(h.index()).name; }
+  const std::vector<Handle>& outgoing(Handle h) const { return atoms_.at(h.index()).outgoing; }
+  const std::vector<Handle>& incoming(Handle h) const { return atoms_.at(h.index()).incoming; }
+  Handle outgoing(Handle h, std::size_t i) const { return outgoing(h).at(i); }
+  // True when a VariableNode occurs anywhere in the atom.
+  bool hasVariables(Handle h) const { return atoms_.at(h.index()).has_variables; }
+
+  const TruthValue& truthValue(Handle h) const { return atoms_.at(h.index()).tv; }
+  void setTruthValue(Handle h, const TruthValue& tv) { atoms_.at(h.index()).tv = tv; }
+  AttentionValue& attention(Handle h) { return atoms_.at(h.index()).av; }
+
+  const std::vector<Handle>& ofType(AtomType type) const {
+    return by_type_[static_cast<std::size_t>(type)];
+  }
+  // Atoms that contain a VariableNode (quantified knowledge), in insertion order.
+  const std::vector<Handle>& withVariables() const { return with_variables_; }
+  std::size_t size() const { return atoms_.size(); }
+  // Every atom in insertion order; an atom's outgoing atoms come before it.
+  std::vector<Handle> all() const;
+
+ private:
+  struct Atom {
+    AtomType type;
+    std::string name;
+    std::vector<Handle> outgoing;
+    std::vector<Handle> incoming;
+    TruthValue tv;
+    AttentionValue av;
+    bool has_variables = false;
+  };
+  struct LinkKey {
+    AtomType type;
+    std::vector<Handle> outgoing;
+    bool operator==(const LinkKey&) const = default;
+  };
+  struct LinkKeyHash {
+    std::size_t operator()(const LinkKey& k) const;
+  };
+
+  std::deque<Atom> atoms_;  // a deque: references to atoms stay valid as atoms are added
+  std::unordered_map<std::string, Handle> nodes_;  // key: type byte + name
+  std::unordered_map<LinkKey, Handle, LinkKeyHash> links_;
+  std::vector<Handle> by_type_[kAtomTypeCount];
+  std::vector<Handle> with_variables_;
+};
+
+}  // namespace fetchworld::agent
+
+template <>
+struct std::hash<fetchworld::agent::Handle> {
+  std::size_t operator()(const fetchworld::agent::Handle& h) const noexcept { return h.index(); }
+};

@@ -1,0 +1,190 @@
+#include "agent/pln/BackwardChainer.h"
+
+#include "agent/pln/Schematizer.h"
+#include "agent/pln/Unifier.h"
+
+namespace fetchworld::agent::pln {
+
+BackwardChainer::BackwardChainer(AtomSpace& space, ChainerOptions options)
+    : space_(space), options_(std::move(options)) {}
+
+void BackwardChainer::collectQuantified() {
+  quantified_facts_.clear();
+  quantified_implications_.clear();
+  for (Handle h : space_.withVariables()) {
+    const AtomType type = space_.type(h);
+    if (type == AtomType::kVariableNode || space_.truthValue(h).isUnknown()) continue;
+    if (isImplication(type) && space_.hasVariables(space_.outgoing(h, 1))) {
+      quantified_implications_.push_back(h);
+    } else if (!isImplication(type)) {
+      quantified_facts_.push_back(h);
+    }
+  }
+}
+
+ProofTree BackwardChainer::prove(Handle target) {
+  const auto start = std::chrono::steady_clock::now();
+  deadline_ = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(options_.max_seconds));
+  stats_ = {};
+  tree_ = {};
+  memo_.clear();
+  path_.clear();
+  axiom_nodes_.clear();
+  collectQuantified();
+
+  const AtomType type = space_.type(target);
+  const bool fill =
+      isImplication(type) && space_.type(space_.outgoing(target, 0)) == AtomType::kVariableNode;
+  const Result r = solve(fill ? space_.outgoing(target, 1) : target, true);
+  if (r.ok) {
+    tree_.found = true;
+    tree_.root = r.node;
+    if (fill) {
+      ProofTree partial = tree_;
+      std::vector<Handle> actions;
+      const Handle tries = space_.addNode(AtomType::kPredicateNode, options_.action_predicate);
+      for (Handle x : triedActions(space_, partial, options_.action_predicate)) {
+        actions.push_back(space_.addLink(AtomType::kEvaluationLink, {tries, x}));
+      }
+      if (!actions.empty()) {
+        const Handle tried = actions.size() == 1
+                                 ? actions.front()
+                                 : space_.addLink(AtomType::kSequentialAndLink, actions);
+        const Handle filled = space_.addLink(type, {tried, space_.outgoing(target, 1)});
+        tree_.root = addNode(filled, r.tv, "ActionSequenceFill", {r.node});
+      } else {
+        tree_.found = false;  // proved without any action: nothing to do
+      }
+    }
+  }
+  stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return tree_;
+}
+
+bool BackwardChainer::overBudget() {
+  if (stats_.budget_exhausted) return true;
+  if (stats_.steps >= options_.max_steps ||
+      ((stats_.steps & 63) == 0 && std::chrono::steady_clock::now() > deadline_)) {
+    stats_.budget_exhausted = true;
+  }
+  return stats_.budget_exhausted;
+}
+
+std::size_t BackwardChainer::addNode(Handle atom, const TruthValue& tv, std::string rule,
+                                     std::vector<std::size_t> premises) {
+  tree_.nodes.push_back({atom, tv, std::move(rule), std::move(premises)});
+  return tree_.nodes.size() - 1;
+}
+
+std::size_t BackwardChainer::axiomNode(Handle atom) {
+  auto [it, inserted] = axiom_nodes_.try_emplace(atom, 0);
+  if (inserted) it->second = addNode(atom, space_.truthValue(atom), "axiom", {});
+  return it->second;
+}
+
+void BackwardChainer::consider(Candidate& best, const TruthValue& tv, const char* rule,
+                               std::vector<std::size_t> premises) const {
+  if (best.ok && score(tv) <= score(best.tv)) return;
+  best = {true, tv, rule, std::move(premises)};
+}
+
+void BackwardChainer::tryImplication(std::size_t implication_node, Handle antecedent,
+                                     Candidate& best) {
+  const Result a = solve(antecedent, false);
+  if (!a.ok) return;
+  const TruthValue itv = tree_.nodes[implication_node].tv;
+  const bool crisp = itv.strength() >= 1.0 && itv.confidence() >= options_.rules.crisp_confidence;
+  if (crisp) {
+    consider(best, rewriting(a.tv), "RewritingRule", {implication_node, a.node});
+  } else {
+    consider(best, modusPonens(itv, a.tv, options_.rules.modus_ponens_default), "ModusPonensRule",
+             {implication_node, a.node});
+  }
+}
+
+void BackwardChainer::tryDeduction(Handle goal, Candidate& best) {
+  const AtomType type = space_.type(goal);
+  const Handle a = space_.outgoing(goal, 0), c = space_.outgoing(goal, 1);
+  const TruthValue& ta = space_.truthValue(a);
+  const TruthValue& tc = space_.truthValue(c);
+  if (ta.isUnknown() || tc.isUnknown()) return;  // deduction needs the node probabilities
+  for (Handle ab : space_.incoming(a)) {
+    if (space_.type(ab) != type || space_.outgoing(ab, 0) != a) continue;
+    const Handle b = space_.outgoing(ab, 1);
+    if (b == c || space_.truthValue(ab).isUnknown() || space_.truthValue(b).isUnknown()) continue;
+    const Handle bc = space_.findLink(type, {b, c});
+    if (!bc || space_.truthValue(bc).isUnknown()) continue;
+    const auto tv = deduction(space_.truthValue(ab), space_.truthValue(bc), ta.strength(),
+                              space_.truthValue(b).strength(), tc.strength(),
+                              options_.rules.deduction_confidence_factor);
+    if (tv) consider(best, *tv, "DeductionRule", {axiomNode(ab), axiomNode(bc)});
+  }
+}
+
+BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target) {
+  if (auto it = memo_.find(goal); it != memo_.end()) return it->second;
+  if (path_.count(goal) || overBudget()) return {};
+  ++stats_.steps;
+  path_.insert(goal);
+  Candidate best;
+  const AtomType type = space_.type(goal);
+
+  // A stored fact (the target itself must be derived, or nothing would be planned).
+  if (!is_target && !space_.hasVariables(goal) && !space_.truthValue(goal).isUnknown()) {
+    consider(best, space_.truthValue(goal), "axiom", {});
+  }
+  // CrispUnification with a quantified fact, e.g. (EvaluationLink try $X).
+  for (Handle q : quantified_facts_) {
+    Bindings b;
+    if (space_.type(q) == type && unify(space_, q, goal, b)) {
+      consider(best, crispUnification(space_.truthValue(q)), "CrispUnificationRule",
+               {axiomNode(q)});
+    }
+  }
+  // SimpleAND over the conjuncts.
+  if (isConjunction(type)) {
+    std::vector<TruthValue> tvs;
+    std::vector<std::size_t> premises;
+    bool all = true;
+    for (Handle child : std::vector<Handle>(space_.outgoing(goal))) {
+      const Result r = solve(child, false);
+      if (!r.ok) {
+        all = false;
+        break;
+      }
+      tvs.push_back(r.tv);
+      premises.push_back(r.node);
+    }
+    if (all) consider(best, simpleAnd(tvs), "SimpleANDRule", std::move(premises));
+  }
+  // Modus ponens (or rewriting) through ground implications with this consequent...
+  for (Handle l : std::vector<Handle>(space_.incoming(goal))) {
+    if (!isImplication(space_.type(l)) || space_.outgoing(l, 1) != goal) continue;
+    if (space_.truthValue(l).isUnknown()) continue;
+    tryImplication(axiomNode(l), space_.outgoing(l, 0), best);
+  }
+  // ...and through quantified ones, instantiated by CrispUnification.
+  for (Handle l : quantified_implications_) {
+    Bindings b;
+    if (!unify(space_, space_.outgoing(l, 1), goal, b)) continue;
+    const Handle instance = substitute(space_, l, b);
+    const std::size_t node = addNode(instance, crispUnification(space_.truthValue(l)),
+                                     "CrispUnificationRule", {axiomNode(l)});
+    tryImplication(node, space_.outgoing(instance, 0), best);
+  }
+  if (isImplication(type) && !space_.hasVariables(goal)) tryDeduction(goal, best);
+
+  path_.erase(goal);
+  Result result;
+  if (best.ok) {
+    result = {true, addNode(goal, best.tv, std::move(best.rule), std::move(best.premises)),
+              best.tv};
+    ++stats_.proved;
+  }
+  ++stats_.goals;
+  memo_[goal] = result;
+  return result;
+}
+
+}  // namespace fetchworld::agent::pln

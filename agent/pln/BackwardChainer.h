@@ -1,0 +1,94 @@
+#pragma once
+// Backward chaining over an AtomSpace with the PLN rules of section 5 of the
+// paper: axioms (stored facts), CrispUnification, SimpleAND, ModusPonens
+// (Rewriting through crisp implications) and Deduction.
+//
+// Each sub-goal is proved once per search and its best proof reused; a goal
+// already on the current path fails (cycles never loop). Among the proofs of a
+// goal the best is kept by score(tv) = strength * confidence: the strength
+// with missing evidence counted as failure, so that a strong but barely
+// observed implication does not beat a slightly weaker, well-observed one.
+
+#include <chrono>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "agent/atoms/AtomSpace.h"
+#include "agent/pln/Formulas.h"
+#include "agent/pln/ProofTree.h"
+
+namespace fetchworld::agent::pln {
+
+struct ChainerOptions {
+  std::size_t max_steps = 20000;  // goal expansions (the 2008 PLN fetch test allowed 20,000)
+  double max_seconds = 1.0;       // wall time
+  RuleParameters rules;
+  // The predicate whose evaluations are actions the agent can take (the
+  // paper's "try"); a filled PredictiveImplication($X, C) target puts the
+  // tried actions of C's proof into $X.
+  std::string action_predicate = "try";
+};
+
+struct ChainerStats {
+  std::size_t steps = 0;  // goal expansions
+  std::size_t goals = 0;  // distinct goals proved or refuted
+  std::size_t proved = 0;
+  bool budget_exhausted = false;
+  double seconds = 0;
+};
+
+class BackwardChainer {
+ public:
+  explicit BackwardChainer(AtomSpace& space, ChainerOptions options = {});
+
+  // Proves `target`: a ground atom such as (EvaluationLink (PredicateNode
+  // "Reward")), which must be derived by a rule rather than looked up; or an
+  // Implication/PredictiveImplication whose antecedent is a VariableNode, in
+  // which case the consequent is proved and the variable filled with the
+  // SequentialAnd of the actions tried in that proof. Instantiated atoms are
+  // added to the space (without truth values); stored truth values are not changed.
+  ProofTree prove(Handle target);
+
+  const ChainerStats& stats() const { return stats_; }
+  static double score(const TruthValue& tv) { return tv.strength() * tv.confidence(); }
+
+ private:
+  struct Result {
+    bool ok = false;
+    std::size_t node = 0;
+    TruthValue tv;
+  };
+  struct Candidate {
+    bool ok = false;
+    TruthValue tv;
+    std::string rule;
+    std::vector<std::size_t> premises;
+  };
+
+  Result solve(Handle goal, bool is_target);
+  void consider(Candidate& best, const TruthValue& tv, const char* rule,
+                std::vector<std::size_t> premises) const;
+  std::size_t axiomNode(Handle atom);
+  std::size_t addNode(Handle atom, const TruthValue& tv, std::string rule,
+                      std::vector<std::size_t> premises);
+  // Modus ponens, or rewriting when the implication is crisp.
+  void tryImplication(std::size_t implication_node, Handle antecedent, Candidate& best);
+  void tryDeduction(Handle goal, Candidate& best);
+  bool overBudget();
+  void collectQuantified();
+
+  AtomSpace& space_;
+  ChainerOptions options_;
+  ChainerStats stats_;
+  ProofTree tree_;
+  std::unordered_map<Handle, Result> memo_;
+  std::unordered_set<Handle> path_;
+  std::unordered_map<Handle, std::size_t> axiom_nodes_;
+  std::vector<Handle> quantified_facts_;         // known atoms with variables
+  std::vector<Handle> quantified_implications_;  // known implications with a variable consequent
+  std::chrono::steady_clock::time_point deadline_;
+};
+
+}  // namespace fetchworld::agent::pln

@@ -1,0 +1,59 @@
+#include "agent/pln/Formulas.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fetchworld::agent::pln {
+namespace {
+constexpr double kTolerance = 1e-9;
+}
+
+TruthValue modusPonens(const TruthValue& implication, const TruthValue& antecedent,
+                       double default_strength) {
+  const double sA = antecedent.strength();
+  const double s = implication.strength() * sA + default_strength * (1.0 - sA);
+  return {s, std::min(implication.confidence(), antecedent.confidence())};
+}
+
+bool consistentConditional(double sA, double sB, double sAB) {
+  if (!(sA > 0)) return false;
+  const double low = std::max((sA + sB - 1.0) / sA, 0.0);
+  const double high = std::min(sB / sA, 1.0);
+  return sAB >= low - kTolerance && sAB <= high + kTolerance;
+}
+
+std::optional<TruthValue> deduction(const TruthValue& ab, const TruthValue& bc, double sA,
+                                    double sB, double sC, double confidence_factor) {
+  const double sAB = ab.strength(), sBC = bc.strength();
+  if (!consistentConditional(sA, sB, sAB) || !consistentConditional(sB, sC, sBC)) {
+    return std::nullopt;
+  }
+  double sAC;
+  if (sB > 0.99) {
+    sAC = sC;
+  } else {
+    sAC = sAB * sBC + (1.0 - sAB) * (sC - sB * sBC) / (1.0 - sB);
+  }
+  return TruthValue(std::clamp(sAC, 0.0, 1.0),
+                    confidence_factor * std::min(ab.confidence(), bc.confidence()));
+}
+
+TruthValue simpleAnd(std::span<const TruthValue> conjuncts) {
+  if (conjuncts.empty()) return TruthValue::unknown();
+  double s = 1.0, c = 1.0;
+  for (const TruthValue& t : conjuncts) {
+    s *= t.strength();
+    c = std::min(c, t.confidence());
+  }
+  return {s, c};
+}
+
+TruthValue revision(const TruthValue& a, const TruthValue& b, double overlap) {
+  const double n1 = a.count(), n2 = b.count();
+  if (n1 + n2 <= 0) return TruthValue::unknown();
+  const double s = (n1 * a.strength() + n2 * b.strength()) / (n1 + n2);
+  const double n = n1 + n2 - overlap * std::min(n1, n2);
+  return TruthValue::fromCount(s, n);
+}
+
+}  // namespace fetchworld::agent::pln

@@ -1,0 +1,62 @@
+#pragma once
+// PLN truth-value formulas, each beside its name (after the PLN book, 2008,
+// and OpenCog's implementations; ../shared/notes/pln-formulas.md). Where the
+// two lineages differ the choice is stated at the function.
+
+#include <optional>
+#include <span>
+
+#include "agent/atoms/TruthValue.h"
+
+namespace fetchworld::agent::pln {
+
+struct RuleParameters {
+  // P(B | not A) in modus ponens when nothing better is known (current PLN: 0.2).
+  double modus_ponens_default = 0.2;
+  // Deduction's confidence discount (current PLN: 0.9).
+  double deduction_confidence_factor = 0.9;
+  // An implication at least this confident with strength 1 is crisp: the
+  // Rewriting rule passes truth values through it unchanged.
+  double crisp_confidence = 0.99;
+  // Fraction of the smaller evidence count assumed shared by two revised
+  // estimates (the atomspace merge uses 0.2; 0 for disjoint evidence).
+  double revision_overlap = 0.0;
+};
+
+// Implication A B, A |- B. Current PLN's form: sB = sAB sA + d (1 - sA),
+// cB = min(cAB, cA). (The 2008 C++ form used the node probability of B for d.)
+TruthValue modusPonens(const TruthValue& implication, const TruthValue& antecedent,
+                       double default_strength);
+
+// Whether P(B|A) = sAB is possible given P(A) = sA and P(B) = sB:
+// 0 < sA and max((sA + sB - 1) / sA, 0) <= sAB <= min(sB / sA, 1).
+bool consistentConditional(double sA, double sB, double sAB);
+
+// Independence-based deduction A->B, B->C |- A->C, from the node
+// probabilities sA, sB, sC. Nothing when the premises are inconsistent:
+//   sAC = sAB sBC + (1 - sAB) (sC - sB sBC) / (1 - sB), or sC when sB > 0.99;
+//   cAC = factor * min(cAB, cBC).
+std::optional<TruthValue> deduction(const TruthValue& ab, const TruthValue& bc, double sA,
+                                    double sB, double sC, double confidence_factor);
+
+// SimpleAND: each conjunct on its own, assumed independent: s = product,
+// c = min. Used for AndLink, SequentialAndLink and SimultaneousAndLink alike
+// (the temporal order is carried by the link type, not by the number).
+TruthValue simpleAnd(std::span<const TruthValue> conjuncts);
+
+// Revision of two estimates of one atom: n = n1 + n2 - overlap min(n1, n2),
+// s = (n1 s1 + n2 s2) / (n1 + n2). Two unknowns stay unknown.
+TruthValue revision(const TruthValue& a, const TruthValue& b, double overlap = 0.0);
+
+// Rewriting: AND then modus ponens through a crisp implication; the truth
+// value passes through unchanged.
+inline TruthValue rewriting(const TruthValue& premise) {
+  return premise;
+}
+
+// CrispUnification: binding variables of a quantified atom keeps its truth value.
+inline TruthValue crispUnification(const TruthValue& quantified) {
+  return quantified;
+}
+
+}  // namespace fetchworld::agent::pln

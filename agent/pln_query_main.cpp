@@ -1,0 +1,73 @@
+// pln-query: runs the backward chainer on Atomese knowledge files and prints
+// the plan, the inference trajectory and the chainer's statistics.
+#include <fstream>
+#include <iostream>
+
+#include "agent/atoms/Atomese.h"
+#include "agent/pln/BackwardChainer.h"
+#include "agent/pln/Schematizer.h"
+#include "agent/pln/TrajectoryPrinter.h"
+#include "common/CommandLine.h"
+#include "common/Log.h"
+
+namespace po = boost::program_options;
+using namespace fetchworld;
+using namespace fetchworld::agent;
+
+int main(int argc, char** argv) {
+  po::options_description options("Options");
+  options.add_options()("kb", po::value<std::vector<std::string>>()->composing(),
+                        "Atomese file(s) to load (repeatable)")(
+      "target",
+      po::value<std::string>()->default_value("(EvaluationLink (PredicateNode \"Reward\"))"),
+      "the atom to prove, in Atomese; an implication with a VariableNode antecedent asks for the "
+      "action sequence that fills it")("max-steps", po::value<std::size_t>()->default_value(20000),
+                                       "chainer step budget")(
+      "max-seconds", po::value<double>()->default_value(1.0), "chainer time budget")(
+      "dot", po::value<std::string>(), "also write the trajectory as Graphviz DOT to this file");
+  po::variables_map vm;
+  if (auto exit = parseCommandLine(argc, argv, "pln-query",
+                                   "Backward chaining with PLN over Atomese knowledge files.",
+                                   options, vm)) {
+    return *exit;
+  }
+  if (!vm.count("kb")) {
+    std::cerr << "pln-query: give at least one --kb file\n";
+    return kExitUsage;
+  }
+  try {
+    AtomSpace space;
+    for (const auto& path : vm["kb"].as<std::vector<std::string>>()) loadAtomeseFile(space, path);
+    const auto targets = readAtomese(space, vm["target"].as<std::string>(), "--target");
+    if (targets.size() != 1) {
+      std::cerr << "pln-query: --target must be exactly one atom\n";
+      return kExitUsage;
+    }
+    pln::ChainerOptions o;
+    o.max_steps = vm["max-steps"].as<std::size_t>();
+    o.max_seconds = vm["max-seconds"].as<double>();
+    pln::BackwardChainer chainer(space, o);
+    const pln::ProofTree proof = chainer.prove(targets[0]);
+    const auto& st = chainer.stats();
+    std::cout << "target: " << pln::shorthand(space, targets[0]) << "\n";
+    std::cout << "chainer: " << st.steps << " steps, " << st.goals << " goals, " << st.seconds * 1e3
+              << " ms" << (st.budget_exhausted ? ", budget exhausted" : "") << "\n";
+    if (!proof.found) {
+      std::cout << "no proof found\n";
+      return kExitFailure;
+    }
+    std::cout << "\nplan:\n" << pln::schematize(space, proof).toString() << "\ntrajectory:\n";
+    pln::writeTrajectory(space, proof, std::cout);
+    if (vm.count("dot")) {
+      std::ofstream dot(vm["dot"].as<std::string>());
+      pln::writeTrajectoryDot(space, proof, dot);
+    }
+    return kExitOk;
+  } catch (const AtomeseError& e) {
+    FW_LOG(kError, "pln-query") << e.what();
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    FW_LOG(kError, "pln-query") << e.what();
+    return kExitFailure;
+  }
+}

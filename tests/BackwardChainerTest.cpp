@@ -1,0 +1,165 @@
+// Tests agent/pln/BackwardChainer, Schematizer and TrajectoryPrinter on the
+// paper's fetch knowledge base (tests/data/fetch-kb.scm).
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+#include "KnowledgeBases.h"
+#include "TestPaths.h"
+#include "agent/atoms/Atomese.h"
+#include "agent/pln/BackwardChainer.h"
+#include "agent/pln/Schematizer.h"
+#include "agent/pln/TrajectoryPrinter.h"
+
+using namespace fetchworld;
+using namespace fetchworld::agent;
+using namespace fetchworld::agent::pln;
+
+namespace {
+Handle rewardGoal(AtomSpace& s) {
+  return s.addLink(AtomType::kEvaluationLink, {s.addNode(AtomType::kPredicateNode, "Reward")});
+}
+
+std::string plan(const AtomSpace& s, const ProofTree& proof) {
+  return schematize(s, proof).toString();
+}
+
+const char* kFetchPlan = "try goto Ball\ntry lift Ball\ntry goto Teacher\ntry drop Ball\n";
+}  // namespace
+
+TEST_CASE("the chainer finds the fetch plan in the paper's knowledge base") {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-kb.scm");
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == kFetchPlan);
+  // The formulas: holding Ball = MP(<1, 0.01>, SeqAnd(done goto, done lift) = <1, 0.9999>)
+  // = <1, 0.01>; SeqAnd(holding, done goto T, done drop) = <1, 0.01>;
+  // Reward = MP(<0.8, 0.0099>, <1, 0.01>) = <0.8 * 1 + 0.2 * 0, min(0.0099, 0.01)>.
+  CHECK(proof.rootNode().tv.strength() == Approx(0.80));
+  CHECK(proof.rootNode().tv.confidence() == Approx(0.0099));
+  CHECK(proof.rootNode().rule == "ModusPonensRule");
+  CHECK(chainer.stats().steps > 5);
+  CHECK_FALSE(chainer.stats().budget_exhausted);
+
+  const std::string text = trajectoryText(s, proof);
+  INFO(text);
+  CHECK(text.rfind("Reward <0.80, 0.0099> [1] by ModusPonensRule from", 0) == 0);
+  CHECK_THAT(text, Catch::Contains("SeqAnd(holding Ball, done goto Teacher, done drop Ball) "
+                                   "<1.00, 0.01> [2] by SimpleANDRule from"));
+  CHECK_THAT(text, Catch::Contains("done goto Ball <1.00, 1> ") &&
+                       Catch::Contains("by RewritingRule from"));
+  CHECK_THAT(text, Catch::Contains("try goto Ball <1.00, 1> [") &&
+                       Catch::Contains("by CrispUnificationRule from"));
+  std::ostringstream dot;
+  writeTrajectoryDot(s, proof, dot);
+  CHECK(dot.str().rfind("digraph inference {", 0) == 0);
+  CHECK_THAT(dot.str(), Catch::Contains("ModusPonensRule") && Catch::Contains(" -> "));
+}
+
+TEST_CASE("the chainer fills PredictiveImplication($X, Reward) with the action sequence") {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-kb.scm");
+  const Handle target = s.addLink(AtomType::kPredictiveImplicationLink,
+                                  {s.addNode(AtomType::kVariableNode, "$1"), rewardGoal(s)});
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(target);
+  REQUIRE(proof.found);
+  CHECK(proof.rootNode().rule == "ActionSequenceFill");
+  CHECK(shorthand(s, proof.rootNode().atom) ==
+        "PredImp(SeqAnd(try goto Ball, try lift Ball, try goto Teacher, try drop Ball), Reward)");
+  CHECK(proof.rootNode().tv.strength() == Approx(0.8));
+  CHECK(plan(s, proof) == kFetchPlan);
+}
+
+TEST_CASE("padded with distractors the chainer still picks the fetch plan") {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-kb.scm");
+  test::addIrrelevantAtoms(s, 10000, 1);
+  test::addDistractors(s, 1000, 2);
+  // Hand-made ones at the margins: stronger but barely observed, and as
+  // strong as the fetch implication but for another object.
+  const Handle reward = rewardGoal(s);
+  const Handle crate_drop =
+      s.addLink(AtomType::kSequentialAndLink,
+                {test::evaluation(s, "holding", "Ball"), test::doneAction(s, "goto", "Crate"),
+                 test::doneAction(s, "drop", "Ball")});
+  s.setTruthValue(s.addLink(AtomType::kPredictiveImplicationLink, {crate_drop, reward}),
+                  {0.95, 0.002});
+  s.setTruthValue(
+      s.addLink(AtomType::kPredictiveImplicationLink, {test::doneAction(s, "bark", ""), reward}),
+      {0.3, 0.0099});
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(reward);
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == kFetchPlan);
+  CHECK(proof.rootNode().tv.strength() == Approx(0.80));
+  CHECK_FALSE(chainer.stats().budget_exhausted);
+}
+
+TEST_CASE("with the stage-1 knowledge alone the plan is goto Ball, lift Ball") {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-stage1-kb.scm");
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == "try goto Ball\ntry lift Ball\n");
+  CHECK(proof.rootNode().tv.strength() == Approx(0.83));
+  CHECK(proof.rootNode().tv.confidence() == Approx(0.006));
+}
+
+TEST_CASE("cycles end, sub-goals are proved once, and the budget is respected") {
+  AtomSpace s;
+  const Handle reward = rewardGoal(s);
+  const Handle holding = test::evaluation(s, "holding", "Ball");
+  // Reward <-> holding, and nothing grounded: no proof, and no endless loop.
+  s.setTruthValue(s.addLink(AtomType::kPredictiveImplicationLink, {holding, reward}), {0.9, 0.1});
+  s.setTruthValue(s.addLink(AtomType::kPredictiveImplicationLink, {reward, holding}), {0.9, 0.1});
+  BackwardChainer chainer(s);
+  CHECK_FALSE(chainer.prove(reward).found);
+  CHECK(chainer.stats().steps <= 3);
+
+  // A goal needed twice is expanded once.
+  AtomSpace t;
+  loadAtomeseFile(t, FETCHWORLD_TEST_DATA_DIR "/fetch-kb.scm");
+  BackwardChainer counted(t);
+  counted.prove(rewardGoal(t));
+  CHECK(counted.stats().goals == counted.stats().steps);
+
+  ChainerOptions tight;
+  tight.max_steps = 3;
+  BackwardChainer limited(t, tight);
+  CHECK_FALSE(limited.prove(rewardGoal(t)).found);
+  CHECK(limited.stats().budget_exhausted);
+}
+
+TEST_CASE("deduction chains implications when the node probabilities are known") {
+  AtomSpace s;
+  const Handle a = test::evaluation(s, "near", "Teacher");
+  const Handle b = test::evaluation(s, "holding", "Ball");
+  const Handle c = rewardGoal(s);
+  s.setTruthValue(a, {0.5, 0.5});
+  s.setTruthValue(b, {0.4, 0.5});
+  s.setTruthValue(c, {0.6, 0.5});
+  s.setTruthValue(s.addLink(AtomType::kImplicationLink, {a, b}), {0.6, 0.2});
+  s.setTruthValue(s.addLink(AtomType::kImplicationLink, {b, c}), {0.7, 0.1});
+  const Handle goal = s.addLink(AtomType::kImplicationLink, {a, c});
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(goal);
+  REQUIRE(proof.found);
+  CHECK(proof.rootNode().rule == "DeductionRule");
+  CHECK(proof.rootNode().tv.strength() == Approx(0.6333333333));
+}
+
+TEST_CASE("schematization removes the redundancy of the paper's stage-1 plan") {
+  AtomSpace s;
+  auto exec = [&](const char* action) {
+    return s.addLink(AtomType::kExecutionLink, {s.addNode(AtomType::kGroundedSchemaNode, action),
+                                                s.addNode(AtomType::kConceptNode, "Ball")});
+  };
+  const Handle go = exec("goto"), lift = exec("lift");
+  CHECK(removeRepetition({go, lift, go, lift}) == std::vector<Handle>{go, lift});
+  CHECK(removeRepetition({go, go, lift}) == std::vector<Handle>{go, lift});
+  CHECK(removeRepetition({go, lift, go}) == std::vector<Handle>{go, lift, go});
+}
