@@ -4,6 +4,7 @@ add_library(fetchworld_common STATIC
   Client.cpp
   ConfigReader.cpp
   CommandLine.cpp
+  PolygonClusters.cpp
 )
 target_include_directories(fetchworld_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fetchworld_common PUBLIC

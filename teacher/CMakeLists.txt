@@ -1,5 +1,4 @@
 add_library(fetchworld_teacher STATIC
-  PolygonClusters.cpp
   ScriptedFetcher.cpp
   ScriptedTeacher.cpp
   ScriptedDemo.cpp

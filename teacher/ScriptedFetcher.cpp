@@ -1,7 +1,7 @@
 #include "teacher/ScriptedFetcher.h"
 
 #include "common/Log.h"
-#include "teacher/PolygonClusters.h"
+#include "common/PolygonClusters.h"
 
 namespace fetchworld::teacher {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
-// A plain clustering of polygon vision: polygons of one colour that share a
-// corner belong to one body. Enough for scripted clients and tests; the
-// agent's own object recognition is its own business.
+// The first step of object recognition from polygon vision: polygons of one
+// colour that share a corner belong to one body. Used by the agent's
+// recognizer and by the scripted clients.
 
 #include <vector>
 
@@ -9,13 +9,15 @@
 
 #include "fetchworld.pb.h"
 
-namespace fetchworld::teacher {
+namespace fetchworld {
 
 struct PolygonCluster {
   Eigen::Vector3f colour;
   Eigen::Vector3d centroid;  // mean of the distinct corners
   Eigen::Vector3d min, max;  // bounding box of the corners
   int polygons = 0;
+  double area = 0;          // total area of the visible polygons
+  double largest_area = 0;  // of the largest one
 };
 
 std::vector<PolygonCluster> clusterPolygons(const wire::Percept& percept);
@@ -26,4 +28,4 @@ const PolygonCluster* findByColour(const std::vector<PolygonCluster>& clusters,
                                    const Eigen::Vector3f& colour, const Eigen::Vector3d& from,
                                    float tolerance = 0.02f);
 
-}  // namespace fetchworld::teacher
+}  // namespace fetchworld

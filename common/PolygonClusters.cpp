@@ -1,11 +1,14 @@
-#include "teacher/PolygonClusters.h"
+#include "common/PolygonClusters.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include <Eigen/Geometry>
 #include <map>
 #include <numeric>
 #include <tuple>
 
-namespace fetchworld::teacher {
+namespace fetchworld {
 namespace {
 
 struct UnionFind {
@@ -46,6 +49,18 @@ std::vector<PolygonCluster> clusterPolygons(const wire::Percept& percept) {
     PolygonCluster& c = by_root[sets.find(i)];
     c.colour = {poly.colour().r(), poly.colour().g(), poly.colour().b()};
     ++c.polygons;
+    // Area of the (planar, convex) polygon as a fan of triangles.
+    double area = 0;
+    for (int k = 2; k < poly.corners_size(); ++k) {
+      const auto& a = poly.corners(0);
+      const auto& b = poly.corners(k - 1);
+      const auto& d = poly.corners(k);
+      const Eigen::Vector3d u(b.x() - a.x(), b.y() - a.y(), b.z() - a.z());
+      const Eigen::Vector3d v(d.x() - a.x(), d.y() - a.y(), d.z() - a.z());
+      area += 0.5 * u.cross(v).norm();
+    }
+    c.area += area;
+    c.largest_area = std::max(c.largest_area, area);
     for (const auto& k : poly.corners()) {
       corners[sets.find(i)][cornerKey(k, poly.colour())] = {k.x(), k.y(), k.z()};
     }
@@ -82,4 +97,4 @@ const PolygonCluster* findByColour(const std::vector<PolygonCluster>& clusters,
   return best;
 }
 
-}  // namespace fetchworld::teacher
+}  // namespace fetchworld
