@@ -11,9 +11,13 @@ add_library(fetchworld_agent STATIC
   pln/BackwardChainer.cpp
   pln/Schematizer.cpp
   pln/TrajectoryPrinter.cpp
+  perception/Prototypes.cpp
+  perception/ObjectRecognizer.cpp
 )
 target_include_directories(fetchworld_agent PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fetchworld_agent PRIVATE fetchworld_warnings)
+target_compile_definitions(fetchworld_agent PUBLIC
+  FETCHWORLD_AGENT_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(fetchworld_agent PUBLIC fetchworld_common PRIVATE fetchworld_warnings)
 
 add_executable(pln-query pln_query_main.cpp)
 target_link_libraries(pln-query PRIVATE fetchworld_agent fetchworld_common fetchworld_warnings)

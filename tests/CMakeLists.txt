@@ -25,6 +25,7 @@ add_executable(fetchworld_tests
   TruthFormulasTest.cpp
   AtomSpaceTest.cpp
   BackwardChainerTest.cpp
+  RecognitionTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
   fetchworld_testsupport fetchworld_teacher fetchworld_agent Catch2::Catch2 fetchworld_warnings)

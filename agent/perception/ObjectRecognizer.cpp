@@ -1,0 +1,143 @@
+#include "agent/perception/ObjectRecognizer.h"
+
+#include <algorithm>
+
+#include "common/PolygonClusters.h"
+
+namespace fetchworld::agent {
+
+ObjectRecognizer::ObjectRecognizer(PrototypeSet prototypes, RecognizerOptions options)
+    : prototypes_(std::move(prototypes)), options_(options) {}
+
+std::vector<const PerceivedObject*> ObjectRecognizer::visible() const {
+  std::vector<const PerceivedObject*> out;
+  for (const auto& o : objects_) {
+    if (o.visible) out.push_back(&o);
+  }
+  return out;
+}
+
+const PerceivedObject* ObjectRecognizer::find(const std::string& name) const {
+  for (const auto& o : objects_) {
+    if (o.name == name) return &o;
+  }
+  return nullptr;
+}
+
+void ObjectRecognizer::update(const wire::Percept& percept) {
+  const double now = percept.time();
+  const double dt = std::max(1e-3, now - last_time_);
+  last_time_ = now;
+
+  struct Observation {
+    Eigen::Vector3d position;
+    ShapeFeatures features;
+    std::string kind;
+  };
+  std::vector<Observation> seen;
+  for (const PolygonCluster& c : clusterPolygons(percept)) {
+    const Eigen::Vector3d extent = c.max - c.min;
+    ShapeFeatures f;
+    f.size = extent.maxCoeff();
+    if (f.size > prototypes_.environment_size) continue;  // floor and walls
+    f.height = extent.z();
+    f.facets = c.polygons;
+    f.roundness = c.area > 0 ? 1.0 - c.largest_area / c.area : 0.0;
+    f.colour = c.colour;
+    seen.push_back({c.centroid, f, prototypes_.classify(f)});
+  }
+
+  // Greedy assignment: first the pairs within each object's expected reach
+  // (where its speed could take it), nearest first; then, for what is left,
+  // any same-coloured object within the reacquisition distance, so that an
+  // object that jumps (taken into a hand, thrown) or comes back into view
+  // keeps its identity.
+  struct Pair {
+    bool far;
+    double distance;
+    std::size_t observation;
+    std::size_t object;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    for (std::size_t j = 0; j < objects_.size(); ++j) {
+      const PerceivedObject& o = objects_[j];
+      if ((o.features.colour - seen[i].features.colour).cwiseAbs().maxCoeff() >
+          options_.colour_tolerance) {
+        continue;
+      }
+      const Eigen::Vector3d predicted = o.position + o.velocity * dt;
+      const double d = (seen[i].position - predicted).norm();
+      if (d > options_.reacquire_distance) continue;
+      const bool near = o.visible && d <= options_.match_distance + o.velocity.norm() * dt;
+      pairs.push_back({!near, d, i, j});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.far != b.far ? !a.far : a.distance < b.distance;
+  });
+  std::vector<int> object_of(seen.size(), -1);
+  std::vector<bool> taken(objects_.size(), false);
+  for (const Pair& p : pairs) {
+    if (object_of[p.observation] >= 0 || taken[p.object]) continue;
+    object_of[p.observation] = static_cast<int>(p.object);
+    taken[p.object] = true;
+  }
+  for (auto& o : objects_) o.visible = false;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    const Observation& s = seen[i];
+    if (object_of[i] < 0) {
+      PerceivedObject o;
+      o.id = next_id_++;
+      o.kind = s.kind.empty() ? "thing" : s.kind;
+      auto it = std::find_if(kind_counts_.begin(), kind_counts_.end(),
+                             [&](const auto& k) { return k.first == o.kind; });
+      if (it == kind_counts_.end()) it = kind_counts_.insert(kind_counts_.end(), {o.kind, 0});
+      o.name = o.kind + "-" + std::to_string(++it->second);
+      o.position = s.position;
+      o.first_seen = now;
+      object_of[i] = static_cast<int>(objects_.size());
+      objects_.push_back(std::move(o));
+    }
+    PerceivedObject& o = objects_[static_cast<std::size_t>(object_of[i])];
+    if (o.frames_seen > 0 && now - o.last_seen <= 2 * dt) {
+      o.velocity = 0.5 * o.velocity + 0.5 * (s.position - o.position) / (now - o.last_seen);
+    } else {
+      o.velocity.setZero();
+    }
+    o.position = s.position;
+    // A partial view can look like another kind; a larger view is more telling.
+    if (s.features.facets >= o.features.facets || o.kind == "thing") {
+      if (!s.kind.empty()) o.kind = s.kind;
+      o.features = s.features;
+    }
+    o.last_seen = now;
+    o.visible = true;
+    ++o.frames_seen;
+  }
+  // Unseen objects coast to a stop, and are forgotten after a while.
+  for (auto& o : objects_) {
+    if (!o.visible) o.velocity *= 0.5;
+  }
+  objects_.erase(std::remove_if(objects_.begin(), objects_.end(),
+                                [&](const PerceivedObject& o) {
+                                  return now - o.last_seen > options_.permanence_seconds;
+                                }),
+                 objects_.end());
+
+  held_ = -1;
+  if (percept.self().holding()) {
+    const Eigen::Vector3d hand(percept.self().hand().x(), percept.self().hand().y(),
+                               percept.self().hand().z());
+    double best = 0.4;
+    for (std::size_t j = 0; j < objects_.size(); ++j) {
+      const double d = (objects_[j].position - hand).norm();
+      if (objects_[j].visible && d < best) {
+        best = d;
+        held_ = static_cast<int>(j);
+      }
+    }
+  }
+}
+
+}  // namespace fetchworld::agent

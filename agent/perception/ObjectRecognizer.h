@@ -1,0 +1,62 @@
+#pragma once
+// Object recognition from polygon vision (section 3.1 of the paper): each
+// frame's polygons are clustered into bodies, described by shape features,
+// classified by the innate prototypes, and matched to persistent objects, so
+// that a thrown, bouncing ball stays one object and an object out of sight
+// for a while keeps its identity when it comes back (object permanence).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "agent/perception/Prototypes.h"
+#include "fetchworld.pb.h"
+
+namespace fetchworld::agent {
+
+struct RecognizerOptions {
+  double match_distance = 0.4;       // m, plus the distance the object's speed covers: preferred
+  double reacquire_distance = 3.0;   // m, the most an object may move between sightings
+  double permanence_seconds = 30.0;  // how long an unseen object is remembered
+  float colour_tolerance = 0.08f;    // per component, to be the same object
+};
+
+struct PerceivedObject {
+  int id = 0;
+  std::string name;  // "<kind>-<n>", the ConceptNode name
+  std::string kind;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  ShapeFeatures features;
+  double first_seen = 0;
+  double last_seen = 0;
+  bool visible = false;  // seen in the latest frame
+  int frames_seen = 0;
+};
+
+class ObjectRecognizer {
+ public:
+  explicit ObjectRecognizer(PrototypeSet prototypes, RecognizerOptions options = {});
+
+  // Updates the objects from one percept frame.
+  void update(const wire::Percept& percept);
+
+  // Every remembered object, visible or not.
+  const std::vector<PerceivedObject>& objects() const { return objects_; }
+  std::vector<const PerceivedObject*> visible() const;
+  const PerceivedObject* find(const std::string& name) const;
+  // The object carried at the avatar's hand, when proprioception says it holds one.
+  const PerceivedObject* held() const { return held_ >= 0 ? &objects_[held_] : nullptr; }
+
+ private:
+  PrototypeSet prototypes_;
+  RecognizerOptions options_;
+  std::vector<PerceivedObject> objects_;
+  std::vector<std::pair<std::string, int>> kind_counts_;
+  int next_id_ = 1;
+  int held_ = -1;
+  double last_time_ = 0;
+};
+
+}  // namespace fetchworld::agent

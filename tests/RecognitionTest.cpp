@@ -1,0 +1,221 @@
+// Tests agent/perception/ObjectRecognizer on frames the real world server's
+// default world produces (the simserver library, no sockets).
+#include <catch2/catch.hpp>
+
+#include <set>
+
+#include "agent/perception/ObjectRecognizer.h"
+#include "simserver/PerceptBuilder.h"
+#include "simserver/World.h"
+
+using namespace fetchworld;
+using Eigen::Vector3d;
+
+namespace {
+// The agent avatar's percept of the current frame.
+wire::Percept frame(sim::World& world, const sim::PerceptBuilder& builder, int agent) {
+  wire::Percept p;
+  p.set_time(world.time());
+  builder.addPolygonVision(agent, p);
+  builder.addProprioception(agent, p);
+  return p;
+}
+
+agent::PrototypeSet prototypes() {
+  return agent::PrototypeSet::load(FETCHWORLD_AGENT_DATA_DIR "/prototypes.json");
+}
+
+// How many objects and avatars the agent can see, from the server's own knowledge.
+int visibleBodies(const wire::Percept& p) {
+  std::set<std::tuple<float, float, float>> colours;
+  for (const auto& poly : p.polygons()) {
+    colours.insert({poly.colour().r(), poly.colour().g(), poly.colour().b()});
+  }
+  return static_cast<int>(colours.size());
+}
+
+// Turns the agent towards a point, stepping the world until it faces it.
+void face(sim::World& world, int agent, const Vector3d& point) {
+  const Vector3d me = world.avatarState(agent).position;
+  const double want = std::atan2(point.y() - me.y(), point.x() - me.x());
+  double turn = want - world.avatarYaw(agent);
+  while (turn > M_PI) turn -= 2 * M_PI;
+  while (turn < -M_PI) turn += 2 * M_PI;
+  world.turn(agent, turn, 1);
+  for (int i = 0; i < 150; ++i) world.step();
+}
+}  // namespace
+
+TEST_CASE("recognition finds the visible objects of the default world and their kinds") {
+  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
+  sim::World world(spec, 1);
+  sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  agent::ObjectRecognizer recognizer(prototypes());
+  face(world, dog, Vector3d(-2.6, 0, 0));  // the teacher and the ball at its feet
+  wire::Percept p = frame(world, builder, dog);
+  recognizer.update(p);
+  // Floor and walls are the room, not objects.
+  const int bodies = visibleBodies(p) - 2;
+  CHECK(static_cast<int>(recognizer.visible().size()) == bodies);
+  std::multiset<std::string> kinds;
+  for (const auto* o : recognizer.visible()) kinds.insert(o->kind);
+  INFO("kinds seen: " << [&] {
+    std::string s;
+    for (const auto* o : recognizer.visible())
+      s += o->name + " r=" + std::to_string(o->features.roundness) +
+           " f=" + std::to_string(o->features.facets) + " s=" + std::to_string(o->features.size) +
+           " h=" + std::to_string(o->features.height) + "; ";
+    return s;
+  }());
+  CHECK(kinds.count("ball") == 1);
+  CHECK(kinds.count("person") == 1);
+
+  // Everything else in the room, seen from the middle facing each way.
+  world.resetEpisode(-1);
+  std::set<std::string> all_kinds;
+  for (double angle : {0.0, 1.57, 3.14, -1.57}) {
+    face(world, dog, world.avatarState(dog).position + Vector3d(std::cos(angle), std::sin(angle), 0));
+    recognizer.update(frame(world, builder, dog));
+    for (const auto* o : recognizer.visible()) all_kinds.insert(o->kind);
+  }
+  CHECK(all_kinds.count("block") == 1);
+  CHECK(all_kinds.count("crate") == 1);
+  CHECK(all_kinds.count("can") == 1);
+  CHECK(all_kinds.count("thing") == 0);
+}
+
+TEST_CASE("a thrown, bouncing ball stays one object") {
+  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
+  sim::World world(spec, 1);
+  sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  const int teacher = world.findAvatar("teacher");
+  const int ball = world.findObject("ball");
+  // Stand back and watch the teacher throw along +x.
+  world.setObjectMotion(ball, Vector3d(-2.3, 0, 0.1), Vector3d::Zero());
+  agent::ObjectRecognizer recognizer(prototypes());
+  face(world, dog, Vector3d(0, 0, 0));
+  world.goTo(dog, Vector3d(-2, 3.5, 0), 0, 2);
+  for (int i = 0; i < 300; ++i) world.step();
+  face(world, dog, Vector3d(0, 0, 0));
+  recognizer.update(frame(world, builder, dog));
+  REQUIRE(world.throwObject(teacher, "ball", Vector3d(1, 0, 0.6), 5.0, 3).accepted());
+  std::set<std::string> names;
+  int frames_seen = 0, bounces = 0;
+  double last_vz = 0;
+  for (int f = 0; f < 40; ++f) {
+    world.advancePercept();
+    recognizer.update(frame(world, builder, dog));
+    const double vz = world.objectState(ball).velocity.z();
+    if (last_vz < -0.5 && vz > 0.5) ++bounces;
+    last_vz = vz;
+    for (const auto* o : recognizer.visible()) {
+      if (o->kind == "ball") {
+        names.insert(o->name);
+        ++frames_seen;
+        CHECK((o->position - world.objectState(ball).position).norm() < 0.15);
+      }
+    }
+  }
+  CHECK(bounces >= 1);
+  CHECK(frames_seen > 30);
+  CHECK(names.size() == 1);
+}
+
+TEST_CASE("an object out of sight for a while keeps its identity") {
+  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
+  sim::World world(spec, 1);
+  sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  agent::ObjectRecognizer recognizer(prototypes());
+  face(world, dog, Vector3d(-2.6, 0, 0));
+  recognizer.update(frame(world, builder, dog));
+  const agent::PerceivedObject* before = nullptr;
+  for (const auto* o : recognizer.visible()) {
+    if (o->kind == "ball") before = o;
+  }
+  REQUIRE(before);
+  const std::string name = before->name;
+  const std::size_t count = recognizer.objects().size();
+  // Turn away for two seconds, then back.
+  face(world, dog, Vector3d(4, 1.5, 0));
+  for (int f = 0; f < 20; ++f) {
+    world.advancePercept();
+    recognizer.update(frame(world, builder, dog));
+  }
+  CHECK(recognizer.find(name) != nullptr);
+  CHECK_FALSE(recognizer.find(name)->visible);
+  face(world, dog, Vector3d(-2.6, 0, 0));
+  recognizer.update(frame(world, builder, dog));
+  const agent::PerceivedObject* after = recognizer.find(name);
+  REQUIRE(after);
+  CHECK(after->visible);
+  // Looking the other way showed new objects, but the ball is not one of them.
+  int balls = 0;
+  for (const auto& o : recognizer.objects()) balls += o.kind == "ball";
+  CHECK(balls == 1);
+  CHECK(recognizer.objects().size() >= count);
+}
+
+TEST_CASE("the held object is the one at the hand") {
+  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
+  sim::World world(spec, 1);
+  sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  const int ball = world.findObject("ball");
+  world.setObjectMotion(ball, world.avatarState(dog).position + Vector3d(0, -0.6, -0.15),
+                        Vector3d::Zero());
+  for (int i = 0; i < 30; ++i) world.step();
+  REQUIRE(world.lift(dog, world.objectState(ball).position, 1).accepted());
+  world.step();
+  agent::ObjectRecognizer recognizer(prototypes());
+  recognizer.update(frame(world, builder, dog));
+  REQUIRE(recognizer.held() != nullptr);
+  CHECK(recognizer.held()->kind == "ball");
+}
+
+TEST_CASE("prototype files with mistakes name the file and the field") {
+  CHECK_THROWS_WITH(agent::PrototypeSet::parse(R"({"prototypes": [{"kind": "x", "size": [2, 1]}]})",
+                                               "p.json"),
+                    "p.json: prototypes[0].size: expected [low, high] with low <= high");
+  CHECK_THROWS_WITH(agent::PrototypeSet::parse(R"({"prototypes": []})", "p.json"),
+                    "p.json: prototypes: expected at least one prototype");
+  CHECK_THROWS_WITH(agent::PrototypeSet::parse(R"({"prototypes": [{"knd": "x"}]})", "p.json"),
+                    "p.json: prototypes[0].knd: unknown field");
+}
+
+TEST_CASE("identity is kept through a short occlusion") {
+  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
+  sim::World world(spec, 1);
+  sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  const int ball = world.findObject("ball");
+  const int crate = world.findObject("crate");
+  // The ball 2.5 m in front of the dog, then the crate slides in between.
+  const Vector3d me = world.avatarState(dog).position;
+  world.setObjectMotion(ball, me + Vector3d(0, -2.5, -0.15), Vector3d::Zero());
+  for (int i = 0; i < 20; ++i) world.step();
+  agent::ObjectRecognizer recognizer(prototypes());
+  recognizer.update(frame(world, builder, dog));
+  std::string name;
+  for (const auto* o : recognizer.visible()) {
+    if (o->kind == "ball") name = o->name;
+  }
+  REQUIRE_FALSE(name.empty());
+  world.setObjectMotion(crate, me + Vector3d(0, -1.3, 0.0), Vector3d::Zero());
+  for (int f = 0; f < 10; ++f) {
+    world.advancePercept();
+    const wire::Percept p = frame(world, builder, dog);
+    recognizer.update(p);
+    CHECK_FALSE(recognizer.find(name)->visible);  // hidden behind the crate
+  }
+  world.setObjectMotion(crate, Vector3d(2, 3, 0.25), Vector3d::Zero());
+  world.advancePercept();
+  recognizer.update(frame(world, builder, dog));
+  REQUIRE(recognizer.find(name));
+  CHECK(recognizer.find(name)->visible);
+  int balls = 0;
+  for (const auto& o : recognizer.objects()) balls += o.kind == "ball";
+  CHECK(balls == 1);
+}
