@@ -13,6 +13,9 @@ add_library(fetchworld_agent STATIC
   pln/TrajectoryPrinter.cpp
   perception/Prototypes.cpp
   perception/ObjectRecognizer.cpp
+  perception/PerceptualPredicates.cpp
+  events/EventStore.cpp
+  mining/TemporalMiner.cpp
 )
 target_include_directories(fetchworld_agent PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fetchworld_agent PUBLIC

@@ -4,7 +4,9 @@
 
 #include <set>
 
+#include "agent/events/EventStore.h"
 #include "agent/perception/ObjectRecognizer.h"
+#include "agent/perception/PerceptualPredicates.h"
 #include "simserver/PerceptBuilder.h"
 #include "simserver/World.h"
 
@@ -75,7 +77,8 @@ TEST_CASE("recognition finds the visible objects of the default world and their 
   world.resetEpisode(-1);
   std::set<std::string> all_kinds;
   for (double angle : {0.0, 1.57, 3.14, -1.57}) {
-    face(world, dog, world.avatarState(dog).position + Vector3d(std::cos(angle), std::sin(angle), 0));
+    face(world, dog,
+         world.avatarState(dog).position + Vector3d(std::cos(angle), std::sin(angle), 0));
     recognizer.update(frame(world, builder, dog));
     for (const auto* o : recognizer.visible()) all_kinds.insert(o->kind);
   }
@@ -176,9 +179,9 @@ TEST_CASE("the held object is the one at the hand") {
 }
 
 TEST_CASE("prototype files with mistakes name the file and the field") {
-  CHECK_THROWS_WITH(agent::PrototypeSet::parse(R"({"prototypes": [{"kind": "x", "size": [2, 1]}]})",
-                                               "p.json"),
-                    "p.json: prototypes[0].size: expected [low, high] with low <= high");
+  CHECK_THROWS_WITH(
+      agent::PrototypeSet::parse(R"({"prototypes": [{"kind": "x", "size": [2, 1]}]})", "p.json"),
+      "p.json: prototypes[0].size: expected [low, high] with low <= high");
   CHECK_THROWS_WITH(agent::PrototypeSet::parse(R"({"prototypes": []})", "p.json"),
                     "p.json: prototypes: expected at least one prototype");
   CHECK_THROWS_WITH(agent::PrototypeSet::parse(R"({"prototypes": [{"knd": "x"}]})", "p.json"),
@@ -218,4 +221,78 @@ TEST_CASE("identity is kept through a short occlusion") {
   int balls = 0;
   for (const auto& o : recognizer.objects()) balls += o.kind == "ball";
   CHECK(balls == 1);
+}
+
+TEST_CASE("perceptual predicates turn frames into events on the timeline") {
+  using namespace fetchworld::agent;
+  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
+  sim::World world(spec, 1);
+  sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  const int teacher = world.findAvatar("teacher");
+  const int ball = world.findObject("ball");
+  AtomSpace space;
+  EventStore events;
+  ObjectRecognizer recognizer(prototypes());
+  PredicateEvaluator predicates(PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json"),
+                                space, events);
+  auto tick = [&] {
+    world.advancePercept();
+    wire::Percept p = frame(world, builder, dog);
+    const sim::AvatarInbox inbox = world.takeInbox(dog);
+    for (const auto& s : inbox.statuses) *p.add_statuses() = s;
+    for (const auto& r : inbox.rewards) *p.add_rewards() = r;
+    for (const auto& h : inbox.heard) *p.add_heard() = h;
+    recognizer.update(p);
+    predicates.update(p, recognizer);
+  };
+  world.setObjectMotion(ball, world.avatarState(dog).position + Vector3d(0, -2, -0.15),
+                        Vector3d::Zero());
+  tick();
+  const PerceivedObject* seen = nullptr;
+  for (const auto* o : recognizer.visible()) {
+    if (o->kind == "ball") seen = o;
+  }
+  REQUIRE(seen);
+  const std::string ball_name = seen->name;
+  const Handle ball_node = space.findNode(AtomType::kConceptNode, ball_name);
+  REQUIRE(ball_node);
+  CHECK(space.findLink(AtomType::kInheritanceLink,
+                       {ball_node, space.findNode(AtomType::kConceptNode, "ball")}));
+  // goto the ball: try, doing (persistent), then done.
+  const Handle go = space.addLink(
+      AtomType::kExecutionLink, {space.addNode(AtomType::kGroundedSchemaNode, "goto"), ball_node});
+  world.goTo(dog, world.objectState(ball).position, 0, 7);
+  predicates.actionSent(7, go, world.time());
+  const Handle doing = predicates.evaluation("doing", {go});
+  CHECK(events.isOpen(doing));
+  for (int i = 0; i < 60 && events.isOpen(doing); ++i) tick();
+  CHECK_FALSE(events.isOpen(doing));
+  CHECK(events.latest(predicates.evaluation("done", {go})));
+  CHECK(events.latest(predicates.evaluation("try", {go})));
+  const Handle me = space.findNode(AtomType::kConceptNode, "me");
+  CHECK(events.isOpen(predicates.evaluation("near", {me, ball_node})));
+  // Lift: holding starts; a reward and a word arrive as instants.
+  REQUIRE(world.lift(dog, world.objectState(ball).position, 8).accepted());
+  world.reward(teacher, "dog", 1.0);
+  world.say(teacher, "fetch", 9);
+  tick();
+  CHECK(events.isOpen(predicates.evaluation("holding", {ball_node})));
+  CHECK(events.latest(predicates.evaluation("Reward", {})));
+  CHECK(events.latest(predicates.evaluation("TeacherSay", {predicates.objectNode("fetch")})));
+  REQUIRE(world.drop(dog, 10).accepted());
+  tick();
+  CHECK_FALSE(events.isOpen(predicates.evaluation("holding", {ball_node})));
+}
+
+TEST_CASE("predicate files with mistakes name the file and the field") {
+  using fetchworld::agent::PredicateSet;
+  CHECK_THROWS_WITH(
+      PredicateSet::parse(R"({"predicates": [{"name": "x", "source": "smell"}]})", "q.json"),
+      Catch::StartsWith("q.json: predicates[0].source: expected near_self, holding"));
+  CHECK_THROWS_WITH(
+      PredicateSet::parse(
+          R"({"predicates": [{"name": "a", "source": "reward"}, {"name": "b", "source": "reward"}]})",
+          "q.json"),
+      "q.json: predicates[1].source: 'reward' is already grounded by another predicate");
 }

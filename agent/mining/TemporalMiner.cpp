@@ -1,0 +1,422 @@
+#include "agent/mining/TemporalMiner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/pln/TemporalFormulas.h"
+#include "common/ConfigReader.h"
+
+namespace fetchworld::agent {
+
+struct TemporalMiner::Instance {
+  double activation = 0;  // when the antecedent became true (its last event started)
+  std::uint64_t seq = 0;  // that last event
+  double end = 0;
+  bool open = false;
+};
+
+struct TemporalMiner::Pattern : MinedPattern {
+  // Sequential matcher: the next element awaited, and the previous match.
+  std::size_t next = 0;
+  double previous_start = 0;
+  std::uint64_t previous_seq = 0;
+  std::vector<Instance> pending;
+};
+
+MinerOptions MinerOptions::parse(const std::string& json_text, const std::string& source) {
+  const nlohmann::json doc = ConfigReader::parseText(json_text, source);
+  if (!doc.is_object()) throw ConfigError(source, "", "expected a JSON object at the top level");
+  const ConfigReader r(doc, source);
+  r.allowOnly({"comment", "targets", "antecedents", "k", "lookback", "max_gap", "max_length",
+               "max_recent", "min_weight", "min_count", "min_gain", "min_z", "min_lift",
+               "simultaneity", "base_sample_period", "max_patterns"});
+  MinerOptions o;
+  auto names = [&](const std::string& key) {
+    std::vector<std::string> out;
+    if (!r.has(key)) return out;
+    const auto& v = r.json().at(key);
+    if (!v.is_array()) r.fail(key, "expected an array of predicate names");
+    for (const auto& n : v) {
+      if (!n.is_string()) r.fail(key, "expected an array of predicate names");
+      out.push_back(n.get<std::string>());
+    }
+    return out;
+  };
+  o.targets = names("targets");
+  if (o.targets.empty()) r.fail("targets", "expected at least one target predicate");
+  o.antecedents = names("antecedents");
+  auto positive = [&](const std::string& key, double fallback) {
+    const double v = r.number(key, fallback);
+    if (!(v > 0)) r.fail(key, "expected a positive number");
+    return v;
+  };
+  o.k = positive("k", o.k);
+  o.lookback = positive("lookback", o.lookback);
+  o.max_gap = positive("max_gap", o.max_gap);
+  o.max_length = static_cast<int>(positive("max_length", o.max_length));
+  if (o.max_length > 4) r.fail("max_length", "expected at most 4");
+  o.max_recent = static_cast<int>(positive("max_recent", o.max_recent));
+  if (o.max_recent > 10) r.fail("max_recent", "expected at most 10");
+  o.min_weight = positive("min_weight", o.min_weight);
+  if (o.min_weight >= 1) r.fail("min_weight", "expected a number below 1");
+  o.min_count = static_cast<int>(positive("min_count", o.min_count));
+  o.min_gain = r.number("min_gain", o.min_gain);
+  o.min_z = r.number("min_z", o.min_z);
+  o.min_lift = r.number("min_lift", o.min_lift);
+  o.simultaneity = positive("simultaneity", o.simultaneity);
+  o.base_sample_period = positive("base_sample_period", o.base_sample_period);
+  o.max_patterns = static_cast<std::size_t>(positive("max_patterns", 20000));
+  return o;
+}
+
+MinerOptions MinerOptions::load(const std::string& path) {
+  return parse(ConfigReader::loadFile(path).dump(), path);
+}
+
+TemporalMiner::TemporalMiner(AtomSpace& space, EventStore& events, MinerOptions options)
+    : space_(space), events_(events), options_(std::move(options)) {
+  events_.subscribe([this](const Event& e, EventStore::Change c) { onEvent(e, c); });
+}
+
+TemporalMiner::~TemporalMiner() = default;
+
+double TemporalMiner::horizon() const {
+  return options_.k * (1.0 / options_.min_weight - 1.0);
+}
+
+const std::string& TemporalMiner::predicateOf(Handle atom) const {
+  static const std::string none;
+  if (space_.type(atom) != AtomType::kEvaluationLink) return none;
+  const Handle p = space_.outgoing(atom, 0);
+  return space_.isNode(p) ? space_.name(p) : none;
+}
+
+bool TemporalMiner::isTarget(Handle atom) const {
+  const std::string& p = predicateOf(atom);
+  return std::find(options_.targets.begin(), options_.targets.end(), p) != options_.targets.end();
+}
+
+bool TemporalMiner::isAntecedent(Handle atom) const {
+  if (options_.antecedents.empty()) return true;
+  const std::string& p = predicateOf(atom);
+  return std::find(options_.antecedents.begin(), options_.antecedents.end(), p) !=
+         options_.antecedents.end();
+}
+
+void TemporalMiner::addInstance(Pattern& p, const Event& last, double activation) {
+  ++p.occurrences;
+  Instance i{activation, last.seq, last.end, last.open};
+  // A target that started in this same instant follows at once.
+  auto t = last_target_start_.find(p.target);
+  if (t != last_target_start_.end() && std::abs(t->second - activation) <= options_.simultaneity) {
+    p.weight_sum += 1.0;
+    ++p.resolved;
+    return;
+  }
+  p.pending.push_back(i);
+}
+
+void TemporalMiner::step(Pattern& p, const Event& e) {
+  if (p.simultaneous) {
+    // The other element holds at this event's start (or started with it).
+    const Handle other = e.atom == p.elements[0] ? p.elements[1] : p.elements[0];
+    const double sim = options_.simultaneity;
+    for (const Event* o : events_.of(other, e.start - sim, e.start + sim)) {
+      if (o->seq != e.seq && o->start <= e.start + sim) {
+        addInstance(p, e, e.start);
+        break;
+      }
+    }
+    return;
+  }
+  // A chain restarts when too much time passed since its previous event ended.
+  if (p.next > 0) {
+    const Event* prev = nullptr;
+    for (const Event* c : events_.of(p.elements[p.next - 1], p.previous_start, p.previous_start)) {
+      if (c->seq == p.previous_seq) prev = c;
+    }
+    const double prev_end = prev ? (prev->open ? e.start : prev->end) : p.previous_start;
+    if (e.start - prev_end > options_.max_gap) p.next = 0;
+  }
+  if (e.atom == p.elements[p.next] && (p.next == 0 || e.start > p.previous_start)) {
+    p.previous_start = e.start;
+    p.previous_seq = e.seq;
+    if (++p.next == p.elements.size()) {
+      addInstance(p, e, e.start);
+      p.next = 0;
+    }
+  } else if (p.next > 0 && e.atom == p.elements[0]) {
+    // A newer start of the chain replaces the older partial match.
+    p.previous_start = e.start;
+    p.previous_seq = e.seq;
+    p.next = 1;
+    if (p.elements.size() == 1) {
+      addInstance(p, e, e.start);
+      p.next = 0;
+    }
+  }
+}
+
+void TemporalMiner::resolveTarget(Pattern& p, double t) {
+  auto it = p.pending.begin();
+  while (it != p.pending.end()) {
+    if (it->activation > t + options_.simultaneity) {
+      ++it;
+      continue;
+    }
+    const double w = (it->open || t <= it->end)
+                         ? 1.0
+                         : pln::timeWeight({it->activation, it->end}, {t, t}, options_.k);
+    p.weight_sum += w;
+    ++p.resolved;
+    it = p.pending.erase(it);
+  }
+}
+
+void TemporalMiner::expire(Pattern& p, double now) {
+  auto it = p.pending.begin();
+  while (it != p.pending.end()) {
+    if (!it->open && now - it->end > horizon()) {
+      ++p.resolved;  // the target did not follow: evidence against
+      it = p.pending.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void TemporalMiner::onEvent(const Event& e, EventStore::Change change) {
+  now_ = std::max(now_, e.start);
+  if (change == EventStore::Change::kEnded) {
+    auto it = by_element_.find(e.atom);
+    if (it == by_element_.end()) return;
+    for (Pattern* p : it->second) {
+      for (Instance& i : p->pending) {
+        if (i.seq == e.seq) {
+          i.end = e.end;
+          i.open = false;
+        }
+      }
+    }
+    return;
+  }
+  ++stats_.events;
+  if (isTarget(e.atom)) {
+    last_target_start_[e.atom] = e.start;
+    if (auto it = by_target_.find(e.atom); it != by_target_.end()) {
+      for (Pattern* p : it->second) resolveTarget(*p, e.start);
+    }
+    if (auto b = base_.find(e.atom); b != base_.end()) resolveTarget(*b->second, e.start);
+    new_targets_.emplace_back(e.atom, e.start);
+  }
+  if (auto it = by_element_.find(e.atom); it != by_element_.end()) {
+    for (Pattern* p : it->second) {
+      if (!p->rejected) step(*p, e);
+    }
+  }
+}
+
+void TemporalMiner::create(bool simultaneous, std::vector<Handle> elements, Handle target) {
+  if (known_.count({target, elements, simultaneous})) return;
+  if (patterns_.size() >= options_.max_patterns) return;
+  auto p = std::make_unique<Pattern>();
+  p->simultaneous = simultaneous;
+  p->elements = std::move(elements);
+  p->target = target;
+  Pattern& ref = *p;
+  known_[{target, ref.elements, simultaneous}] = &ref;
+  patterns_.push_back(std::move(p));
+  std::vector<Handle> distinct = ref.elements;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  for (Handle h : distinct) by_element_[h].push_back(&ref);
+  by_target_[target].push_back(&ref);
+  ++stats_.candidates;
+  replay(ref);
+}
+
+void TemporalMiner::replay(Pattern& p) {
+  // The stored past, as if the pattern had been followed from the start.
+  const auto saved = last_target_start_;
+  last_target_start_.clear();
+  for (const Event& e : events_.events()) {
+    if (e.atom == p.target) {
+      resolveTarget(p, e.start);
+      last_target_start_[p.target] = e.start;
+    }
+    if (std::find(p.elements.begin(), p.elements.end(), e.atom) != p.elements.end()) {
+      // The event as it was then: open only if it still is.
+      step(p, e);
+    }
+    expire(p, e.start);
+  }
+  last_target_start_ = saved;
+}
+
+void TemporalMiner::propose(Handle target, double start) {
+  // The latest distinct antecedent events up to the target's start.
+  std::vector<const Event*> recent;
+  std::vector<Handle> seen;
+  const auto window = events_.between(start - options_.lookback, start);
+  for (auto it = window.rbegin(); it != window.rend(); ++it) {
+    const Event* e = *it;
+    if (e->start > start || e->atom == target) continue;
+    if (!isAntecedent(e->atom)) continue;
+    if (std::find(seen.begin(), seen.end(), e->atom) != seen.end()) continue;
+    seen.push_back(e->atom);
+    recent.push_back(e);
+    if (static_cast<int>(recent.size()) >= options_.max_recent) break;
+  }
+  std::reverse(recent.begin(), recent.end());  // in order of start
+  const int n = static_cast<int>(recent.size());
+  // Ordered subsets of up to max_length events: SequentialAnd chains.
+  for (int mask = 1; mask < (1 << n); ++mask) {
+    if (__builtin_popcount(static_cast<unsigned>(mask)) > options_.max_length) continue;
+    std::vector<Handle> chain;
+    double last = -1e300;
+    bool ordered = true;
+    for (int i = 0; i < n; ++i) {
+      if (!(mask & (1 << i))) continue;
+      if (recent[i]->start <= last && !chain.empty()) ordered = false;
+      last = recent[i]->start;
+      chain.push_back(recent[i]->atom);
+    }
+    if (ordered) create(false, std::move(chain), target);
+  }
+  // Co-occurring pairs: SimultaneousAnd.
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const Event* a = recent[i];
+      const Event* b = recent[j];
+      const bool overlap = a->open || a->end >= b->start - options_.simultaneity;
+      if (!overlap) continue;
+      std::vector<Handle> pair = {a->atom, b->atom};
+      std::sort(pair.begin(), pair.end());
+      create(true, std::move(pair), target);
+    }
+  }
+}
+
+void TemporalMiner::evaluate(Pattern& p) {
+  if (p.resolved == 0 || p.rejected) return;
+  const double strength = p.weight_sum / static_cast<double>(p.resolved);
+  p.tv = TruthValue::fromCount(strength, static_cast<double>(p.resolved));
+  const double base = baseStrength(p.target);
+  const double gain = strength - base;
+  // The weights as Bernoulli trials at the base rate: the standard error at this count.
+  const double error =
+      std::sqrt(std::max(base * (1 - base), 0.01) / static_cast<double>(p.resolved));
+  if (p.elements.size() > 1) {
+    const double span = std::max(1.0, events_.lastTime() - events_.firstTime());
+    // The chance that an element holds within max_gap of a given moment.
+    auto chance = [&](Handle e) {
+      const EventSummary& s = events_.summary(e);
+      const double gap = p.simultaneous ? 2 * options_.simultaneity : options_.max_gap;
+      return std::min(1.0, (s.duration + static_cast<double>(s.count) * gap) / span);
+    };
+    p.lift = 1e300;
+    for (std::size_t i = 0; i < p.elements.size(); ++i) {
+      std::vector<Handle> rest = p.elements;
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+      double rest_occurrences;
+      if (auto it = known_.find({p.target, rest, p.simultaneous && rest.size() > 1});
+          it != known_.end()) {
+        rest_occurrences = static_cast<double>(it->second->occurrences);
+      } else if (rest.size() == 1) {
+        rest_occurrences = static_cast<double>(events_.summary(rest[0]).count);
+      } else {
+        // Not followed: its parts taken as independent.
+        rest_occurrences = static_cast<double>(events_.summary(rest[0]).count);
+        for (std::size_t j = 1; j < rest.size(); ++j) rest_occurrences *= chance(rest[j]);
+      }
+      const double expected = std::max(rest_occurrences * chance(p.elements[i]), 1e-9);
+      p.lift = std::min(p.lift, static_cast<double>(p.occurrences) / expected);
+    }
+  } else {
+    p.lift = 0;
+  }
+  const bool conjunction_ok = p.elements.size() == 1 || p.lift >= options_.min_lift;
+  p.surviving = static_cast<int>(p.resolved) >= options_.min_count && gain >= options_.min_gain &&
+                gain >= options_.min_z * error && conjunction_ok;
+  if (p.surviving) {
+    if (!p.implication) {
+      p.implication =
+          space_.addLink(AtomType::kPredictiveImplicationLink, {antecedentAtom(p), p.target});
+      ++stats_.implications;
+    }
+    space_.setTruthValue(p.implication, p.tv);
+  } else if (p.implication) {
+    space_.setTruthValue(p.implication, p.tv);  // the evidence stays in the atom
+  }
+  // Clearly unpredictive after plenty of evidence: stop following it.
+  if (!p.implication && static_cast<int>(p.resolved) >= 4 * options_.min_count &&
+      gain < options_.min_gain / 2) {
+    p.rejected = true;
+    p.pending.clear();
+  }
+}
+
+Handle TemporalMiner::antecedentAtom(const MinedPattern& p) {
+  if (p.elements.size() == 1) return p.elements[0];
+  return space_.addLink(
+      p.simultaneous ? AtomType::kSimultaneousAndLink : AtomType::kSequentialAndLink, p.elements);
+}
+
+void TemporalMiner::advance(double now) {
+  now_ = std::max(now_, now);
+  // Random moments for the base rate of each target seen so far.
+  while (next_base_sample_ <= now) {
+    for (auto& [target, base] : base_) {
+      Event moment;
+      moment.start = moment.end = next_base_sample_;
+      addInstance(*base, moment, next_base_sample_);
+    }
+    next_base_sample_ += options_.base_sample_period;
+  }
+  auto targets = std::move(new_targets_);
+  new_targets_.clear();
+  for (const auto& [target, start] : targets) {
+    if (!base_.count(target)) {
+      auto b = std::make_unique<Pattern>();
+      b->target = target;
+      base_[target] = std::move(b);
+    }
+    propose(target, start);
+  }
+  for (auto& [target, base] : base_) {
+    expire(*base, now);
+    if (base->resolved > 0)
+      base->tv = TruthValue::fromCount(base->weight_sum / base->resolved, base->resolved);
+  }
+  for (auto& p : patterns_) {
+    if (p->rejected) continue;
+    expire(*p, now);
+    evaluate(*p);
+  }
+}
+
+double TemporalMiner::baseStrength(Handle target) const {
+  auto it = base_.find(target);
+  if (it == base_.end() || it->second->resolved == 0) return 0.0;
+  return it->second->weight_sum / static_cast<double>(it->second->resolved);
+}
+
+std::vector<const MinedPattern*> TemporalMiner::surviving() const {
+  std::vector<const MinedPattern*> out;
+  for (const auto& p : patterns_) {
+    if (p->surviving) out.push_back(p.get());
+  }
+  return out;
+}
+
+const MinedPattern* TemporalMiner::find(const std::vector<Handle>& elements, Handle target,
+                                        bool simultaneous) const {
+  for (const auto& p : patterns_) {
+    if (p->target == target && p->elements == elements && p->simultaneous == simultaneous) {
+      return p.get();
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace fetchworld::agent

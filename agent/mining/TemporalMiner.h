@@ -1,0 +1,129 @@
+#pragma once
+// The temporal conjunction miner of section 4 of the paper: greedy and
+// online. When a target event starts (Reward, holding X, ...), the events just
+// before it propose candidate antecedents: single events, SimultaneousAnd pairs
+// of co-occurring events, and SequentialAnd chains of up to four events. Each
+// candidate is then followed over the whole timeline (back-filled from the
+// event store, then online): every time it occurs, the miner waits for the
+// target and weighs the wait with w = k / (diff + k), so the strength is the
+// time-weighted frequency with which the target followed, and the count is the
+// number of occurrences, the times the target did not follow included.
+//
+// A candidate survives, and becomes a PredictiveImplication in the AtomSpace,
+// when it has been seen at least min_count times, predicts the target by at
+// least min_gain better than a random moment does (the base rate), by at least
+// min_z standard errors (so that a few lucky occurrences do not count), and, for a
+// conjunction, occurs at least min_lift times as often as its parts would
+// together by chance: for each way of splitting off one event, the rest's
+// occurrences times the chance of that event falling within max_gap of them.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <vector>
+
+#include "agent/atoms/AtomSpace.h"
+#include "agent/events/EventStore.h"
+
+namespace fetchworld::agent {
+
+struct MinerOptions {
+  std::vector<std::string> targets;      // predicates whose events are consequents
+  std::vector<std::string> antecedents;  // predicates allowed in antecedents; empty: all
+  double k = 1.0;                        // seconds, of the time weight k / (diff + k)
+  double lookback = 30.0;    // seconds before a target in which events propose candidates
+  double max_gap = 2.0;      // seconds between one chained event's end and the next's start
+  int max_length = 4;        // events in a SequentialAnd
+  int max_recent = 6;        // latest distinct events before a target that propose candidates
+  double min_weight = 0.05;  // an occurrence not followed while w is above this failed
+  int min_count = 10;
+  double min_gain = 0.2;            // strength above the base rate
+  double min_z = 3.0;               // that gain in standard errors of the base rate at this count
+  double min_lift = 2.0;            // conjunction frequency over chance
+  double simultaneity = 0.05;       // seconds within which two instants co-occur
+  double base_sample_period = 1.0;  // seconds between the random moments of the base rate
+  std::size_t max_patterns = 20000;
+
+  // Throws ConfigError naming the file and field.
+  static MinerOptions load(const std::string& path);
+  static MinerOptions parse(const std::string& json_text, const std::string& source);
+};
+
+struct MinedPattern {
+  bool simultaneous = false;  // SimultaneousAnd of two; else a SequentialAnd chain (or one event)
+  std::vector<Handle> elements;
+  Handle target;
+  TruthValue tv;  // of PredictiveImplication(antecedent, target)
+  double weight_sum = 0;
+  std::uint64_t resolved = 0;  // occurrences whose outcome is known
+  std::uint64_t occurrences = 0;
+  double lift = 0;     // occurrences over those expected by chance (conjunctions)
+  Handle implication;  // written to the AtomSpace once it survives
+  bool surviving = false;
+  bool rejected = false;  // clearly unpredictive: no longer followed
+};
+
+struct MinerStats {
+  std::uint64_t events = 0;
+  std::uint64_t candidates = 0;
+  std::uint64_t implications = 0;  // patterns written to the AtomSpace
+};
+
+class TemporalMiner {
+ public:
+  // Subscribes to `events`; call advance() once per frame, after the frame's events.
+  TemporalMiner(AtomSpace& space, EventStore& events, MinerOptions options);
+  ~TemporalMiner();
+  TemporalMiner(const TemporalMiner&) = delete;
+  TemporalMiner& operator=(const TemporalMiner&) = delete;
+
+  void advance(double now);
+
+  std::vector<const MinedPattern*> surviving() const;
+  const MinedPattern* find(const std::vector<Handle>& elements, Handle target,
+                           bool simultaneous = false) const;
+  // The strength with which the target follows a random moment.
+  double baseStrength(Handle target) const;
+  std::size_t patternCount() const { return patterns_.size(); }
+  const MinerStats& stats() const { return stats_; }
+  // The antecedent atom of a pattern: the event, or its SequentialAnd / SimultaneousAnd.
+  Handle antecedentAtom(const MinedPattern& p);
+
+ private:
+  struct Pattern;
+  struct Instance;
+
+  void onEvent(const Event& e, EventStore::Change change);
+  void step(Pattern& p, const Event& e);
+  void resolveTarget(Pattern& p, double target_start);
+  void addInstance(Pattern& p, const Event& last, double activation);
+  void expire(Pattern& p, double now);
+  void evaluate(Pattern& p);
+  void propose(Handle target, double start);
+  void create(bool simultaneous, std::vector<Handle> elements, Handle target);
+  void replay(Pattern& p);
+  bool isTarget(Handle atom) const;
+  bool isAntecedent(Handle atom) const;
+  const std::string& predicateOf(Handle atom) const;
+  double horizon() const;
+
+  AtomSpace& space_;
+  EventStore& events_;
+  MinerOptions options_;
+  MinerStats stats_;
+  std::vector<std::unique_ptr<Pattern>> patterns_;
+  std::unordered_map<Handle, std::vector<Pattern*>> by_element_;
+  std::unordered_map<Handle, std::vector<Pattern*>> by_target_;
+  std::unordered_map<Handle, std::unique_ptr<Pattern>> base_;  // per target: random moments
+  using Key = std::tuple<Handle, std::vector<Handle>, bool>;   // target, elements, simultaneous
+  std::map<Key, Pattern*> known_;
+  std::vector<std::pair<Handle, double>> new_targets_;  // target starts of this frame
+  std::unordered_map<Handle, double> last_target_start_;
+  double next_base_sample_ = 0;
+  double now_ = 0;
+};
+
+}  // namespace fetchworld::agent

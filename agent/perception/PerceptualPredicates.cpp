@@ -1,0 +1,164 @@
+#include "agent/perception/PerceptualPredicates.h"
+
+#include "common/ConfigReader.h"
+
+namespace fetchworld::agent {
+namespace {
+
+struct SourceName {
+  const char* name;
+  PredicateSource source;
+};
+constexpr SourceName kSources[] = {
+    {"near_self", PredicateSource::kNearSelf},
+    {"holding", PredicateSource::kHolding},
+    {"moving", PredicateSource::kMoving},
+    {"heard", PredicateSource::kHeard},
+    {"reward", PredicateSource::kReward},
+    {"action_tried", PredicateSource::kActionTried},
+    {"action_done", PredicateSource::kActionDone},
+    {"action_running", PredicateSource::kActionRunning},
+};
+
+Eigen::Vector3d vec(const wire::Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+}  // namespace
+
+const PredicateDefinition* PredicateSet::bySource(PredicateSource s) const {
+  for (const auto& p : predicates) {
+    if (p.source == s) return &p;
+  }
+  return nullptr;
+}
+
+PredicateSet PredicateSet::parse(const std::string& json_text, const std::string& source) {
+  const nlohmann::json doc = ConfigReader::parseText(json_text, source);
+  if (!doc.is_object()) throw ConfigError(source, "", "expected a JSON object at the top level");
+  const ConfigReader r(doc, source);
+  r.allowOnly({"comment", "self", "predicates"});
+  PredicateSet set;
+  set.self = r.string("self", set.self);
+  std::vector<std::string> names;
+  for (const auto& s : kSources) names.push_back(s.name);
+  for (const ConfigReader& p : r.array("predicates")) {
+    p.allowOnly({"name", "source", "distance", "speed"});
+    PredicateDefinition d;
+    d.name = p.string("name");
+    if (d.name.empty()) p.fail("name", "expected a non-empty name");
+    const std::string src = p.choice("source", names);
+    for (const auto& s : kSources) {
+      if (src == s.name) d.source = s.source;
+    }
+    if (set.bySource(d.source))
+      p.fail("source", "'" + src + "' is already grounded by another predicate");
+    if (d.source == PredicateSource::kNearSelf) d.threshold = p.number("distance", 1.0);
+    if (d.source == PredicateSource::kMoving) d.threshold = p.number("speed", 0.3);
+    set.predicates.push_back(std::move(d));
+  }
+  return set;
+}
+
+PredicateSet PredicateSet::load(const std::string& path) {
+  return parse(ConfigReader::loadFile(path).dump(), path);
+}
+
+PredicateEvaluator::PredicateEvaluator(PredicateSet predicates, AtomSpace& space,
+                                       EventStore& events)
+    : predicates_(std::move(predicates)), space_(space), events_(events) {
+  self_ = space_.addNode(AtomType::kConceptNode, predicates_.self);
+}
+
+Handle PredicateEvaluator::objectNode(const std::string& name) {
+  return space_.addNode(AtomType::kConceptNode, name);
+}
+
+Handle PredicateEvaluator::evaluation(const std::string& predicate, std::vector<Handle> arguments) {
+  std::vector<Handle> out = {space_.addNode(AtomType::kPredicateNode, predicate)};
+  if (arguments.size() > 1) {
+    out.push_back(space_.addLink(AtomType::kListLink, std::move(arguments)));
+  } else if (arguments.size() == 1) {
+    out.push_back(arguments[0]);
+  }
+  return space_.addLink(AtomType::kEvaluationLink, std::move(out));
+}
+
+void PredicateEvaluator::settle(PredicateSource source, const std::unordered_set<Handle>& now_true,
+                                double time) {
+  auto& was = true_[static_cast<int>(source)];
+  for (Handle h : was) {
+    if (!now_true.count(h)) events_.end(h, time);
+  }
+  for (Handle h : now_true) {
+    if (!was.count(h)) events_.begin(h, time);
+  }
+  was = now_true;
+}
+
+void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& objects) {
+  const double t = p.time();
+  // Each object is a ConceptNode; its kind is knowledge about it.
+  for (const auto* o : objects.visible()) {
+    const Handle kind = space_.addNode(AtomType::kConceptNode, o->kind);
+    const Handle is = space_.addLink(AtomType::kInheritanceLink, {objectNode(o->name), kind});
+    if (space_.truthValue(is).isUnknown()) space_.setTruthValue(is, {1.0, 0.9});
+  }
+  const Eigen::Vector3d me = vec(p.self().position());
+  if (const auto* d = predicates_.bySource(PredicateSource::kNearSelf)) {
+    std::unordered_set<Handle> now;
+    for (const auto* o : objects.visible()) {
+      if ((o->position - me).head<2>().norm() <= d->threshold) {
+        now.insert(evaluation(d->name, {self_, objectNode(o->name)}));
+      }
+    }
+    settle(PredicateSource::kNearSelf, now, t);
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kHolding)) {
+    std::unordered_set<Handle> now;
+    if (const auto* held = objects.held())
+      now.insert(evaluation(d->name, {objectNode(held->name)}));
+    settle(PredicateSource::kHolding, now, t);
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kMoving)) {
+    std::unordered_set<Handle> now;
+    for (const auto* o : objects.visible()) {
+      if (o->velocity.norm() > d->threshold) now.insert(evaluation(d->name, {objectNode(o->name)}));
+    }
+    settle(PredicateSource::kMoving, now, t);
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kHeard)) {
+    for (const auto& h : p.heard()) events_.instant(evaluation(d->name, {objectNode(h.text())}), t);
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kReward)) {
+    for (const auto& r : p.rewards()) {
+      if (r.value() > 0) events_.instant(evaluation(d->name, {}), t);
+    }
+  }
+  for (const auto& s : p.statuses()) {
+    if (s.state() == wire::ACTION_STARTED) continue;
+    auto it = sent_.find(s.request_id());
+    if (it == sent_.end()) continue;
+    if (it->second.running) events_.end(it->second.running, t);
+    if (s.state() == wire::ACTION_DONE) {
+      if (const auto* d = predicates_.bySource(PredicateSource::kActionDone)) {
+        events_.instant(evaluation(d->name, {it->second.execution}), t);
+      }
+    }
+    sent_.erase(it);
+  }
+}
+
+void PredicateEvaluator::actionSent(std::uint64_t request_id, Handle execution, double time) {
+  if (const auto* d = predicates_.bySource(PredicateSource::kActionTried)) {
+    events_.instant(evaluation(d->name, {execution}), time);
+  }
+  Sent sent{execution, Handle()};
+  if (const auto* d = predicates_.bySource(PredicateSource::kActionRunning)) {
+    sent.running = evaluation(d->name, {execution});
+    events_.begin(sent.running, time);
+  }
+  sent_[request_id] = sent;
+}
+
+}  // namespace fetchworld::agent

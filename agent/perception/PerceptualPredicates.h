@@ -1,0 +1,78 @@
+#pragma once
+// Perceptual predicates (section 4 of the paper), declared in a data file and
+// evaluated each frame into events on the timeline: near(me, X), holding(X),
+// moving(X) and running actions are persistent; speech, reward, tried and
+// finished actions are instantaneous. The names come from the data file; the
+// code only knows the kinds of sensor that ground them.
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "agent/atoms/AtomSpace.h"
+#include "agent/events/EventStore.h"
+#include "agent/perception/ObjectRecognizer.h"
+#include "fetchworld.pb.h"
+
+namespace fetchworld::agent {
+
+enum class PredicateSource {
+  kNearSelf,       // persistent: an object within `distance` of the avatar
+  kHolding,        // persistent: the object at the hand while holding
+  kMoving,         // persistent: an object faster than `speed`
+  kHeard,          // instantaneous: a word heard
+  kReward,         // instantaneous: a reward percept
+  kActionTried,    // instantaneous: an action was sent
+  kActionDone,     // instantaneous: the world reported it done
+  kActionRunning,  // persistent: from sending until done or failed
+};
+
+struct PredicateDefinition {
+  std::string name;
+  PredicateSource source;
+  double threshold = 0;  // distance or speed
+};
+
+struct PredicateSet {
+  std::string self = "me";
+  std::vector<PredicateDefinition> predicates;
+
+  const PredicateDefinition* bySource(PredicateSource s) const;
+  // Throws ConfigError naming the file and field.
+  static PredicateSet load(const std::string& path);
+  static PredicateSet parse(const std::string& json_text, const std::string& source);
+};
+
+class PredicateEvaluator {
+ public:
+  PredicateEvaluator(PredicateSet predicates, AtomSpace& space, EventStore& events);
+
+  // Evaluates the frame's predicates: persistent ones that became true begin
+  // an event, those that stopped end theirs; instantaneous ones are recorded.
+  void update(const wire::Percept& percept, const ObjectRecognizer& objects);
+
+  // The agent sent an action, (ExecutionLink (GroundedSchemaNode name) args...).
+  void actionSent(std::uint64_t request_id, Handle execution, double time);
+
+  // (EvaluationLink (PredicateNode name) args...), added to the space.
+  Handle evaluation(const std::string& predicate, std::vector<Handle> arguments);
+  Handle objectNode(const std::string& name);
+
+ private:
+  void settle(PredicateSource source, const std::unordered_set<Handle>& now_true, double time);
+
+  PredicateSet predicates_;
+  AtomSpace& space_;
+  EventStore& events_;
+  Handle self_;
+  std::unordered_map<int, std::unordered_set<Handle>> true_;  // by source
+  struct Sent {
+    Handle execution;
+    Handle running;  // the open action_running event's atom, if that predicate exists
+  };
+  std::unordered_map<std::uint64_t, Sent> sent_;
+};
+
+}  // namespace fetchworld::agent
