@@ -4,9 +4,8 @@
 #include <cmath>
 
 #include <Eigen/Geometry>
-#include <map>
 #include <numeric>
-#include <tuple>
+#include <unordered_map>
 
 namespace fetchworld {
 namespace {
@@ -22,11 +21,25 @@ struct UnionFind {
 };
 
 // Corners of adjacent polygons are computed from the same mesh vertex, so they
-// agree to far below a millimetre.
-std::tuple<long, long, long, int, int, int> cornerKey(const wire::Vec3& c, const wire::Colour& k) {
+// agree to far below a millimetre: a corner's key is its position to 0.1 mm
+// and its colour to 1/1000, packed for hashing.
+struct CornerKey {
+  long x, y, z;
+  int colour;
+  bool operator==(const CornerKey&) const = default;
+};
+struct CornerKeyHash {
+  std::size_t operator()(const CornerKey& k) const {
+    std::size_t h = static_cast<std::size_t>(k.x) * 0x9e3779b97f4a7c15ull;
+    h ^= static_cast<std::size_t>(k.y) * 0xc2b2ae3d27d4eb4full + (h << 6);
+    h ^= static_cast<std::size_t>(k.z) * 0x165667b19e3779f9ull + (h >> 2);
+    return h ^ static_cast<std::size_t>(k.colour);
+  }
+};
+CornerKey cornerKey(const wire::Vec3& c, const wire::Colour& k) {
   auto q = [](double v) { return std::lround(v * 1e4); };
   auto qc = [](float v) { return static_cast<int>(std::lround(v * 1000)); };
-  return {q(c.x()), q(c.y()), q(c.z()), qc(k.r()), qc(k.g()), qc(k.b())};
+  return {q(c.x()), q(c.y()), q(c.z()), (qc(k.r()) * 1024 + qc(k.g())) * 1024 + qc(k.b())};
 }
 
 }  // namespace
@@ -34,7 +47,8 @@ std::tuple<long, long, long, int, int, int> cornerKey(const wire::Vec3& c, const
 std::vector<PolygonCluster> clusterPolygons(const wire::Percept& percept) {
   const int n = percept.polygons_size();
   UnionFind sets(n);
-  std::map<std::tuple<long, long, long, int, int, int>, int> first_with_corner;
+  std::unordered_map<CornerKey, int, CornerKeyHash> first_with_corner;
+  first_with_corner.reserve(static_cast<std::size_t>(n) * 3);
   for (int i = 0; i < n; ++i) {
     const auto& poly = percept.polygons(i);
     for (const auto& c : poly.corners()) {
@@ -42,12 +56,29 @@ std::vector<PolygonCluster> clusterPolygons(const wire::Percept& percept) {
       if (!inserted) sets.join(i, it->second);
     }
   }
-  std::map<int, PolygonCluster> by_root;
-  std::map<int, std::map<std::tuple<long, long, long, int, int, int>, Eigen::Vector3d>> corners;
+  // Each distinct corner once per cluster: the map's entries are exactly that.
+  std::unordered_map<int, std::size_t> index_of_root;
+  std::vector<PolygonCluster> out;
+  std::vector<Eigen::Vector3d> sums;
+  std::vector<int> corner_counts;
+  auto clusterOf = [&](int polygon) -> std::size_t {
+    const int root = sets.find(polygon);
+    auto [it, inserted] = index_of_root.emplace(root, out.size());
+    if (inserted) {
+      PolygonCluster c;
+      const auto& k = percept.polygons(polygon).colour();
+      c.colour = {k.r(), k.g(), k.b()};
+      c.min = Eigen::Vector3d::Constant(1e300);
+      c.max = Eigen::Vector3d::Constant(-1e300);
+      out.push_back(c);
+      sums.push_back(Eigen::Vector3d::Zero());
+      corner_counts.push_back(0);
+    }
+    return it->second;
+  };
   for (int i = 0; i < n; ++i) {
     const auto& poly = percept.polygons(i);
-    PolygonCluster& c = by_root[sets.find(i)];
-    c.colour = {poly.colour().r(), poly.colour().g(), poly.colour().b()};
+    PolygonCluster& c = out[clusterOf(i)];
     ++c.polygons;
     // Area of the (planar, convex) polygon as a fan of triangles.
     double area = 0;
@@ -61,22 +92,17 @@ std::vector<PolygonCluster> clusterPolygons(const wire::Percept& percept) {
     }
     c.area += area;
     c.largest_area = std::max(c.largest_area, area);
-    for (const auto& k : poly.corners()) {
-      corners[sets.find(i)][cornerKey(k, poly.colour())] = {k.x(), k.y(), k.z()};
-    }
   }
-  std::vector<PolygonCluster> out;
-  for (auto& [root, c] : by_root) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    c.min = Eigen::Vector3d::Constant(1e300);
-    c.max = Eigen::Vector3d::Constant(-1e300);
-    for (const auto& [key, p] : corners[root]) {
-      sum += p;
-      c.min = c.min.cwiseMin(p);
-      c.max = c.max.cwiseMax(p);
-    }
-    c.centroid = sum / static_cast<double>(corners[root].size());
-    out.push_back(c);
+  for (const auto& [key, polygon] : first_with_corner) {
+    const std::size_t ci = clusterOf(polygon);
+    const Eigen::Vector3d p(key.x * 1e-4, key.y * 1e-4, key.z * 1e-4);
+    sums[ci] += p;
+    ++corner_counts[ci];
+    out[ci].min = out[ci].min.cwiseMin(p);
+    out[ci].max = out[ci].max.cwiseMax(p);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].centroid = sums[i] / static_cast<double>(std::max(1, corner_counts[i]));
   }
   return out;
 }

@@ -12,9 +12,10 @@
 namespace fetchworld {
 
 struct PolygonCluster {
-  Eigen::Vector3f colour;
-  Eigen::Vector3d centroid;  // mean of the distinct corners
-  Eigen::Vector3d min, max;  // bounding box of the corners
+  Eigen::Vector3f colour = Eigen::Vector3f::Zero();
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // mean of the distinct corners
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();       // bounding box of the corners
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
   int polygons = 0;
   double area = 0;          // total area of the visible polygons
   double largest_area = 0;  // of the largest one

@@ -18,8 +18,10 @@ constexpr int kMaxContacts = 8;
 constexpr std::size_t kMaxTouchPerPercept = 16;
 constexpr double kEnergyPerMetre = 0.01;
 constexpr double kEnergyRecoveryPerSecond = 0.02;
-constexpr double kProgressEpsilon = 0.05;  // metres of progress that reset the blocked timer
-constexpr double kArriveFraction = 0.9;    // goto stops at this fraction of the reach
+constexpr double kProgressEpsilon = 0.05;   // metres of progress that reset the blocked timer
+constexpr double kArriveFraction = 0.9;     // goto stops at this fraction of the reach
+constexpr double kMaxAngularSpeed = 200.0;  // rad/s
+constexpr double kMaxLinearSpeed = 60.0;    // m/s
 
 // Geom user data says what a geom belongs to: kind in the high bits, index below.
 enum class GeomKind : std::uintptr_t { kStatic = 1, kObject = 2, kAvatar = 3 };
@@ -202,6 +204,8 @@ struct World::Impl {
       dGeomSetBody(b.geom, b.body);
       dGeomSetData(b.geom, geomTag(GeomKind::kObject, i));
       dBodySetAngularDamping(b.body, spec.physics.angular_damping);
+      // Bounds that no real throw reaches, so that a bad contact cannot spin a body to infinity.
+      dBodySetMaxAngularSpeed(b.body, kMaxAngularSpeed);
       resetObjectPose(static_cast<int>(i));
     }
 
@@ -555,7 +559,14 @@ struct World::Impl {
     for (std::size_t i = 0; i < objects.size(); ++i) {
       const dReal* p = dBodyGetPosition(objects[i].body);
       const dReal* v = dBodyGetLinearVel(objects[i].body);
-      if (!std::isfinite(p[0] + p[1] + p[2] + v[0] + v[1] + v[2])) {
+      const dReal* q = dBodyGetQuaternion(objects[i].body);
+      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (std::isfinite(speed) && speed > kMaxLinearSpeed) {
+        const double f = kMaxLinearSpeed / speed;
+        dBodySetLinearVel(objects[i].body, v[0] * f, v[1] * f, v[2] * f);
+      }
+      const double qn = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+      if (!std::isfinite(p[0] + p[1] + p[2] + v[0] + v[1] + v[2] + qn) || qn < 1e-6) {
         ++counters.nonfinite_resets;
         FW_LOG(kWarn, "world") << "object '" << objects[i].spec->name
                                << "' became non-finite; reset to its start pose";
@@ -639,7 +650,14 @@ void World::step() {
   dSpaceCollide(m.space, &m, &Impl::nearCallback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(m.space), reinterpret_cast<dGeomID>(m.static_space), &m,
                  &Impl::nearCallback);
-  if (!dWorldQuickStep(m.world, m.dt())) ++m.counters.step_failures;
+  try {
+    if (!dWorldQuickStep(m.world, m.dt())) ++m.counters.step_failures;
+  } catch (const std::runtime_error& e) {
+    // ODE reports a numerical blow-up through its debug handler; the bodies
+    // that went bad are put back below and the world goes on.
+    ++m.counters.step_failures;
+    FW_LOG(kWarn, "world") << "physics step " << m.steps << " failed: " << e.what();
+  }
   dJointGroupEmpty(m.contacts);
   ++m.steps;
   m.time = static_cast<double>(m.steps) * m.dt();
@@ -1004,6 +1022,9 @@ CommandResult World::place(int by_avatar, const std::string& object,
   }
   ObjectBody& ob = m.objects[o];
   if (ob.holder >= 0) m.release(ob.holder);
+  if (m.overlapsAt(ob.geom, position)) {
+    return CommandResult::reject(wire::REJECT_BAD_ARGUMENT, "that position is occupied");
+  }
   dBodySetPosition(ob.body, position.x(), position.y(), position.z());
   dBodySetLinearVel(ob.body, 0, 0, 0);
   dBodySetAngularVel(ob.body, 0, 0, 0);

@@ -156,6 +156,42 @@ void checkInside(const ConfigReader& r, const RoomSpec& room, const Eigen::Vecto
   }
 }
 
+// Axis-aligned bounds of a body at its start pose, its yaw taken into account.
+struct Bounds {
+  Eigen::Vector3d low, high;
+};
+Bounds bounds(const Eigen::Vector3d& position, const Eigen::Vector3d& extents, double yaw) {
+  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
+  const Eigen::Vector3d half(0.5 * (c * extents.x() + s * extents.y()),
+                             0.5 * (s * extents.x() + c * extents.y()), 0.5 * extents.z());
+  return {position - half, position + half};
+}
+
+// Bodies that start inside each other make ODE blow up on the first step.
+void checkOverlaps(const WorldSpec& w, const ConfigReader& r) {
+  constexpr double kSlack = 0.01;  // touching is fine: stacked crates
+  std::vector<std::pair<std::string, Bounds>> all;
+  for (std::size_t i = 0; i < w.objects.size(); ++i) {
+    const ObjectSpec& o = w.objects[i];
+    all.push_back({"objects[" + std::to_string(i) + "]", bounds(o.position, o.extents(), o.yaw)});
+  }
+  for (std::size_t i = 0; i < w.avatars.size(); ++i) {
+    const AvatarSpec& a = w.avatars[i];
+    all.push_back({"avatars[" + std::to_string(i) + "]", bounds(a.position, a.size, a.yaw)});
+  }
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const Bounds& a = all[i].second;
+      const Bounds& b = all[j].second;
+      if ((a.low.array() < b.high.array() - kSlack).all() &&
+          (b.low.array() < a.high.array() - kSlack).all()) {
+        throw ConfigError(r.file(), all[i].first + ".position",
+                          "overlaps " + all[j].first + " at the start");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 const char* shapeName(Shape shape) {
@@ -219,6 +255,7 @@ WorldSpec WorldSpec::parse(const std::string& json_text, const std::string& sour
     (w.avatars.back().role == AvatarRole::kTeacher ? teachers : agents)++;
   }
   if (teachers > 1) r.fail("avatars", "expected at most one teacher avatar");
+  checkOverlaps(w, r);
   if (agents == 0) r.fail("avatars", "expected at least one avatar with role 'agent'");
   return w;
 }

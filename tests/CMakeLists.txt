@@ -40,3 +40,6 @@ target_link_libraries(bench-world PRIVATE fetchworld_testsupport fetchworld_warn
 add_executable(bench-reasoning bench/bench_reasoning.cpp)
 target_include_directories(bench-reasoning PRIVATE ${CMAKE_CURRENT_BINARY_DIR} support)
 target_link_libraries(bench-reasoning PRIVATE fetchworld_agent fetchworld_warnings)
+
+add_executable(bench-perception bench/bench_perception.cpp)
+target_link_libraries(bench-perception PRIVATE fetchworld_agent fetchworld_simserver fetchworld_warnings)

@@ -1,6 +1,8 @@
 #include "agent/perception/ObjectRecognizer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <unordered_map>
 
 #include "common/PolygonClusters.h"
 
@@ -47,42 +49,77 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     seen.push_back({c.centroid, f, prototypes_.classify(f)});
   }
 
-  // Greedy assignment: first the pairs within each object's expected reach
-  // (where its speed could take it), nearest first; then, for what is left,
-  // any same-coloured object within the reacquisition distance, so that an
-  // object that jumps (taken into a hand, thrown) or comes back into view
-  // keeps its identity.
+  // Greedy assignment in two passes. First, near pairs: an object seen last
+  // frame and an observation within where its speed could take it, found
+  // through a grid so the cost stays linear. Then, for what is left, any
+  // same-coloured object within the reacquisition distance, so that an object
+  // that jumps (taken into a hand, thrown) or comes back into view keeps its
+  // identity. Nearest pairs first in each pass.
   struct Pair {
-    bool far;
     double distance;
     std::size_t observation;
     std::size_t object;
   };
-  std::vector<Pair> pairs;
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    for (std::size_t j = 0; j < objects_.size(); ++j) {
-      const PerceivedObject& o = objects_[j];
-      if ((o.features.colour - seen[i].features.colour).cwiseAbs().maxCoeff() >
-          options_.colour_tolerance) {
-        continue;
-      }
-      const Eigen::Vector3d predicted = o.position + o.velocity * dt;
-      const double d = (seen[i].position - predicted).norm();
-      if (d > options_.reacquire_distance) continue;
-      const bool near = o.visible && d <= options_.match_distance + o.velocity.norm() * dt;
-      pairs.push_back({!near, d, i, j});
+  auto sameColour = [&](const PerceivedObject& o, const Observation& s) {
+    return (o.features.colour - s.features.colour).cwiseAbs().maxCoeff() <=
+           options_.colour_tolerance;
+  };
+  auto predicted = [&](const PerceivedObject& o) -> Eigen::Vector3d {
+    return o.position + o.velocity * dt;
+  };
+  constexpr double kCell = 1.0;
+  auto cellOf = [](const Eigen::Vector3d& p) {
+    return std::pair<long, long>(std::lround(std::floor(p.x() / kCell)),
+                                 std::lround(std::floor(p.y() / kCell)));
+  };
+  struct CellHash {
+    std::size_t operator()(const std::pair<long, long>& c) const {
+      return static_cast<std::size_t>(c.first) * 73856093u ^
+             static_cast<std::size_t>(c.second) * 19349663u;
     }
+  };
+  std::unordered_map<std::pair<long, long>, std::vector<std::size_t>, CellHash> grid;
+  for (std::size_t j = 0; j < objects_.size(); ++j) {
+    if (objects_[j].visible) grid[cellOf(predicted(objects_[j]))].push_back(j);
   }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
-    return a.far != b.far ? !a.far : a.distance < b.distance;
-  });
   std::vector<int> object_of(seen.size(), -1);
   std::vector<bool> taken(objects_.size(), false);
-  for (const Pair& p : pairs) {
-    if (object_of[p.observation] >= 0 || taken[p.object]) continue;
-    object_of[p.observation] = static_cast<int>(p.object);
-    taken[p.object] = true;
+  auto assign = [&](std::vector<Pair>& pairs) {
+    std::sort(pairs.begin(), pairs.end(),
+              [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+    for (const Pair& p : pairs) {
+      if (object_of[p.observation] >= 0 || taken[p.object]) continue;
+      object_of[p.observation] = static_cast<int>(p.object);
+      taken[p.object] = true;
+    }
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    const auto [cx, cy] = cellOf(seen[i].position);
+    for (long dx = -1; dx <= 1; ++dx) {
+      for (long dy = -1; dy <= 1; ++dy) {
+        auto it = grid.find({cx + dx, cy + dy});
+        if (it == grid.end()) continue;
+        for (std::size_t j : it->second) {
+          const PerceivedObject& o = objects_[j];
+          if (!sameColour(o, seen[i])) continue;
+          const double d = (seen[i].position - predicted(o)).norm();
+          if (d <= options_.match_distance + o.velocity.norm() * dt) pairs.push_back({d, i, j});
+        }
+      }
+    }
   }
+  assign(pairs);
+  pairs.clear();
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (object_of[i] >= 0) continue;
+    for (std::size_t j = 0; j < objects_.size(); ++j) {
+      if (taken[j] || !sameColour(objects_[j], seen[i])) continue;
+      const double d = (seen[i].position - predicted(objects_[j])).norm();
+      if (d <= options_.reacquire_distance) pairs.push_back({d, i, j});
+    }
+  }
+  assign(pairs);
   for (auto& o : objects_) o.visible = false;
   for (std::size_t i = 0; i < seen.size(); ++i) {
     const Observation& s = seen[i];
