@@ -6,12 +6,22 @@
 
 namespace fetchworld {
 
-nlohmann::json ConfigReader::loadFile(const std::string& path) {
+std::string ConfigReader::readFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path, "", "cannot open the file");
   std::stringstream text;
   text << in.rdbuf();
-  return parseText(text.str(), path);
+  return text.str();
+}
+
+nlohmann::json ConfigReader::loadFile(const std::string& path) {
+  return parseText(readFile(path), path);
+}
+
+nlohmann::json ConfigReader::parseObject(const std::string& text, const std::string& source) {
+  nlohmann::json doc = parseText(text, source);
+  if (!doc.is_object()) throw ConfigError(source, "", "expected a JSON object at the top level");
+  return doc;
 }
 
 nlohmann::json ConfigReader::parseText(const std::string& text, const std::string& source) {

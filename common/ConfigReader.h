@@ -24,6 +24,10 @@ class ConfigReader {
   // Parses a file; a syntax error names the file and byte position.
   static nlohmann::json loadFile(const std::string& path);
   static nlohmann::json parseText(const std::string& text, const std::string& source);
+  // The text of a file; throws ConfigError when it cannot be read.
+  static std::string readFile(const std::string& path);
+  // parseText, also requiring an object at the top level.
+  static nlohmann::json parseObject(const std::string& text, const std::string& source);
 
   ConfigReader(const nlohmann::json& value, std::string file, std::string path = "");
 

@@ -70,6 +70,8 @@ void initOdeOnce() {
 enum class ActionKind { kNone, kGoto, kTurn, kStep, kSit };
 
 struct Action {
+  Action() = default;
+  Action(ActionKind k, const char* n, std::uint64_t id) : kind(k), request_id(id), name(n) {}
   ActionKind kind = ActionKind::kNone;
   std::uint64_t request_id = 0;
   std::string name;
@@ -292,9 +294,7 @@ struct World::Impl {
 
   // Reports an instantaneous action as started and done at once.
   void emitInstant(int a, const char* name, std::uint64_t request_id) {
-    Action act;
-    act.name = name;
-    act.request_id = request_id;
+    const Action act(ActionKind::kNone, name, request_id);
     emit(a, act, wire::ACTION_STARTED);
     emit(a, act, wire::ACTION_DONE);
   }
@@ -746,10 +746,7 @@ CommandResult World::goTo(int avatar, const Eigen::Vector3d& target, double time
     return CommandResult::reject(wire::REJECT_BAD_ARGUMENT,
                                  "timeout must be a non-negative number");
   }
-  Action act;
-  act.kind = ActionKind::kGoto;
-  act.request_id = request_id;
-  act.name = "goto";
+  Action act(ActionKind::kGoto, "goto", request_id);
   act.target = target;
   act.deadline = timeout > 0 ? timeout : m.spec.actions.goto_timeout;
   act.best_distance = (target - m.avatarPosition(avatar)).head<2>().norm();
@@ -773,10 +770,7 @@ CommandResult World::turn(int avatar, double angle, std::uint64_t request_id) {
     return CommandResult::reject(wire::REJECT_BAD_ARGUMENT,
                                  "angle must be finite and within +-4 pi");
   }
-  Action act;
-  act.kind = ActionKind::kTurn;
-  act.request_id = request_id;
-  act.name = "turn";
+  Action act(ActionKind::kTurn, "turn", request_id);
   act.remaining = angle;
   impl_->begin(avatar, act);
   if (angle == 0) impl_->finish(avatar, wire::ACTION_DONE);
@@ -788,10 +782,7 @@ CommandResult World::stepBy(int avatar, double distance, std::uint64_t request_i
     return CommandResult::reject(wire::REJECT_BAD_ARGUMENT,
                                  "distance must be finite and within +-10 m");
   }
-  Action act;
-  act.kind = ActionKind::kStep;
-  act.request_id = request_id;
-  act.name = "step";
+  Action act(ActionKind::kStep, "step", request_id);
   act.remaining = distance;
   act.best_distance = std::abs(distance);
   act.best_time = impl_->time;
@@ -933,10 +924,7 @@ CommandResult World::jump(int avatar, std::uint64_t request_id) {
 }
 
 CommandResult World::sit(int avatar, std::uint64_t request_id) {
-  Action act;
-  act.kind = ActionKind::kSit;
-  act.request_id = request_id;
-  act.name = "sit";
+  Action act(ActionKind::kSit, "sit", request_id);
   act.deadline = impl_->time + impl_->spec.actions.sit_duration;
   impl_->begin(avatar, act);
   return CommandResult::ok();

@@ -223,8 +223,7 @@ int WorldSpec::stepsPerPercept() const {
 }
 
 WorldSpec WorldSpec::parse(const std::string& json_text, const std::string& source) {
-  const nlohmann::json doc = ConfigReader::parseText(json_text, source);
-  if (!doc.is_object()) throw ConfigError(source, "", "expected a JSON object at the top level");
+  const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
   const ConfigReader r(doc, source);
   r.allowOnly({"name", "room", "physics", "perception", "actions", "objects", "avatars"});
   WorldSpec w;
@@ -261,8 +260,7 @@ WorldSpec WorldSpec::parse(const std::string& json_text, const std::string& sour
 }
 
 WorldSpec WorldSpec::load(const std::string& path) {
-  const nlohmann::json doc = ConfigReader::loadFile(path);
-  return parse(doc.dump(), path);
+  return parse(ConfigReader::readFile(path), path);
 }
 
 WorldSpec WorldSpec::defaultWorld() {

@@ -15,8 +15,7 @@ void EventStore::notify(const Event& e, Change change) {
   for (const auto& l : listeners_) l(e, change);
 }
 
-void EventStore::begin(Handle atom, double time) {
-  if (open_.count(atom)) return;
+const Event& EventStore::append(Handle atom, double time, bool open) {
   if (!any_) first_time_ = time;
   any_ = true;
   last_time_ = std::max(last_time_, time);
@@ -24,14 +23,19 @@ void EventStore::begin(Handle atom, double time) {
   e.seq = first_seq_ + events_.size();
   e.atom = atom;
   e.start = e.end = time;
-  e.open = true;
+  e.open = open;
   events_.push_back(e);
-  open_[atom] = e.seq;
+  if (open) open_[atom] = e.seq;
   by_atom_[atom].push_back(e.seq);
   EventSummary& s = summaries_[atom];
   if (s.count++ == 0) s.first = time;
   s.last = time;
   notify(events_.back(), Change::kStarted);
+  return events_.back();
+}
+
+void EventStore::begin(Handle atom, double time) {
+  if (!open_.count(atom)) append(atom, time, true);
 }
 
 void EventStore::end(Handle atom, double time) {
@@ -50,20 +54,7 @@ void EventStore::end(Handle atom, double time) {
 }
 
 void EventStore::instant(Handle atom, double time) {
-  if (!any_) first_time_ = time;
-  any_ = true;
-  last_time_ = std::max(last_time_, time);
-  Event e;
-  e.seq = first_seq_ + events_.size();
-  e.atom = atom;
-  e.start = e.end = time;
-  events_.push_back(e);
-  by_atom_[atom].push_back(e.seq);
-  EventSummary& s = summaries_[atom];
-  if (s.count++ == 0) s.first = time;
-  s.last = time;
-  notify(events_.back(), Change::kStarted);
-  notify(events_.back(), Change::kEnded);
+  notify(append(atom, time, false), Change::kEnded);
 }
 
 bool EventStore::isOpen(Handle atom) const {

@@ -69,6 +69,7 @@ class EventStore {
 
  private:
   Event* find(std::uint64_t seq);
+  const Event& append(Handle atom, double time, bool open);
   void notify(const Event& e, Change change);
 
   EventStoreOptions options_;

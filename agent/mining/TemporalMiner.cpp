@@ -24,8 +24,7 @@ struct TemporalMiner::Pattern : MinedPattern {
 };
 
 MinerOptions MinerOptions::parse(const std::string& json_text, const std::string& source) {
-  const nlohmann::json doc = ConfigReader::parseText(json_text, source);
-  if (!doc.is_object()) throw ConfigError(source, "", "expected a JSON object at the top level");
+  const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
   const ConfigReader r(doc, source);
   r.allowOnly({"comment", "targets", "antecedents", "k", "lookback", "max_gap", "max_length",
                "max_recent", "min_weight", "min_count", "min_gain", "min_z", "min_lift",
@@ -70,7 +69,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
 }
 
 MinerOptions MinerOptions::load(const std::string& path) {
-  return parse(ConfigReader::loadFile(path).dump(), path);
+  return parse(ConfigReader::readFile(path), path);
 }
 
 TemporalMiner::TemporalMiner(AtomSpace& space, EventStore& events, MinerOptions options)

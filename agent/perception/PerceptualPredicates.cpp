@@ -34,8 +34,7 @@ const PredicateDefinition* PredicateSet::bySource(PredicateSource s) const {
 }
 
 PredicateSet PredicateSet::parse(const std::string& json_text, const std::string& source) {
-  const nlohmann::json doc = ConfigReader::parseText(json_text, source);
-  if (!doc.is_object()) throw ConfigError(source, "", "expected a JSON object at the top level");
+  const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
   const ConfigReader r(doc, source);
   r.allowOnly({"comment", "self", "predicates"});
   PredicateSet set;
@@ -61,7 +60,7 @@ PredicateSet PredicateSet::parse(const std::string& json_text, const std::string
 }
 
 PredicateSet PredicateSet::load(const std::string& path) {
-  return parse(ConfigReader::loadFile(path).dump(), path);
+  return parse(ConfigReader::readFile(path), path);
 }
 
 PredicateEvaluator::PredicateEvaluator(PredicateSet predicates, AtomSpace& space,

@@ -36,8 +36,7 @@ std::string PrototypeSet::classify(const ShapeFeatures& f) const {
 }
 
 PrototypeSet PrototypeSet::parse(const std::string& json_text, const std::string& source) {
-  const nlohmann::json doc = ConfigReader::parseText(json_text, source);
-  if (!doc.is_object()) throw ConfigError(source, "", "expected a JSON object at the top level");
+  const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
   const ConfigReader r(doc, source);
   r.allowOnly({"comment", "environment_size", "prototypes"});
   PrototypeSet set;
@@ -61,7 +60,7 @@ PrototypeSet PrototypeSet::parse(const std::string& json_text, const std::string
 }
 
 PrototypeSet PrototypeSet::load(const std::string& path) {
-  return parse(ConfigReader::loadFile(path).dump(), path);
+  return parse(ConfigReader::readFile(path), path);
 }
 
 }  // namespace fetchworld::agent
