@@ -280,6 +280,12 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
 void Simulation::handleCommand(Client& c, const wire::Envelope& e) {
   const wire::Command& command = e.command();
   const CommandResult result = apply(c, command, e.request_id());
+  if (result.accepted() && c.avatar >= 0 && command.action_case() != wire::Command::kWait) {
+    std::string name =
+        wire::Command::descriptor()->FindFieldByNumber(command.action_case())->name();
+    if (name.back() == '_') name.pop_back();  // goto_, throw_: C++ keywords in the .proto
+    world_->noteAction(c.avatar, name);
+  }
   reply(c, e.request_id(), result);
   if (!command.more() && c.awaiting_answer) {
     c.awaiting_answer = false;

@@ -1052,6 +1052,10 @@ void World::setObjectMotion(int object, const Eigen::Vector3d& position,
   dBodyEnable(ob.body);
 }
 
+void World::noteAction(int avatar, const std::string& action) {
+  impl_->event(wire::WorldEvent::ACTED, avatar, -1, impl_->avatarPosition(avatar), action);
+}
+
 AvatarInbox World::takeInbox(int avatar) {
   return std::exchange(impl_->avatars.at(avatar).inbox, {});
 }

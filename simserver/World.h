@@ -113,6 +113,9 @@ class World {
   void setObjectMotion(int object, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                        const Eigen::Vector3d& angular_velocity = Eigen::Vector3d::Zero());
 
+  // Records that an avatar's command was accepted, as an ACTED world event.
+  void noteAction(int avatar, const std::string& action);
+
   // Drains what an avatar sensed, or the world events, since the last call.
   AvatarInbox takeInbox(int avatar);
   std::vector<wire::WorldEvent> takeEvents();

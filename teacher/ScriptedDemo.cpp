@@ -26,14 +26,11 @@ ScriptedDemoResult runScriptedDemo(const ScriptedDemoOptions& options, std::ostr
                                     std::chrono::duration<double>(options.max_wall_seconds));
   Client teacher_link, agent_link;
   teacher_link.connect(options.host, options.port);
-  teacher_link.hello(wire::ROLE_TEACHER, "scripted-teacher");
+  const wire::Welcome teacher_welcome = teacher_link.hello(wire::ROLE_TEACHER, "scripted-teacher");
   agent_link.connect(options.host, options.port);
   const wire::Welcome welcome = agent_link.hello(wire::ROLE_AGENT, "scripted-fetcher");
-  ScriptedTeacherOptions teacher_options = options.teacher;
-  if (!welcome.avatar().empty()) teacher_options.agent = welcome.avatar();
-  ScriptedTeacher teacher(teacher_options);
+  TeacherBot teacher(options.curriculum, teacher_welcome.avatar(), welcome.avatar());
   ScriptedFetcher fetcher(options.fetcher);
-  std::size_t reported = 0;
   double sim_time = 0;
   ScriptedDemoResult result;
   auto tally = [&result](const ScriptedFetcher& f) {
@@ -42,18 +39,15 @@ ScriptedDemoResult runScriptedDemo(const ScriptedDemoOptions& options, std::ostr
     result.agent_saw_only_polygons = result.agent_saw_only_polygons && f.sawOnlyPolygons();
   };
   while (!teacher.finished()) {
-    const wire::Percept tp = nextPercept(teacher_link, deadline);
-    teacher.onPercept(tp, teacher_link);
+    const auto ended = teacher.onPercept(nextPercept(teacher_link, deadline), teacher_link);
     const wire::Percept ap = nextPercept(agent_link, deadline);
     fetcher.onPercept(ap, agent_link);
     sim_time = ap.time();
-    // A fresh episode: the fetcher waits for the next cue.
-    if (teacher.results().size() > reported) {
-      const auto& r = teacher.results().back();
-      progress << "episode " << r.episode << "/" << options.teacher.episodes << ": "
-               << (r.success ? "returned" : "timed out") << " in " << r.seconds
-               << " simulated s, reward " << r.reward << std::endl;
-      reported = teacher.results().size();
+    if (ended) {
+      progress << "episode " << ended->episode << " (" << ended->stage
+               << "): " << (ended->success ? "success" : "timed out") << " in " << ended->seconds
+               << " simulated s, reward " << ended->reward << std::endl;
+      // A fresh episode: the fetcher waits for the next cue.
       tally(fetcher);
       fetcher = ScriptedFetcher(options.fetcher);
     }
@@ -62,8 +56,9 @@ ScriptedDemoResult runScriptedDemo(const ScriptedDemoOptions& options, std::ostr
   teacher.onPercept(nextPercept(teacher_link, deadline), teacher_link);
   fetcher.onPercept(nextPercept(agent_link, deadline), agent_link);
   tally(fetcher);
-  result.episodes = static_cast<int>(teacher.results().size());
-  for (const auto& r : teacher.results()) result.successes += r.success;
+  result.episodes = static_cast<int>(teacher.episodes().size());
+  for (const auto& r : teacher.episodes()) result.successes += r.success;
+  result.criterion_met = teacher.criterionMet();
   result.sim_seconds = sim_time;
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;

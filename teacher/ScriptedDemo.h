@@ -1,19 +1,19 @@
 #pragma once
-// Runs a ScriptedTeacher and a ScriptedFetcher as two clients of one server.
+// Runs a TeacherBot and a ScriptedFetcher as two clients of one server.
 
 #include <cstdint>
 #include <ostream>
 #include <string>
 
 #include "teacher/ScriptedFetcher.h"
-#include "teacher/ScriptedTeacher.h"
+#include "teacher/TeacherBot.h"
 
 namespace fetchworld::teacher {
 
 struct ScriptedDemoOptions {
   std::string host = "127.0.0.1";
   std::uint16_t port = 0;
-  ScriptedTeacherOptions teacher;
+  Curriculum curriculum;
   FetcherOptions fetcher;
   double max_wall_seconds = 300;
 };
@@ -26,6 +26,7 @@ struct ScriptedDemoResult {
   double sim_seconds = 0;
   double wall_seconds = 0;
   bool agent_saw_only_polygons = true;
+  bool criterion_met = false;
 };
 
 // Plays until the teacher's episodes are done; writes a line per episode to `progress`.

@@ -4,6 +4,7 @@
 
 #include "common/Client.h"
 #include "common/CommandLine.h"
+#include "common/ConfigReader.h"
 #include "common/Log.h"
 #include "teacher/ScriptedDemo.h"
 
@@ -12,15 +13,18 @@ using namespace fetchworld;
 
 int main(int argc, char** argv) {
   po::options_description options("Options");
-  options.add_options()("host", po::value<std::string>()->default_value("127.0.0.1"),
-                        "simserver host")("port", po::value<unsigned>(),
-                                          "simserver port (required)")(
-      "episodes", po::value<int>()->default_value(3), "episodes to play")(
-      "seed", po::value<std::uint64_t>()->default_value(1), "seed of the teacher's throws");
+  auto add = options.add_options();
+  add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
+  add("port", po::value<unsigned>(), "simserver port (required)");
+  add("curriculum", po::value<std::string>()->default_value(FETCHWORLD_CURRICULA_DIR "/fetch.json"),
+      "the teacher's curriculum (JSON)");
+  add("seed", po::value<std::uint64_t>(),
+      "seed of the teacher's throws (default: the curriculum's)");
   po::variables_map vm;
   const std::string summary =
       "Connects as teacher and as agent, and plays fetch: the teacher throws and rewards, the\n"
-      "scripted agent fetches using polygon vision only. Exits 0 when every episode succeeds.";
+      "scripted agent fetches using polygon vision only. Exits 0 when the curriculum's criterion "
+      "is met.";
   if (auto exit = parseCommandLine(argc, argv, "scripted-demo", summary, options, vm)) return *exit;
   if (!vm.count("port") || vm["port"].as<unsigned>() > 65535) {
     std::cerr << "scripted-demo: --port is required (1-65535)\n";
@@ -30,12 +34,16 @@ int main(int argc, char** argv) {
     teacher::ScriptedDemoOptions o;
     o.host = vm["host"].as<std::string>();
     o.port = static_cast<std::uint16_t>(vm["port"].as<unsigned>());
-    o.teacher.episodes = vm["episodes"].as<int>();
-    o.teacher.seed = vm["seed"].as<std::uint64_t>();
+    o.curriculum = teacher::Curriculum::load(vm["curriculum"].as<std::string>());
+    if (vm.count("seed")) o.curriculum.seed = vm["seed"].as<std::uint64_t>();
     const teacher::ScriptedDemoResult r = teacher::runScriptedDemo(o, std::cout);
-    std::cout << "scripted demo: " << r.successes << " of " << r.episodes << " episodes returned, "
+    std::cout << "scripted demo: " << r.successes << " of " << r.episodes
+              << " episodes succeeded, criterion " << (r.criterion_met ? "met" : "not met") << ", "
               << r.sim_seconds << " simulated s in " << r.wall_seconds << " wall s\n";
-    return r.successes == r.episodes ? kExitOk : kExitFailure;
+    return r.criterion_met ? kExitOk : kExitFailure;
+  } catch (const ConfigError& e) {
+    FW_LOG(kError, "scripted-demo") << e.what();
+    return kExitUsage;
   } catch (const std::exception& e) {
     FW_LOG(kError, "scripted-demo") << e.what();
     return kExitFailure;

@@ -16,6 +16,17 @@ using test::ServerProcess;
 
 namespace {
 
+// A short curriculum: one lift rewarded, then two fetches.
+teacher::Curriculum shortCurriculum(std::uint64_t seed) {
+  teacher::Curriculum c = teacher::Curriculum::load(FETCHWORLD_CURRICULA_DIR "/fetch.json");
+  c.seed = seed;
+  c.stages[0].episodes = 1;
+  c.stages[1].episodes = 2;
+  c.criterion_successes = 2;
+  c.criterion_window = 2;
+  return c;
+}
+
 wire::Percept nextPercept(Client& c, std::chrono::milliseconds timeout = 5000ms) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
@@ -170,16 +181,16 @@ TEST_CASE("a polygon-vision agent fetches the thrown ball to the teacher's feet"
   ServerProcess server({"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed", "3"});
   teacher::ScriptedDemoOptions o;
   o.port = server.port();
-  o.teacher.episodes = 2;
-  o.teacher.seed = 3;
+  o.curriculum = shortCurriculum(3);
   o.max_wall_seconds = 120;
   std::ostringstream progress;
   const teacher::ScriptedDemoResult r = teacher::runScriptedDemo(o, progress);
   INFO(progress.str());
-  CHECK(r.episodes == 2);
-  CHECK(r.successes == 2);
-  CHECK(r.lifts >= 2);
-  CHECK(r.rewards_received >= 4);  // a lift reward and a return reward per episode
+  CHECK(r.episodes == 3);
+  CHECK(r.successes == 3);
+  CHECK(r.criterion_met);
+  CHECK(r.lifts >= 3);
+  CHECK(r.rewards_received == 3);  // the lift of stage 1, then a return per stage-2 episode
   CHECK(r.agent_saw_only_polygons);
 }
 
@@ -189,8 +200,7 @@ TEST_CASE("lockstep runs with the same seed are exactly repeatable", "[integrati
         {"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed", std::to_string(seed)});
     teacher::ScriptedDemoOptions o;
     o.port = server.port();
-    o.teacher.episodes = 2;
-    o.teacher.seed = seed;
+    o.curriculum = shortCurriculum(seed);
     std::ostringstream progress;
     teacher::runScriptedDemo(o, progress);
     return progress.str();
