@@ -10,3 +10,6 @@ target_compile_definitions(fetchworld_teacher PUBLIC
 
 add_executable(scripted-demo scripted_demo_main.cpp)
 target_link_libraries(scripted-demo PRIVATE fetchworld_teacher fetchworld_warnings)
+
+add_executable(teacher-bot teacher_main.cpp)
+target_link_libraries(teacher-bot PRIVATE fetchworld_teacher fetchworld_warnings)

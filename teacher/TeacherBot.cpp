@@ -222,7 +222,8 @@ std::string TeacherBot::progressLine() const {
   std::ostringstream s;
   int successes = 0;
   for (const auto& e : episodes_) successes += e.success;
-  s << stage().name << ", episode " << episodes_.size() << ": " << successes << " successes";
+  s << (episodes_.empty() ? stage().name : episodes_.back().stage) << ", episode "
+    << episodes_.size() << ": " << successes << " successes";
   if (!episodes_.empty()) {
     s << " (last: " << (episodes_.back().success ? "success" : "timeout") << " in "
       << episodes_.back().seconds << " s)";

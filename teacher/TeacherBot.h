@@ -45,6 +45,7 @@ class TeacherBot {
   const Curriculum& curriculum() const { return curriculum_; }
   // The summary: criterion_met, episodes_to_criterion, success_rate_last10, sim_seconds, ...
   nlohmann::json summary(double sim_seconds, double wall_seconds) const;
+  // "stage 1, episode 4: 3 successes (last: success in 5.2 s)"
   std::string progressLine() const;
 
  private:

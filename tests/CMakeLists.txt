@@ -27,6 +27,7 @@ add_executable(fetchworld_tests
   BackwardChainerTest.cpp
   RecognitionTest.cpp
   MinerTest.cpp
+  CurriculumTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
   fetchworld_testsupport fetchworld_teacher fetchworld_agent Catch2::Catch2 fetchworld_warnings)

@@ -1,0 +1,153 @@
+// teacher-bot: the teacher of the fetch experiment as a client of simserver.
+// Runs a curriculum (reward stages, throws, criterion) and logs each episode,
+// or, with --interactive, lets a person be the teacher from the terminal.
+#include <poll.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "common/Client.h"
+#include "common/CommandLine.h"
+#include "common/ConfigReader.h"
+#include "common/Log.h"
+#include "teacher/TeacherBot.h"
+
+namespace po = boost::program_options;
+using namespace fetchworld;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+wire::Percept nextPercept(Client& client) {
+  while (true) {
+    auto env = client.receive(std::chrono::milliseconds(30000));
+    if (!env) throw ClientError("no percept from the server for 30 s");
+    if (env->has_percept()) return env->percept();
+    if (env->has_error() && env->error().fatal()) throw ServerError(env->error());
+  }
+}
+
+// One line typed by the person: throw [speed] | say WORDS | reward [VALUE] | reset | quit.
+bool interactiveCommand(const std::string& line, const std::string& object,
+                        const std::string& agent, Client& client, const wire::Percept& p) {
+  std::istringstream in(line);
+  std::string verb;
+  in >> verb;
+  wire::Command c;
+  if (verb == "throw") {
+    double speed = 3.5;
+    in >> speed;
+    c.mutable_throw_()->set_object(object);
+    c.mutable_throw_()->mutable_direction()->set_x(std::cos(p.self().yaw()));
+    c.mutable_throw_()->mutable_direction()->set_y(std::sin(p.self().yaw()));
+    c.mutable_throw_()->mutable_direction()->set_z(0.5);
+    c.mutable_throw_()->set_speed(speed);
+  } else if (verb == "say") {
+    std::string rest;
+    std::getline(in >> std::ws, rest);
+    c.mutable_say()->set_text(rest);
+  } else if (verb == "reward") {
+    double value = 1.0;
+    in >> value;
+    c.mutable_reward()->set_agent(agent);
+    c.mutable_reward()->set_value(value);
+  } else if (verb == "reset") {
+    c.mutable_reset_episode();
+  } else if (verb == "quit") {
+    return false;
+  } else if (!verb.empty()) {
+    std::cerr << "commands: throw [speed] | say WORDS | reward [value] | reset | quit\n";
+    return true;
+  } else {
+    return true;
+  }
+  c.set_more(true);
+  const auto reply = client.awaitReply(client.send(c));
+  std::cerr << (reply.accepted() ? "ok" : "refused: " + reply.reason()) << "\n";
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description options("Options");
+  auto add = options.add_options();
+  add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
+  add("port", po::value<unsigned>(), "simserver port (required)");
+  add("curriculum", po::value<std::string>()->default_value(FETCHWORLD_CURRICULA_DIR "/fetch.json"),
+      "the curriculum (JSON): stages, throws, timeout, criterion");
+  add("seed", po::value<std::uint64_t>(), "seed of the throws (default: the curriculum's)");
+  add("log", po::value<std::string>(), "write a line of JSON per episode to this file");
+  add("summary", po::value<std::string>(), "write the summary JSON to this file (also on stdout)");
+  add("interactive", "be the teacher yourself: type throw, say, reward, reset, quit");
+  po::variables_map vm;
+  if (auto exit =
+          parseCommandLine(argc, argv, "teacher-bot",
+                           "Teaches an agent to play fetch through simserver.", options, vm)) {
+    return *exit;
+  }
+  if (!vm.count("port") || vm["port"].as<unsigned>() > 65535) {
+    std::cerr << "teacher-bot: --port is required (1-65535)\n";
+    return kExitUsage;
+  }
+  try {
+    teacher::Curriculum curriculum = teacher::Curriculum::load(vm["curriculum"].as<std::string>());
+    if (vm.count("seed")) curriculum.seed = vm["seed"].as<std::uint64_t>();
+    Client client;
+    client.connect(vm["host"].as<std::string>(),
+                   static_cast<std::uint16_t>(vm["port"].as<unsigned>()));
+    const wire::Welcome welcome = client.hello(wire::ROLE_TEACHER, "teacher-bot");
+    std::string agent;
+    for (const auto& a : welcome.world().avatars()) {
+      if (a.role() == wire::ROLE_AGENT && agent.empty()) agent = a.name();
+    }
+    if (vm.count("interactive")) {
+      std::cerr << "you are the teacher '" << welcome.avatar() << "' of '" << agent
+                << "': throw [speed] | say WORDS | reward [value] | reset | quit\n";
+      std::string line;
+      while (true) {
+        const wire::Percept p = nextPercept(client);
+        pollfd in{STDIN_FILENO, POLLIN, 0};
+        if (::poll(&in, 1, 0) > 0) {
+          if (!std::getline(std::cin, line)) break;
+          if (!interactiveCommand(line, curriculum.object, agent, client, p)) break;
+        }
+        wire::Command wait;
+        wait.mutable_wait();
+        client.send(wait);
+      }
+      return kExitOk;
+    }
+    std::ofstream log;
+    if (vm.count("log")) log.open(vm["log"].as<std::string>(), std::ios::trunc);
+    teacher::TeacherBot bot(curriculum, welcome.avatar(), agent);
+    const auto start = Clock::now();
+    double sim = 0;
+    const bool tty = isatty(STDERR_FILENO);
+    while (!bot.finished()) {
+      const wire::Percept p = nextPercept(client);
+      sim = p.time();
+      if (const auto ended = bot.onPercept(p, client)) {
+        if (log) log << ended->toJson().dump() << std::endl;
+        std::cerr << (tty ? "\r\033[K" : "") << bot.progressLine() << (tty ? "" : "\n")
+                  << std::flush;
+      }
+    }
+    if (tty) std::cerr << "\n";
+    const nlohmann::json summary =
+        bot.summary(sim, std::chrono::duration<double>(Clock::now() - start).count());
+    std::cout << summary.dump() << std::endl;
+    if (vm.count("summary"))
+      std::ofstream(vm["summary"].as<std::string>()) << summary.dump(2) << "\n";
+    return bot.criterionMet() ? kExitOk : kExitFailure;
+  } catch (const ConfigError& e) {
+    FW_LOG(kError, "teacher-bot") << e.what();
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    FW_LOG(kError, "teacher-bot") << e.what();
+    return kExitFailure;
+  }
+}
