@@ -16,6 +16,8 @@ add_library(fetchworld_agent STATIC
   perception/PerceptualPredicates.cpp
   events/EventStore.cpp
   mining/TemporalMiner.cpp
+  control/AgentConfig.cpp
+  control/AgentMind.cpp
 )
 target_include_directories(fetchworld_agent PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fetchworld_agent PUBLIC
@@ -24,3 +26,6 @@ target_link_libraries(fetchworld_agent PUBLIC fetchworld_common PRIVATE fetchwor
 
 add_executable(pln-query pln_query_main.cpp)
 target_link_libraries(pln-query PRIVATE fetchworld_agent fetchworld_common fetchworld_warnings)
+
+add_executable(agentd agentd_main.cpp)
+target_link_libraries(agentd PRIVATE fetchworld_agent fetchworld_common fetchworld_warnings)

@@ -2,16 +2,17 @@
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 "#pragma once
 #define FETCHWORLD_SIMSERVER_EXE \"$<TARGET_FILE:simserver>\"
+#define FETCHWORLD_AGENTD_EXE \"$<TARGET_FILE:agentd>\"
 #define FETCHWORLD_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\"
 #define FETCHWORLD_WORLDS_DIR \"${PROJECT_SOURCE_DIR}/simserver/worlds\"
 #define FETCHWORLD_TEST_DATA_DIR \"${PROJECT_SOURCE_DIR}/tests/data\"
 ")
 
 # Helpers shared by the integration tests and the benchmarks.
-add_library(fetchworld_testsupport STATIC support/ServerProcess.cpp)
+add_library(fetchworld_testsupport STATIC support/ServerProcess.cpp support/ChildProcess.cpp)
 target_include_directories(fetchworld_testsupport PUBLIC ${CMAKE_CURRENT_BINARY_DIR} support)
 target_link_libraries(fetchworld_testsupport PUBLIC fetchworld_simserver PRIVATE fetchworld_warnings)
-add_dependencies(fetchworld_testsupport simserver)
+add_dependencies(fetchworld_testsupport simserver agentd)
 
 add_executable(fetchworld_tests
   main.cpp
@@ -28,6 +29,7 @@ add_executable(fetchworld_tests
   RecognitionTest.cpp
   MinerTest.cpp
   CurriculumTest.cpp
+  AgentLearningTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
   fetchworld_testsupport fetchworld_teacher fetchworld_agent Catch2::Catch2 fetchworld_warnings)

@@ -259,17 +259,16 @@ TEST_CASE("perceptual predicates turn frames into events on the timeline") {
   REQUIRE(ball_node);
   CHECK(space.findLink(AtomType::kInheritanceLink,
                        {ball_node, space.findNode(AtomType::kConceptNode, "ball")}));
-  // goto the ball: try, doing (persistent), then done.
+  // goto the ball: try (persistent while it runs), then done.
   const Handle go = space.addLink(
       AtomType::kExecutionLink, {space.addNode(AtomType::kGroundedSchemaNode, "goto"), ball_node});
   world.goTo(dog, world.objectState(ball).position, 0, 7);
   predicates.actionSent(7, go, world.time());
-  const Handle doing = predicates.evaluation("doing", {go});
+  const Handle doing = predicates.evaluation("try", {go});
   CHECK(events.isOpen(doing));
   for (int i = 0; i < 60 && events.isOpen(doing); ++i) tick();
   CHECK_FALSE(events.isOpen(doing));
   CHECK(events.latest(predicates.evaluation("done", {go})));
-  CHECK(events.latest(predicates.evaluation("try", {go})));
   const Handle me = space.findNode(AtomType::kConceptNode, "me");
   CHECK(events.isOpen(predicates.evaluation("near", {me, ball_node})));
   // Lift: holding starts; a reward and a word arrive as instants.

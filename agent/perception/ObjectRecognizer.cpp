@@ -49,7 +49,7 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     seen.push_back({c.centroid, f, prototypes_.classify(f)});
   }
 
-  // Greedy assignment in two passes. First, near pairs: an object seen last
+  // Greedy assignment in three passes. First, near pairs: an object seen last
   // frame and an observation within where its speed could take it, found
   // through a grid so the cost stays linear. Then, for what is left, any
   // same-coloured object within the reacquisition distance, so that an object
@@ -117,6 +117,18 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
       if (taken[j] || !sameColour(objects_[j], seen[i])) continue;
       const double d = (seen[i].position - predicted(objects_[j])).norm();
       if (d <= options_.reacquire_distance) pairs.push_back({d, i, j});
+    }
+  }
+  assign(pairs);
+  // Object permanence by appearance: an object out of sight is still the
+  // same one when it looks the same, wherever it turns up.
+  pairs.clear();
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (object_of[i] >= 0) continue;
+    for (std::size_t j = 0; j < objects_.size(); ++j) {
+      const PerceivedObject& o = objects_[j];
+      if (taken[j] || o.visible || !sameColour(o, seen[i])) continue;
+      pairs.push_back({(seen[i].position - o.position).norm(), i, j});
     }
   }
   assign(pairs);

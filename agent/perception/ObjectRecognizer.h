@@ -16,10 +16,10 @@
 namespace fetchworld::agent {
 
 struct RecognizerOptions {
-  double match_distance = 0.4;       // m, plus the distance the object's speed covers: preferred
-  double reacquire_distance = 3.0;   // m, the most an object may move between sightings
-  double permanence_seconds = 30.0;  // how long an unseen object is remembered
-  float colour_tolerance = 0.08f;    // per component, to be the same object
+  double match_distance = 0.4;         // m, plus the distance the object's speed covers: preferred
+  double reacquire_distance = 3.0;     // m, the most an object may move between sightings
+  double permanence_seconds = 3600.0;  // how long an unseen object is remembered
+  float colour_tolerance = 0.08f;      // per component, to be the same object
 };
 
 struct PerceivedObject {

@@ -148,6 +148,13 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
   }
 }
 
+void PredicateEvaluator::actionRejected(std::uint64_t request_id, double time) {
+  auto it = sent_.find(request_id);
+  if (it == sent_.end()) return;
+  if (it->second.running) events_.end(it->second.running, time);
+  sent_.erase(it);
+}
+
 void PredicateEvaluator::actionSent(std::uint64_t request_id, Handle execution, double time) {
   if (const auto* d = predicates_.bySource(PredicateSource::kActionTried)) {
     events_.instant(evaluation(d->name, {execution}), time);

@@ -55,6 +55,8 @@ class PredicateEvaluator {
 
   // The agent sent an action, (ExecutionLink (GroundedSchemaNode name) args...).
   void actionSent(std::uint64_t request_id, Handle execution, double time);
+  // The server refused it: it ends at once, not done.
+  void actionRejected(std::uint64_t request_id, double time);
 
   // (EvaluationLink (PredicateNode name) args...), added to the space.
   Handle evaluation(const std::string& predicate, std::vector<Handle> arguments);

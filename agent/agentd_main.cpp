@@ -1,0 +1,124 @@
+// agentd: the learning agent as a client of simserver. Perceives through
+// polygon vision, mines, reasons with PLN and acts; saves what it learned.
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "agent/atoms/Atomese.h"
+#include "agent/control/AgentMind.h"
+#include "common/Client.h"
+#include "common/CommandLine.h"
+#include "common/ConfigReader.h"
+#include "common/Log.h"
+
+namespace po = boost::program_options;
+using namespace fetchworld;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onSignal(int) {
+  g_stop = true;
+}
+
+void writeExplanation(const agent::AgentMind& mind, const std::string& path) {
+  std::ofstream text(path);
+  std::ofstream dot(path + ".dot");
+  mind.explain(text, &dot);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description options("Options");
+  auto add = options.add_options();
+  add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
+  add("port", po::value<unsigned>(), "simserver port (required)");
+  add("config", po::value<std::string>()->default_value(FETCHWORLD_AGENT_DATA_DIR "/agent.json"),
+      "the agent's configuration (JSON)");
+  add("seed", po::value<std::uint64_t>()->default_value(1), "seed of the exploration");
+  add("load", po::value<std::string>(), "resume from this saved AtomSpace (Atomese)");
+  add("save", po::value<std::string>(), "save the AtomSpace here periodically and at exit");
+  add("explain", po::value<std::string>(),
+      "at exit, write the learned implications, the plan and its inference trajectory here "
+      "(and the trajectory as DOT to FILE.dot)");
+  po::variables_map vm;
+  if (auto exit = parseCommandLine(argc, argv, "agentd",
+                                   "The learning agent: perception, mining, PLN, schema execution.",
+                                   options, vm)) {
+    return *exit;
+  }
+  if (!vm.count("port") || vm["port"].as<unsigned>() > 65535) {
+    std::cerr << "agentd: --port is required (1-65535)\n";
+    return kExitUsage;
+  }
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  const std::string save = vm.count("save") ? vm["save"].as<std::string>() : "";
+  try {
+    agent::AgentMind mind(agent::AgentConfig::load(vm["config"].as<std::string>()),
+                          vm["seed"].as<std::uint64_t>());
+    if (vm.count("load")) mind.load(vm["load"].as<std::string>());
+    Client client;
+    client.connect(vm["host"].as<std::string>(),
+                   static_cast<std::uint16_t>(vm["port"].as<unsigned>()));
+    const wire::Welcome welcome = client.hello(wire::ROLE_AGENT, "agentd");
+    FW_LOG(kInfo, "agentd") << "controlling '" << welcome.avatar() << "' in world '"
+                            << welcome.world().name() << "'";
+    const double save_period = agent::AgentConfig::load(vm["config"].as<std::string>()).save_period;
+    auto last_save = Clock::now();
+    int status = kExitOk;
+    double last_time = 0;
+    while (!g_stop) {
+      std::optional<wire::Envelope> env;
+      try {
+        env = client.receive(std::chrono::milliseconds(500));
+      } catch (const ClientError& e) {
+        FW_LOG(kInfo, "agentd") << "server gone: " << e.what();
+        break;
+      }
+      if (!env) continue;
+      if (env->has_reply()) {
+        if (!env->reply().accepted()) mind.rejected(env->request_id(), last_time);
+        continue;
+      }
+      if (env->has_error()) {
+        FW_LOG(kWarn, "agentd") << "server error: " << env->error().message();
+        if (env->error().fatal()) {
+          status = kExitFailure;
+          break;
+        }
+        continue;
+      }
+      if (!env->has_percept()) continue;
+      const wire::Percept& p = env->percept();
+      last_time = p.time();
+      if (auto intent = mind.onPercept(p)) {
+        const std::uint64_t id = client.send(intent->command);
+        mind.sent(id, *intent, p.time());
+      } else {
+        wire::Command wait;
+        wait.mutable_wait();
+        client.send(wait);
+      }
+      if (!save.empty() && Clock::now() - last_save > std::chrono::duration<double>(save_period)) {
+        agent::saveAtomeseFile(mind.space(), save);
+        last_save = Clock::now();
+      }
+    }
+    if (!save.empty()) agent::saveAtomeseFile(mind.space(), save);
+    if (vm.count("explain")) writeExplanation(mind, vm["explain"].as<std::string>());
+    return status;
+  } catch (const ConfigError& e) {
+    FW_LOG(kError, "agentd") << e.what();
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    FW_LOG(kError, "agentd") << e.what();
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,53 @@
+#include "agent/control/AgentConfig.h"
+
+#include "common/ConfigReader.h"
+
+namespace fetchworld::agent {
+
+AgentConfig AgentConfig::load(const std::string& path) {
+  const nlohmann::json doc = ConfigReader::parseObject(ConfigReader::readFile(path), path);
+  const ConfigReader r(doc, path);
+  r.allowOnly({"comment", "prototypes", "predicates", "miner", "axioms", "goal", "actions",
+               "planning", "exploration", "save_period"});
+  const std::string dir = path.find('/') == std::string::npos
+                              ? std::string(".")
+                              : path.substr(0, path.find_last_of('/'));
+  auto file = [&](const std::string& key) {
+    const std::string f = r.string(key);
+    return f.empty() || f[0] == '/' ? f : dir + "/" + f;
+  };
+  AgentConfig c;
+  c.prototypes = PrototypeSet::load(file("prototypes"));
+  c.predicates = PredicateSet::load(file("predicates"));
+  c.miner = MinerOptions::load(file("miner"));
+  c.axioms_path = file("axioms");
+  c.goal = r.string("goal", c.goal);
+  for (const ConfigReader& a : r.array("actions")) {
+    a.allowOnly({"name", "command", "argument"});
+    ActionDefinition d;
+    d.name = a.string("name");
+    d.command =
+        a.choice("command", {"goto", "lift", "drop", "bark", "sit", "jump", "turn", "step"});
+    const std::string arg = a.choice("argument", {"none", "object", "held"});
+    d.argument = arg == "object" ? ActionDefinition::Argument::kObject
+                 : arg == "held" ? ActionDefinition::Argument::kHeld
+                                 : ActionDefinition::Argument::kNone;
+    c.actions.push_back(std::move(d));
+  }
+  if (c.actions.empty()) r.fail("actions", "expected at least one action");
+  if (auto p = r.optionalChild("planning")) {
+    p->allowOnly({"period", "min_strength", "max_steps"});
+    c.plan_period = p->number("period", c.plan_period);
+    c.min_strength = p->number("min_strength", c.min_strength);
+    c.max_steps = static_cast<std::size_t>(p->number("max_steps", 20000));
+  }
+  if (auto e = r.optionalChild("exploration")) {
+    e->allowOnly({"action_period", "salience"});
+    c.action_period = e->number("action_period", c.action_period);
+    c.salience = e->number("salience", c.salience);
+  }
+  c.save_period = r.number("save_period", c.save_period);
+  return c;
+}
+
+}  // namespace fetchworld::agent

@@ -1,0 +1,40 @@
+#pragma once
+// The agent daemon's configuration (agent/data/agent.json): its data files,
+// the actions it may take and how they map onto the world server's commands,
+// and the planning and exploration settings.
+
+#include <string>
+#include <vector>
+
+#include "agent/mining/TemporalMiner.h"
+#include "agent/perception/PerceptualPredicates.h"
+#include "agent/perception/Prototypes.h"
+
+namespace fetchworld::agent {
+
+struct ActionDefinition {
+  enum class Argument { kNone, kObject, kHeld };
+  std::string name;     // as the agent reasons with it: (GroundedSchemaNode name)
+  std::string command;  // the server command: goto, lift, drop, bark, sit, jump, turn, step
+  Argument argument = Argument::kNone;
+};
+
+struct AgentConfig {
+  PrototypeSet prototypes;
+  PredicateSet predicates;
+  MinerOptions miner;
+  std::string axioms_path;  // Atomese loaded at start: the action semantics
+  std::string goal = "(EvaluationLink (PredicateNode \"Reward\"))";
+  std::vector<ActionDefinition> actions;
+  double plan_period = 0.5;       // simulated seconds between planning attempts
+  double min_strength = 0.5;      // a plan is followed when its goal strength reaches this
+  std::size_t max_steps = 20000;  // chainer budget
+  double action_period = 1.0;     // seconds between exploratory actions
+  double salience = 0.6;          // chance to aim at the object that moved last
+  double save_period = 30.0;      // wall seconds between saves of the knowledge
+
+  // Throws ConfigError naming the file and field.
+  static AgentConfig load(const std::string& path);
+};
+
+}  // namespace fetchworld::agent

@@ -1,0 +1,251 @@
+#include "agent/control/AgentMind.h"
+
+#include <algorithm>
+#include <ostream>
+
+#include "agent/atoms/Atomese.h"
+#include "agent/pln/BackwardChainer.h"
+#include "agent/pln/TrajectoryPrinter.h"
+
+namespace fetchworld::agent {
+namespace {
+void setVec(wire::Vec3* out, const Eigen::Vector3d& v) {
+  out->set_x(v.x());
+  out->set_y(v.y());
+  out->set_z(v.z());
+}
+}  // namespace
+
+AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
+    : config_(std::move(config)),
+      rng_(seed),
+      objects_(config_.prototypes),
+      predicates_(config_.predicates, space_, events_),
+      miner_(space_, events_, config_.miner) {
+  loadAtomeseFile(space_, config_.axioms_path);
+  const auto goal = readAtomese(space_, config_.goal, "goal");
+  goal_ = goal.at(0);
+}
+
+void AgentMind::load(const std::string& path) {
+  loadAtomeseFile(space_, path);
+}
+
+void AgentMind::noticed(const std::string& name) {
+  salient_.erase(std::remove(salient_.begin(), salient_.end(), name), salient_.end());
+  salient_.push_back(name);
+  if (salient_.size() > 8) salient_.erase(salient_.begin());
+}
+
+const ActionDefinition* AgentMind::actionNamed(const std::string& name) const {
+  for (const auto& a : config_.actions) {
+    if (a.name == name) return &a;
+  }
+  return nullptr;
+}
+
+std::optional<Intent> AgentMind::intentFor(const ActionDefinition& action,
+                                           const PerceivedObject* object) {
+  Intent intent;
+  std::vector<Handle> exec = {space_.addNode(AtomType::kGroundedSchemaNode, action.name)};
+  if (action.argument != ActionDefinition::Argument::kNone) {
+    if (!object) return std::nullopt;
+    exec.push_back(predicates_.objectNode(object->name));
+  }
+  intent.execution = space_.addLink(AtomType::kExecutionLink, std::move(exec));
+  wire::Command& c = intent.command;
+  const Eigen::Vector3d at = object ? object->position : Eigen::Vector3d::Zero();
+  if (action.command == "goto") {
+    setVec(c.mutable_goto_()->mutable_target(), at);
+  } else if (action.command == "lift") {
+    setVec(c.mutable_lift()->mutable_point(), at);
+  } else if (action.command == "drop") {
+    c.mutable_drop();
+  } else if (action.command == "bark") {
+    c.mutable_bark();
+  } else if (action.command == "sit") {
+    c.mutable_sit();
+  } else if (action.command == "jump") {
+    c.mutable_jump();
+  } else if (action.command == "turn") {
+    c.mutable_turn()->set_angle(std::uniform_real_distribution<double>(-3, 3)(rng_));
+  } else if (action.command == "step") {
+    c.mutable_step()->set_distance(std::uniform_real_distribution<double>(-1, 1)(rng_));
+  }
+  return intent;
+}
+
+void AgentMind::markCurrentState() {
+  // What holds now is a fact for planning: a plan need not bring it about.
+  for (Handle h : current_facts_) space_.setTruthValue(h, TruthValue::unknown());
+  current_facts_.clear();
+  for (const Event& e : events_.events()) {
+    if (e.open) {
+      space_.setTruthValue(e.atom, {1.0, 0.9});
+      current_facts_.push_back(e.atom);
+    }
+  }
+}
+
+void AgentMind::planIfDue(double now) {
+  if (now - last_plan_time_ < config_.plan_period) return;
+  last_plan_time_ = now;
+  markCurrentState();
+  pln::ChainerOptions o;
+  o.max_steps = config_.max_steps;
+  o.max_seconds = 0.05;
+  pln::BackwardChainer chainer(space_, o);
+  pln::ProofTree proof = chainer.prove(goal_);
+  if (!proof.found || proof.rootNode().tv.strength() < config_.min_strength) return;
+  pln::Schema schema = pln::schematize(space_, proof);
+  if (schema.steps.empty()) return;  // the goal needs no action now: nothing to plan
+  for (const auto& step : schema.steps) {
+    if (!actionNamed(step.action)) return;  // a plan through actions this body lacks
+  }
+  plan_ = schema;
+  last_plan_ = schema;
+  last_proof_ = std::move(proof);
+}
+
+std::optional<Intent> AgentMind::explore(double now) {
+  if (now - last_action_time_ < config_.action_period) return std::nullopt;
+  std::vector<const PerceivedObject*> candidates;
+  for (const auto& o : objects_.objects()) candidates.push_back(&o);
+  std::vector<const ActionDefinition*> applicable;
+  for (const auto& a : config_.actions) {
+    if (a.argument == ActionDefinition::Argument::kObject && candidates.empty()) continue;
+    if (a.argument == ActionDefinition::Argument::kHeld && !objects_.held()) continue;
+    applicable.push_back(&a);
+  }
+  if (applicable.empty()) return std::nullopt;
+  const ActionDefinition& action = *applicable[rng_() % applicable.size()];
+  const PerceivedObject* object = nullptr;
+  if (action.argument == ActionDefinition::Argument::kHeld) {
+    object = objects_.held();
+  } else if (action.argument == ActionDefinition::Argument::kObject) {
+    object = candidates[rng_() % candidates.size()];
+    // Attention goes to what moved or made a sound last, unless it is in hand.
+    if (std::uniform_real_distribution<double>(0, 1)(rng_) < config_.salience) {
+      for (auto it = salient_.rbegin(); it != salient_.rend(); ++it) {
+        const PerceivedObject* m = objects_.find(*it);
+        if (m && m != objects_.held()) {
+          object = m;
+          break;
+        }
+      }
+    }
+  }
+  return intentFor(action, object);
+}
+
+std::optional<Intent> AgentMind::next(double now) {
+  if (running_) {
+    // A goto follows its moving target.
+    if (!running_->object.empty()) {
+      const PerceivedObject* target = objects_.find(running_->object);
+      if (target && (target->position - running_->sent_at).norm() > 0.5) {
+        const ActionDefinition* go = nullptr;
+        for (const auto& a : config_.actions) {
+          if (a.command == "goto") go = &a;
+        }
+        if (go) return intentFor(*go, target);
+      }
+    }
+    return std::nullopt;
+  }
+  if (plan_.steps.empty()) planIfDue(now);
+  if (!plan_.steps.empty()) {
+    const pln::SchemaStep step = plan_.steps.front();
+    const ActionDefinition* action = actionNamed(step.action);
+    const PerceivedObject* object =
+        step.arguments.empty() ? nullptr : objects_.find(step.arguments.front());
+    auto intent = action ? intentFor(*action, object) : std::nullopt;
+    if (!intent) {
+      plan_.steps.clear();  // the world changed: the object is gone
+      return std::nullopt;
+    }
+    return intent;
+  }
+  return explore(now);
+}
+
+std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
+  const double now = p.time();
+  objects_.update(p);
+  for (const auto* o : objects_.visible()) {
+    if (o->velocity.norm() > 0.3 && o != objects_.held()) noticed(o->name);
+  }
+  for (const auto& h : p.heard()) {
+    // The sound's source: the remembered object nearest to where it came from.
+    const Eigen::Vector3d from(h.speaker_position().x(), h.speaker_position().y(),
+                               h.speaker_position().z());
+    const PerceivedObject* source = nullptr;
+    double best = 1.5;
+    for (const auto& o : objects_.objects()) {
+      const double d = (o.position - from).head<2>().norm();
+      if (d < best) {
+        best = d;
+        source = &o;
+      }
+    }
+    if (source) noticed(source->name);
+  }
+  predicates_.update(p, objects_);
+  miner_.advance(now);
+  events_.forget(now);
+  for (const auto& s : p.statuses()) {
+    if (!running_ || s.request_id() != running_->request_id || s.state() == wire::ACTION_STARTED) {
+      continue;
+    }
+    const bool from_plan = running_->from_plan;
+    running_.reset();
+    if (s.state() == wire::ACTION_DONE) {
+      if (from_plan && !plan_.steps.empty()) plan_.steps.erase(plan_.steps.begin());
+    } else if (from_plan) {
+      plan_.steps.clear();  // failed: plan again
+    }
+  }
+  if (running_failed_) {
+    running_failed_ = false;
+    if (running_ && running_->from_plan) plan_.steps.clear();
+    running_.reset();
+  }
+  return next(now);
+}
+
+void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time) {
+  predicates_.actionSent(request_id, intent.execution, time);
+  Running r;
+  r.request_id = request_id;
+  r.from_plan = !plan_.steps.empty();
+  // Every accepted action reports done or failed, at once or later: wait for it.
+  const auto& exec = space_.outgoing(intent.execution);
+  if (intent.command.has_goto_() && exec.size() > 1) {
+    r.object = space_.name(exec[1]);
+    const auto& t = intent.command.goto_().target();
+    r.sent_at = {t.x(), t.y(), t.z()};
+  }
+  last_action_time_ = time;
+  running_ = r;
+}
+
+void AgentMind::rejected(std::uint64_t request_id, double time) {
+  predicates_.actionRejected(request_id, time);
+  if (running_ && running_->request_id == request_id) running_failed_ = true;
+}
+
+void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
+  out << "Learned implications (strength, confidence):\n";
+  for (Handle h : space_.ofType(AtomType::kPredictiveImplicationLink)) {
+    const TruthValue& tv = space_.truthValue(h);
+    if (tv.isUnknown() || space_.hasVariables(h)) continue;
+    out << "  " << pln::shorthand(space_, h) << " " << tv.toString() << "\n";
+  }
+  out << "\nCurrent plan:\n" << (plan_.steps.empty() ? "  (none)\n" : plan_.toString());
+  out << "\nLast plan:\n" << (last_plan_.steps.empty() ? "  (none)\n" : last_plan_.toString());
+  out << "\nInference trajectory of the last plan:\n";
+  pln::writeTrajectory(space_, last_proof_, out);
+  if (dot) pln::writeTrajectoryDot(space_, last_proof_, *dot);
+}
+
+}  // namespace fetchworld::agent

@@ -1,0 +1,94 @@
+#pragma once
+// The agent's per-frame loop: perception, the event timeline and the miner on
+// every percept; then, when due, backward chaining to the goal,
+// schematization and schema execution; otherwise exploration. It holds no
+// knowledge of any game: objects, predicates and actions come from perception
+// and the data files, everything else from experience.
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "agent/atoms/AtomSpace.h"
+#include "agent/control/AgentConfig.h"
+#include "agent/events/EventStore.h"
+#include "agent/mining/TemporalMiner.h"
+#include "agent/perception/ObjectRecognizer.h"
+#include "agent/perception/PerceptualPredicates.h"
+#include "agent/pln/ProofTree.h"
+#include "agent/pln/Schematizer.h"
+#include "fetchworld.pb.h"
+
+namespace fetchworld::agent {
+
+// A command to send, and the action it is, (ExecutionLink (GroundedSchemaNode a) X).
+struct Intent {
+  wire::Command command;
+  Handle execution;
+};
+
+class AgentMind {
+ public:
+  AgentMind(AgentConfig config, std::uint64_t seed);
+
+  // Adds knowledge from an Atomese file (a saved AtomSpace).
+  void load(const std::string& path);
+  AtomSpace& space() { return space_; }
+  const AtomSpace& space() const { return space_; }
+
+  // One percept frame; the command to send now, if any.
+  std::optional<Intent> onPercept(const wire::Percept& percept);
+  // The command of `intent` went out under `request_id`.
+  void sent(std::uint64_t request_id, const Intent& intent, double time);
+  // The server refused it: the running step failed.
+  void rejected(std::uint64_t request_id, double time);
+
+  bool following() const { return !plan_.steps.empty(); }
+  const pln::Schema& plan() const { return plan_; }
+  const pln::Schema& lastPlan() const { return last_plan_; }
+  // Learned implications with truth values, the current plan and the last
+  // plan's inference trajectory, as text; the trajectory also as DOT.
+  void explain(std::ostream& text, std::ostream* dot = nullptr) const;
+
+ private:
+  std::optional<Intent> next(double now);
+  std::optional<Intent> intentFor(const ActionDefinition& action, const PerceivedObject* object);
+  std::optional<Intent> explore(double now);
+  void planIfDue(double now);
+  void markCurrentState();
+  const ActionDefinition* actionNamed(const std::string& name) const;
+
+  AgentConfig config_;
+  std::mt19937_64 rng_;
+  AtomSpace space_;
+  EventStore events_;
+  ObjectRecognizer objects_;
+  PredicateEvaluator predicates_;
+  TemporalMiner miner_;
+  Handle goal_;
+  std::vector<Handle> current_facts_;
+
+  pln::Schema plan_;       // what remains to do
+  pln::Schema last_plan_;  // the whole plan last adopted
+  pln::ProofTree last_proof_;
+  double last_plan_time_ = -1e9;
+  double last_action_time_ = -1e9;
+  struct Running {
+    std::uint64_t request_id = 0;
+    std::string object;  // the goto target being followed
+    Eigen::Vector3d sent_at = Eigen::Vector3d::Zero();
+    bool from_plan = false;
+  };
+  std::optional<Running> running_;
+  bool running_failed_ = false;
+  // Objects that caught attention (moved, or were where a sound came from), latest last.
+  std::vector<std::string> salient_;
+  void noticed(const std::string& name);
+  wire::Percept percept_;
+};
+
+}  // namespace fetchworld::agent

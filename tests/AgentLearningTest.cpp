@@ -1,0 +1,89 @@
+// Integration test of the learning agent with real processes: simserver and
+// agentd run as separate processes, the teacher runs the paper's stage-1
+// curriculum in this process, all over loopback sockets.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "ChildProcess.h"
+#include "ServerProcess.h"
+#include "TestPaths.h"
+#include "agent/atoms/Atomese.h"
+#include "agent/pln/TrajectoryPrinter.h"
+#include "common/Client.h"
+#include "teacher/TeacherBot.h"
+
+using namespace fetchworld;
+using namespace std::chrono_literals;
+
+TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
+          "[integration][learning]") {
+  test::ServerProcess server(
+      {"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed", "1"});
+  const std::string kb = "/tmp/fetchworld-test-agent-" + std::to_string(getpid()) + ".scm";
+  const std::string explain = kb + ".explain";
+  test::ChildProcess agent({FETCHWORLD_AGENTD_EXE, "--port", std::to_string(server.port()),
+                            "--seed", "1", "--save", kb, "--explain", explain});
+  teacher::Curriculum c = teacher::Curriculum::load(FETCHWORLD_CURRICULA_DIR "/fetch.json");
+  c.stages.resize(1);  // stage 1 only: lifting the ball is rewarded
+  c.stages[0].episodes = 5;
+  Client link;
+  link.connect("127.0.0.1", server.port());
+  const wire::Welcome welcome = link.hello(wire::ROLE_TEACHER, "test-teacher");
+  std::string dog;
+  for (const auto& a : welcome.world().avatars()) {
+    if (a.role() == wire::ROLE_AGENT) dog = a.name();
+  }
+  teacher::TeacherBot bot(c, welcome.avatar(), dog);
+  while (!bot.finished()) {
+    auto env = link.receive(30000ms);
+    REQUIRE(env);
+    if (env->has_percept()) bot.onPercept(env->percept(), link);
+  }
+  int successes = 0;
+  for (const auto& e : bot.episodes()) successes += e.success;
+  CHECK(successes >= 3);       // measured: 4 of 5 for seed 1
+  REQUIRE(agent.stop() == 0);  // SIGTERM: saves and explains, exit 0
+
+  agent::AtomSpace space;
+  agent::loadAtomeseFile(space, kb);
+  bool lift_to_holding = false, holding_to_reward = false;
+  std::string learned;
+  for (agent::Handle h : space.ofType(agent::AtomType::kPredictiveImplicationLink)) {
+    const std::string text = agent::pln::shorthand(space, h);
+    const double s = space.truthValue(h).strength();
+    if (text.find("holding ball") != std::string::npos) {
+      learned += text + " " + space.truthValue(h).toString() + "\n";
+    }
+    // How to come to hold the ball: a lift, with what makes it work (a goto
+    // before it, or being near).
+    if (text.find("try lift ball-") != std::string::npos &&
+        text.find("), holding ball-") != std::string::npos &&
+        (text.find("try goto ball-") != std::string::npos ||
+         text.find("near(me, ball-") != std::string::npos) &&
+        s > 0.8) {
+      lift_to_holding = true;
+    }
+    if (text.find("PredImp(holding ball-") == 0 && text.find(", Reward)") != std::string::npos &&
+        s > 0.8) {
+      holding_to_reward = true;
+    }
+  }
+  INFO("learned about holding:\n" << learned);
+  CHECK(lift_to_holding);
+  CHECK(holding_to_reward);
+  std::ifstream in(explain);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK_THAT(text.str(), Catch::Contains("Learned implications") &&
+                             Catch::Contains("Inference trajectory of the last plan") &&
+                             Catch::Contains("by ModusPonensRule from"));
+  std::ifstream dot(explain + ".dot");
+  CHECK(dot.good());
+  std::remove(kb.c_str());
+  std::remove(explain.c_str());
+  std::remove((explain + ".dot").c_str());
+}
