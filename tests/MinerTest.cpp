@@ -224,7 +224,7 @@ TEST_CASE("on the paper's stage-1 schedule the miner finds what section 6.2 repo
 
 TEST_CASE("the miner's data file loads, and its mistakes name the file and field") {
   const MinerOptions o = MinerOptions::load(FETCHWORLD_AGENT_DATA_DIR "/miner.json");
-  CHECK(o.targets == std::vector<std::string>{"Reward", "holding"});
+  CHECK(o.targets == std::vector<std::string>{"Reward", "holding", "near"});
   CHECK(o.max_length == 4);
   CHECK_THROWS_WITH(MinerOptions::parse(R"({"targets": []})", "m.json"),
                     "m.json: targets: expected at least one target predicate");
