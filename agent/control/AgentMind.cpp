@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "agent/atoms/Atomese.h"
+#include "common/Log.h"
 #include "agent/pln/BackwardChainer.h"
 #include "agent/pln/TrajectoryPrinter.h"
 
@@ -102,6 +103,8 @@ void AgentMind::planIfDue(double now) {
   for (const auto& step : schema.steps) {
     if (!actionNamed(step.action)) return;  // a plan through actions this body lacks
   }
+  FW_LOG(kDebug, "agent") << "t=" << now << " plan " << proof.rootNode().tv.toString() << ": "
+                          << schema.toString();
   plan_ = schema;
   last_plan_ = schema;
   last_proof_ = std::move(proof);

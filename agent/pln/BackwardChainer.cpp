@@ -32,6 +32,7 @@ ProofTree BackwardChainer::prove(Handle target) {
   path_.clear();
   axiom_nodes_.clear();
   collectQuantified();
+  action_predicate_ = space_.findNode(AtomType::kPredicateNode, options_.action_predicate);
 
   const AtomType type = space_.type(target);
   const bool fill =
@@ -73,7 +74,11 @@ bool BackwardChainer::overBudget() {
 
 std::size_t BackwardChainer::addNode(Handle atom, const TruthValue& tv, std::string rule,
                                      std::vector<std::size_t> premises) {
-  tree_.nodes.push_back({atom, tv, std::move(rule), std::move(premises)});
+  bool acts = action_predicate_ && space_.type(atom) == AtomType::kEvaluationLink &&
+              space_.outgoing(atom).size() == 2 && space_.outgoing(atom, 0) == action_predicate_ &&
+              !space_.hasVariables(atom);
+  for (std::size_t p : premises) acts = acts || tree_.nodes[p].acts;
+  tree_.nodes.push_back({atom, tv, std::move(rule), std::move(premises), acts});
   return tree_.nodes.size() - 1;
 }
 
@@ -85,8 +90,16 @@ std::size_t BackwardChainer::axiomNode(Handle atom) {
 
 void BackwardChainer::consider(Candidate& best, const TruthValue& tv, const char* rule,
                                std::vector<std::size_t> premises) const {
+  if (best.require_action) {
+    bool acts = false;
+    for (std::size_t p : premises) acts = acts || tree_.nodes[p].acts;
+    if (!acts) return;
+  }
   if (best.ok && score(tv) <= score(best.tv)) return;
-  best = {true, tv, rule, std::move(premises)};
+  best.ok = true;
+  best.tv = tv;
+  best.rule = rule;
+  best.premises = std::move(premises);
 }
 
 void BackwardChainer::tryImplication(std::size_t implication_node, Handle antecedent,
@@ -128,6 +141,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target) {
   ++stats_.steps;
   path_.insert(goal);
   Candidate best;
+  best.require_action = is_target;
   const AtomType type = space_.type(goal);
 
   // A stored fact (the target itself must be derived, or nothing would be planned).

@@ -47,7 +47,9 @@ class BackwardChainer {
   // "Reward")), which must be derived by a rule rather than looked up; or an
   // Implication/PredictiveImplication whose antecedent is a VariableNode, in
   // which case the consequent is proved and the variable filled with the
-  // SequentialAnd of the actions tried in that proof. Instantiated atoms are
+  // SequentialAnd of the actions tried in that proof. Either way only proofs
+  // that try some action count for the target: the goal is to be brought about,
+  // and a proof that it holds by itself gives nothing to do. Instantiated atoms are
   // added to the space (without truth values); stored truth values are not changed.
   ProofTree prove(Handle target);
 
@@ -61,6 +63,7 @@ class BackwardChainer {
     TruthValue tv;
   };
   struct Candidate {
+    bool require_action = false;  // only proofs that try some action count (the target's)
     bool ok = false;
     TruthValue tv;
     std::string rule;
@@ -89,6 +92,7 @@ class BackwardChainer {
   std::vector<Handle> quantified_facts_;         // known atoms with variables
   std::vector<Handle> quantified_implications_;  // known implications with a variable consequent
   std::chrono::steady_clock::time_point deadline_;
+  Handle action_predicate_;
 };
 
 }  // namespace fetchworld::agent::pln

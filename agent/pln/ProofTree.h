@@ -16,6 +16,7 @@ struct ProofNode {
   TruthValue tv;
   std::string rule;  // "ModusPonensRule", "SimpleANDRule", ... or "axiom" for a stored fact
   std::vector<std::size_t> premises;
+  bool acts = false;  // an action is tried somewhere in this sub-proof
 };
 
 struct ProofTree {
