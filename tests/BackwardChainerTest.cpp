@@ -163,3 +163,23 @@ TEST_CASE("schematization removes the redundancy of the paper's stage-1 plan") {
   CHECK(removeRepetition({go, go, lift}) == std::vector<Handle>{go, lift});
   CHECK(removeRepetition({go, lift, go}) == std::vector<Handle>{go, lift, go});
 }
+
+TEST_CASE("for planning, a proof of the goal that tries no action does not count") {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-kb.scm");
+  // The agent holds the ball already: a stored fact.
+  s.setTruthValue(test::evaluation(s, "holding", "Ball"), {1.0, 0.9});
+  const Handle direct = s.addLink(AtomType::kPredictiveImplicationLink,
+                                  {test::evaluation(s, "holding", "Ball"), rewardGoal(s)});
+  s.setTruthValue(direct, {0.9, 0.5});  // holding alone would prove Reward, with no action
+  ChainerOptions o;
+  o.require_action = true;
+  BackwardChainer planner(s, o);
+  const ProofTree proof = planner.prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == "try goto Teacher\ntry drop Ball\n");  // the rest of the fetch
+  BackwardChainer prover(s);
+  const ProofTree any = prover.prove(rewardGoal(s));
+  REQUIRE(any.found);
+  CHECK(plan(s, any).empty());
+}

@@ -4,9 +4,9 @@
 #include <ostream>
 
 #include "agent/atoms/Atomese.h"
-#include "common/Log.h"
 #include "agent/pln/BackwardChainer.h"
 #include "agent/pln/TrajectoryPrinter.h"
+#include "common/Log.h"
 
 namespace fetchworld::agent {
 namespace {
@@ -95,6 +95,7 @@ void AgentMind::planIfDue(double now) {
   pln::ChainerOptions o;
   o.max_steps = config_.max_steps;
   o.max_seconds = 0.05;
+  o.require_action = true;
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
   if (!proof.found || proof.rootNode().tv.strength() < config_.min_strength) return;

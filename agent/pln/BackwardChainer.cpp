@@ -141,7 +141,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target) {
   ++stats_.steps;
   path_.insert(goal);
   Candidate best;
-  best.require_action = is_target;
+  best.require_action = is_target && options_.require_action;
   const AtomType type = space_.type(goal);
 
   // A stored fact (the target itself must be derived, or nothing would be planned).

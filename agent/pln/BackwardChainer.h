@@ -29,6 +29,9 @@ struct ChainerOptions {
   // paper's "try"); a filled PredictiveImplication($X, C) target puts the
   // tried actions of C's proof into $X.
   std::string action_predicate = "try";
+  // Count only proofs of the target that try some action: for planning, where
+  // a proof that the goal holds by itself gives nothing to do.
+  bool require_action = false;
 };
 
 struct ChainerStats {
@@ -47,9 +50,7 @@ class BackwardChainer {
   // "Reward")), which must be derived by a rule rather than looked up; or an
   // Implication/PredictiveImplication whose antecedent is a VariableNode, in
   // which case the consequent is proved and the variable filled with the
-  // SequentialAnd of the actions tried in that proof. Either way only proofs
-  // that try some action count for the target: the goal is to be brought about,
-  // and a proof that it holds by itself gives nothing to do. Instantiated atoms are
+  // SequentialAnd of the actions tried in that proof. Instantiated atoms are
   // added to the space (without truth values); stored truth values are not changed.
   ProofTree prove(Handle target);
 
