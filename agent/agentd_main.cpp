@@ -2,11 +2,14 @@
 // polygon vision, mines, reasons with PLN and acts; saves what it learned.
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iostream>
-#include <map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "agent/atoms/Atomese.h"
 #include "agent/control/AgentMind.h"
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
     auto last_save = Clock::now();
     int status = kExitOk;
     double last_time = 0;
+    std::vector<double> frame_ms;  // the agent's time per percept frame
     while (!g_stop) {
       std::optional<wire::Envelope> env;
       try {
@@ -98,7 +102,11 @@ int main(int argc, char** argv) {
       if (!env->has_percept()) continue;
       const wire::Percept& p = env->percept();
       last_time = p.time();
-      if (auto intent = mind.onPercept(p)) {
+      const auto think_start = Clock::now();
+      auto intent = mind.onPercept(p);
+      frame_ms.push_back(
+          std::chrono::duration<double, std::milli>(Clock::now() - think_start).count());
+      if (intent) {
         const std::uint64_t id = client.send(intent->command);
         mind.sent(id, *intent, p.time());
       } else {
@@ -113,6 +121,15 @@ int main(int argc, char** argv) {
     }
     if (!save.empty()) agent::saveAtomeseFile(mind.space(), save);
     if (vm.count("explain")) writeExplanation(mind, vm["explain"].as<std::string>());
+    if (!frame_ms.empty()) {
+      std::sort(frame_ms.begin(), frame_ms.end());
+      const nlohmann::json stats = {
+          {"frames", frame_ms.size()},
+          {"frame_ms_median", frame_ms[frame_ms.size() / 2]},
+          {"frame_ms_p99", frame_ms[std::min(frame_ms.size() - 1, frame_ms.size() * 99 / 100)]},
+          {"atoms", mind.space().size()}};
+      std::cout << stats.dump() << std::endl;
+    }
     return status;
   } catch (const ConfigError& e) {
     FW_LOG(kError, "agentd") << e.what();
