@@ -37,9 +37,8 @@ void writeExplanation(const agent::AgentMind& mind, const std::string& path) {
 
 int main(int argc, char** argv) {
   po::options_description options("Options");
+  addServerOptions(options);
   auto add = options.add_options();
-  add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
-  add("port", po::value<unsigned>(), "simserver port (required)");
   add("config", po::value<std::string>()->default_value(FETCHWORLD_AGENT_DATA_DIR "/agent.json"),
       "the agent's configuration (JSON)");
   add("seed", po::value<std::uint64_t>()->default_value(1), "seed of the exploration");
@@ -54,10 +53,8 @@ int main(int argc, char** argv) {
                                    options, vm)) {
     return *exit;
   }
-  if (!vm.count("port") || vm["port"].as<unsigned>() > 65535) {
-    std::cerr << "agentd: --port is required (1-65535)\n";
-    return kExitUsage;
-  }
+  const auto port = serverPort(vm, "agentd");
+  if (!port) return kExitUsage;
   struct sigaction sa {};
   sa.sa_handler = onSignal;
   sigaction(SIGINT, &sa, nullptr);
@@ -68,8 +65,7 @@ int main(int argc, char** argv) {
                           vm["seed"].as<std::uint64_t>());
     if (vm.count("load")) mind.load(vm["load"].as<std::string>());
     Client client;
-    client.connect(vm["host"].as<std::string>(),
-                   static_cast<std::uint16_t>(vm["port"].as<unsigned>()));
+    client.connect(vm["host"].as<std::string>(), *port);
     const wire::Welcome welcome = client.hello(wire::ROLE_AGENT, "agentd");
     FW_LOG(kInfo, "agentd") << "controlling '" << welcome.avatar() << "' in world '"
                             << welcome.world().name() << "'";

@@ -37,4 +37,20 @@ std::optional<int> parseCommandLine(int argc, char** argv, const std::string& pr
   return std::nullopt;
 }
 
+void addServerOptions(po::options_description& options) {
+  auto add = options.add_options();
+  add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
+  add("port", po::value<unsigned>(), "simserver port (required)");
+}
+
+std::optional<std::uint16_t> serverPort(const po::variables_map& values,
+                                        const std::string& program) {
+  if (!values.count("port") || values["port"].as<unsigned>() == 0 ||
+      values["port"].as<unsigned>() > 65535) {
+    std::cerr << program << ": --port is required (1-65535)\n";
+    return std::nullopt;
+  }
+  return static_cast<std::uint16_t>(values["port"].as<unsigned>());
+}
+
 }  // namespace fetchworld

@@ -1,6 +1,7 @@
 #pragma once
 // The flags every fetchworld executable shares, and its exit codes.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -20,5 +21,11 @@ std::optional<int> parseCommandLine(int argc, char** argv, const std::string& pr
                                     const std::string& summary,
                                     boost::program_options::options_description& options,
                                     boost::program_options::variables_map& values);
+
+// Adds --host (127.0.0.1 by default) and --port, for the clients of simserver.
+void addServerOptions(boost::program_options::options_description& options);
+// The --port given; nothing (after a message on stderr) when it is missing or out of range.
+std::optional<std::uint16_t> serverPort(const boost::program_options::variables_map& values,
+                                        const std::string& program);
 
 }  // namespace fetchworld

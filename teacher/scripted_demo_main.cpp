@@ -13,9 +13,8 @@ using namespace fetchworld;
 
 int main(int argc, char** argv) {
   po::options_description options("Options");
+  addServerOptions(options);
   auto add = options.add_options();
-  add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
-  add("port", po::value<unsigned>(), "simserver port (required)");
   add("curriculum", po::value<std::string>()->default_value(FETCHWORLD_CURRICULA_DIR "/fetch.json"),
       "the teacher's curriculum (JSON)");
   add("seed", po::value<std::uint64_t>(),
@@ -26,14 +25,12 @@ int main(int argc, char** argv) {
       "scripted agent fetches using polygon vision only. Exits 0 when the curriculum's criterion "
       "is met.";
   if (auto exit = parseCommandLine(argc, argv, "scripted-demo", summary, options, vm)) return *exit;
-  if (!vm.count("port") || vm["port"].as<unsigned>() > 65535) {
-    std::cerr << "scripted-demo: --port is required (1-65535)\n";
-    return kExitUsage;
-  }
+  const auto port = serverPort(vm, "scripted-demo");
+  if (!port) return kExitUsage;
   try {
     teacher::ScriptedDemoOptions o;
     o.host = vm["host"].as<std::string>();
-    o.port = static_cast<std::uint16_t>(vm["port"].as<unsigned>());
+    o.port = *port;
     o.curriculum = teacher::Curriculum::load(vm["curriculum"].as<std::string>());
     if (vm.count("seed")) o.curriculum.seed = vm["seed"].as<std::uint64_t>();
     const teacher::ScriptedDemoResult r = teacher::runScriptedDemo(o, std::cout);

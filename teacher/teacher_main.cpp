@@ -74,9 +74,8 @@ bool interactiveCommand(const std::string& line, const std::string& object,
 
 int main(int argc, char** argv) {
   po::options_description options("Options");
+  addServerOptions(options);
   auto add = options.add_options();
-  add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
-  add("port", po::value<unsigned>(), "simserver port (required)");
   add("curriculum", po::value<std::string>()->default_value(FETCHWORLD_CURRICULA_DIR "/fetch.json"),
       "the curriculum (JSON): stages, throws, timeout, criterion");
   add("seed", po::value<std::uint64_t>(), "seed of the throws (default: the curriculum's)");
@@ -89,16 +88,13 @@ int main(int argc, char** argv) {
                            "Teaches an agent to play fetch through simserver.", options, vm)) {
     return *exit;
   }
-  if (!vm.count("port") || vm["port"].as<unsigned>() > 65535) {
-    std::cerr << "teacher-bot: --port is required (1-65535)\n";
-    return kExitUsage;
-  }
+  const auto port = serverPort(vm, "teacher-bot");
+  if (!port) return kExitUsage;
   try {
     teacher::Curriculum curriculum = teacher::Curriculum::load(vm["curriculum"].as<std::string>());
     if (vm.count("seed")) curriculum.seed = vm["seed"].as<std::uint64_t>();
     Client client;
-    client.connect(vm["host"].as<std::string>(),
-                   static_cast<std::uint16_t>(vm["port"].as<unsigned>()));
+    client.connect(vm["host"].as<std::string>(), *port);
     const wire::Welcome welcome = client.hello(wire::ROLE_TEACHER, "teacher-bot");
     std::string agent;
     for (const auto& a : welcome.world().avatars()) {

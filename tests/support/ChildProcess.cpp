@@ -11,15 +11,20 @@
 
 namespace fetchworld::test {
 
-ChildProcess::ChildProcess(std::vector<std::string> argv) {
+ChildProcess::ChildProcess(std::vector<std::string> argv, bool pipe_stdout) {
   log_path_ = "/tmp/fetchworld-test-child-" + std::to_string(getpid()) + "-" +
               std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + ".log";
+  int out[2] = {-1, -1};
+  if (pipe_stdout && pipe(out) != 0) throw std::runtime_error("pipe failed");
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
     const int log = open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (log >= 0) {
-      dup2(log, STDERR_FILENO);
+    if (log >= 0) dup2(log, STDERR_FILENO);
+    if (pipe_stdout) {
+      dup2(out[1], STDOUT_FILENO);
+      close(out[0]);
+    } else if (log >= 0) {
       dup2(log, STDOUT_FILENO);
     }
     std::vector<char*> args;
@@ -28,10 +33,15 @@ ChildProcess::ChildProcess(std::vector<std::string> argv) {
     execv(args[0], args.data());
     _exit(127);
   }
+  if (pipe_stdout) {
+    close(out[1]);
+    stdout_fd_ = out[0];
+  }
 }
 
 ChildProcess::~ChildProcess() {
   stop();
+  if (stdout_fd_ >= 0) close(stdout_fd_);
   if (status_ == 0) unlink(log_path_.c_str());
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// A program of this build run as a child process for an integration test,
-// with its stderr in a log file; stopped with SIGTERM (then SIGKILL) when
-// destroyed.
+// A program of this build run as a child process for an integration test:
+// its stderr (and its stdout, unless piped back) go to a log file; it is
+// stopped with SIGTERM, then SIGKILL, when destroyed.
 
 #include <sys/types.h>
 
@@ -12,7 +12,8 @@ namespace fetchworld::test {
 
 class ChildProcess {
  public:
-  explicit ChildProcess(std::vector<std::string> argv);
+  // With pipe_stdout, the child's stdout can be read through stdoutFd().
+  explicit ChildProcess(std::vector<std::string> argv, bool pipe_stdout = false);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -21,11 +22,13 @@ class ChildProcess {
   // SIGTERM, then SIGKILL after `grace` seconds; the exit status, or -signal.
   int stop(double grace = 5.0);
   void kill9();
+  int stdoutFd() const { return stdout_fd_; }
   const std::string& logPath() const { return log_path_; }
 
  private:
   pid_t pid_ = -1;
   int status_ = 0;
+  int stdout_fd_ = -1;
   std::string log_path_;
 };
 

@@ -2,11 +2,11 @@
 // Runs the real simserver executable as a child process on an ephemeral
 // port, for integration tests; stops it (SIGTERM, then SIGKILL) when destroyed.
 
-#include <sys/types.h>
-
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "ChildProcess.h"
 
 namespace fetchworld::test {
 
@@ -15,27 +15,23 @@ class ServerProcess {
   // Starts simserver with `args` plus --port 0 and waits for its
   // "listening on" line. Throws std::runtime_error if it does not come.
   explicit ServerProcess(std::vector<std::string> args = {});
-  ~ServerProcess();
-  ServerProcess(const ServerProcess&) = delete;
-  ServerProcess& operator=(const ServerProcess&) = delete;
 
   std::uint16_t port() const { return port_; }
-  bool running();
+  bool running() { return child_.running(); }
   // Sends SIGTERM and waits; returns the exit status (or -signal).
-  int stop();
+  int stop() { return child_.stop(); }
   // Waits up to `seconds` for the process to exit by itself; true if it did.
   bool waitForExit(double seconds);
   // What the process printed on stdout after the "listening on" line.
   std::string readStdout();
-  const std::string& logPath() const { return log_path_; }
+  const std::string& logPath() const { return child_.logPath(); }
 
  private:
-  pid_t pid_ = -1;
+  static std::vector<std::string> command(std::vector<std::string> args);
+
+  ChildProcess child_;
   std::uint16_t port_ = 0;
-  std::string log_path_;
-  int stdout_fd_ = -1;
   std::string stdout_rest_;
-  int status_ = 0;
 };
 
 }  // namespace fetchworld::test
