@@ -23,7 +23,9 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 # Warnings as errors on our own code only; generated protobuf code gets none.
 add_library(fetchworld_warnings INTERFACE)
-target_compile_options(fetchworld_warnings INTERFACE -Wall -Wextra -Werror)
+# -Wrestrict is off: GCC 12 at -O3 reports false overlaps inside std::string's
+# operator+ (GCC bug 105651), which -Werror would turn into build failures.
+target_compile_options(fetchworld_warnings INTERFACE -Wall -Wextra -Werror -Wno-restrict)
 
 add_subdirectory(proto)
 add_subdirectory(common)

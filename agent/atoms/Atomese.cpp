@@ -45,11 +45,17 @@ void write(const AtomSpace& space, Handle h, int indent, std::string& out) {
   if (space.isNode(h)) {
     out += ' ';
     out += quoted(space.name(h));
-    if (!tv.isUnknown()) out += " " + tvText(tv);
+    if (!tv.isUnknown()) {
+      out += ' ';
+      out += tvText(tv);
+    }
     out += ')';
     return;
   }
-  if (!tv.isUnknown()) out += " " + tvText(tv);
+  if (!tv.isUnknown()) {
+    out += ' ';
+    out += tvText(tv);
+  }
   for (Handle o : space.outgoing(h)) {
     if (indent >= 0) {
       out += '\n';
