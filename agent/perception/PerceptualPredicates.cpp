@@ -107,6 +107,8 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
   if (const auto* d = predicates_.bySource(PredicateSource::kNearSelf)) {
     std::unordered_set<Handle> now;
     for (const auto* o : objects.visible()) {
+      // What is in hand is held, not near: being near it says nothing then.
+      if (o == objects.held()) continue;
       if ((o->position - me).head<2>().norm() <= d->threshold) {
         now.insert(evaluation(d->name, {self_, objectNode(o->name)}));
       }
