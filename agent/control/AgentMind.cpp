@@ -94,7 +94,8 @@ void AgentMind::planIfDue(double now) {
   markCurrentState();
   pln::ChainerOptions o;
   o.max_steps = config_.max_steps;
-  o.max_seconds = 0.05;
+  // A step budget only: the same seed then gives the same plans on any machine.
+  o.max_seconds = 1e9;
   o.require_action = true;
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
