@@ -46,9 +46,8 @@ PerceptBuilder::PerceptBuilder(const World& world) : world_(world) {
   cos_half_fov_ = std::cos(spec.perception.field_of_view / 2 * kPi / 180);
 }
 
-bool PerceptBuilder::inView(int viewer, const Eigen::Vector3d& eye, const Eigen::Vector3d& forward,
+bool PerceptBuilder::inView(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward,
                             const Eigen::Vector3d& point, double radius) const {
-  (void)viewer;
   const Eigen::Vector3d d = point - eye;
   const double dist = d.norm();
   if (dist - radius > world_.spec().perception.range) return false;
@@ -84,7 +83,7 @@ void PerceptBuilder::addPolygonVision(int viewer, wire::Percept& out) const {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (const auto& c : p.corners) centre += c / static_cast<double>(p.corners.size());
     const double radius = (p.corners[0] - centre).norm();
-    visible = inView(viewer, eye, forward, centre, radius);
+    visible = inView(eye, forward, centre, radius);
     if (!visible) continue;
     wire::Polygon* poly = out.add_polygons();
     set(poly->mutable_colour(),
@@ -94,7 +93,7 @@ void PerceptBuilder::addPolygonVision(int viewer, wire::Percept& out) const {
   for (std::size_t i = 0; i < object_meshes_.size(); ++i) {
     const int o = static_cast<int>(i);
     const BodyState s = world_.objectState(o);
-    if (!inView(viewer, eye, forward, s.position, object_radii_[i])) continue;
+    if (!inView(eye, forward, s.position, object_radii_[i])) continue;
     if (occlusion && world_.holder(o) != viewer && world_.occludedObject(eye, o, viewer)) continue;
     addBody(object_meshes_[i], s, spec.objects[i].colour, eye, out);
   }
@@ -102,7 +101,7 @@ void PerceptBuilder::addPolygonVision(int viewer, wire::Percept& out) const {
     const int a = static_cast<int>(i);
     if (a == viewer) continue;
     const BodyState s = world_.avatarState(a);
-    if (!inView(viewer, eye, forward, s.position, avatar_radii_[i])) continue;
+    if (!inView(eye, forward, s.position, avatar_radii_[i])) continue;
     if (occlusion && world_.occludedAvatar(eye, a, viewer)) continue;
     addBody(avatar_meshes_[i], s, spec.avatars[i].colour, eye, out);
   }
@@ -132,7 +131,7 @@ void PerceptBuilder::addObjectVision(int viewer, bool names, std::uint64_t id_sa
     const int o = static_cast<int>(i);
     const BodyState s = world_.objectState(o);
     if (viewer >= 0) {
-      if (!inView(viewer, eye, forward, s.position, object_radii_[i])) continue;
+      if (!inView(eye, forward, s.position, object_radii_[i])) continue;
       if (spec.perception.occlusion && world_.holder(o) != viewer &&
           world_.occludedObject(eye, o, viewer)) {
         continue;

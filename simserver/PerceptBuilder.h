@@ -28,7 +28,7 @@ class PerceptBuilder {
   static std::string opaqueId(std::uint64_t salt, int object);
 
  private:
-  bool inView(int viewer, const Eigen::Vector3d& eye, const Eigen::Vector3d& forward,
+  bool inView(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward,
               const Eigen::Vector3d& point, double radius) const;
   void addBody(const Mesh& mesh, const BodyState& state, const Eigen::Vector3f& colour,
                const Eigen::Vector3d& eye, wire::Percept& out) const;

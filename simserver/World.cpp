@@ -582,12 +582,6 @@ struct World::Impl {
     }
   }
 
-  // Rotates a non-held, upright object's yaw out of its orientation.
-  static double yawOf(dBodyID body) {
-    const dReal* r = dBodyGetRotation(body);
-    return std::atan2(r[4], r[0]);
-  }
-
   bool occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to, dGeomID target,
                 dGeomID viewer) const {
     const Eigen::Vector3d d = to - from;
