@@ -14,6 +14,14 @@ using namespace fetchworld;
 using Eigen::Vector3d;
 
 namespace {
+// The default world as the server builds it, seen by its agent avatar.
+struct DefaultRoom {
+  sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
+  sim::World world{spec, 1};
+  sim::PerceptBuilder builder{world};
+  int dog = world.findAvatar("dog");
+};
+
 // The agent avatar's percept of the current frame.
 wire::Percept frame(sim::World& world, const sim::PerceptBuilder& builder, int agent) {
   wire::Percept p;
@@ -49,10 +57,10 @@ void face(sim::World& world, int agent, const Vector3d& point) {
 }  // namespace
 
 TEST_CASE("recognition finds the visible objects of the default world and their kinds") {
-  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
-  sim::World world(spec, 1);
-  sim::PerceptBuilder builder(world);
-  const int dog = world.findAvatar("dog");
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const sim::PerceptBuilder& builder = room.builder;
+  const int dog = room.dog;
   agent::ObjectRecognizer recognizer(prototypes());
   face(world, dog, Vector3d(-2.6, 0, 0));  // the teacher and the ball at its feet
   wire::Percept p = frame(world, builder, dog);
@@ -89,10 +97,10 @@ TEST_CASE("recognition finds the visible objects of the default world and their 
 }
 
 TEST_CASE("a thrown, bouncing ball stays one object") {
-  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
-  sim::World world(spec, 1);
-  sim::PerceptBuilder builder(world);
-  const int dog = world.findAvatar("dog");
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const sim::PerceptBuilder& builder = room.builder;
+  const int dog = room.dog;
   const int teacher = world.findAvatar("teacher");
   const int ball = world.findObject("ball");
   // Stand back and watch the teacher throw along +x.
@@ -127,10 +135,10 @@ TEST_CASE("a thrown, bouncing ball stays one object") {
 }
 
 TEST_CASE("an object out of sight for a while keeps its identity") {
-  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
-  sim::World world(spec, 1);
-  sim::PerceptBuilder builder(world);
-  const int dog = world.findAvatar("dog");
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const sim::PerceptBuilder& builder = room.builder;
+  const int dog = room.dog;
   agent::ObjectRecognizer recognizer(prototypes());
   face(world, dog, Vector3d(-2.6, 0, 0));
   recognizer.update(frame(world, builder, dog));
@@ -162,10 +170,10 @@ TEST_CASE("an object out of sight for a while keeps its identity") {
 }
 
 TEST_CASE("the held object is the one at the hand") {
-  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
-  sim::World world(spec, 1);
-  sim::PerceptBuilder builder(world);
-  const int dog = world.findAvatar("dog");
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const sim::PerceptBuilder& builder = room.builder;
+  const int dog = room.dog;
   const int ball = world.findObject("ball");
   world.setObjectMotion(ball, world.avatarState(dog).position + Vector3d(0, -0.6, -0.15),
                         Vector3d::Zero());
@@ -189,10 +197,10 @@ TEST_CASE("prototype files with mistakes name the file and the field") {
 }
 
 TEST_CASE("identity is kept through a short occlusion") {
-  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
-  sim::World world(spec, 1);
-  sim::PerceptBuilder builder(world);
-  const int dog = world.findAvatar("dog");
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const sim::PerceptBuilder& builder = room.builder;
+  const int dog = room.dog;
   const int ball = world.findObject("ball");
   const int crate = world.findObject("crate");
   // The ball 2.5 m in front of the dog, then the crate slides in between.
@@ -225,10 +233,10 @@ TEST_CASE("identity is kept through a short occlusion") {
 
 TEST_CASE("perceptual predicates turn frames into events on the timeline") {
   using namespace fetchworld::agent;
-  const sim::WorldSpec spec = sim::WorldSpec::defaultWorld();
-  sim::World world(spec, 1);
-  sim::PerceptBuilder builder(world);
-  const int dog = world.findAvatar("dog");
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const sim::PerceptBuilder& builder = room.builder;
+  const int dog = room.dog;
   const int teacher = world.findAvatar("teacher");
   const int ball = world.findObject("ball");
   AtomSpace space;

@@ -48,6 +48,13 @@ wire::Error nextError(Client& c) {
   return {};
 }
 
+// Connects `client` to the server and says Hello in `role`.
+wire::Welcome join(Client& client, const ServerProcess& server, wire::Role role,
+                   const std::string& name, const wire::HelloOptions& options = {}) {
+  client.connect("127.0.0.1", server.port());
+  return client.hello(role, name, options);
+}
+
 wire::Command waitCommand() {
   wire::Command w;
   w.mutable_wait();
@@ -59,8 +66,7 @@ wire::Command waitCommand() {
 TEST_CASE("handshake: Welcome describes the world, then percepts arrive", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client agent;
-  agent.connect("127.0.0.1", server.port());
-  const wire::Welcome w = agent.hello(wire::ROLE_AGENT, "test-agent");
+  const wire::Welcome w = join(agent, server, wire::ROLE_AGENT, "test-agent");
   CHECK(w.avatar() == "dog");
   CHECK(w.world().name() == "fetch-room");
   CHECK(w.world().object_count() == 4);
@@ -120,8 +126,7 @@ TEST_CASE("a protocol major mismatch is refused with a clear error", "[integrati
 TEST_CASE("a second agent finds no free slot; an observer is still welcome", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client first, second, observer;
-  first.connect("127.0.0.1", server.port());
-  first.hello(wire::ROLE_AGENT, "one");
+  join(first, server, wire::ROLE_AGENT, "one");
   second.connect("127.0.0.1", server.port());
   CHECK_THROWS_WITH(second.hello(wire::ROLE_AGENT, "two"),
                     Catch::Contains("ERROR_NO_SLOT") && Catch::Contains("no free agent avatar"));
@@ -135,10 +140,8 @@ TEST_CASE("a second agent finds no free slot; an observer is still welcome", "[i
 TEST_CASE("a teacher throws the ball and grants a reward the agent receives", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client teacher, agent;
-  teacher.connect("127.0.0.1", server.port());
-  teacher.hello(wire::ROLE_TEACHER, "teacher");
-  agent.connect("127.0.0.1", server.port());
-  agent.hello(wire::ROLE_AGENT, "agent");
+  join(teacher, server, wire::ROLE_TEACHER, "teacher");
+  join(agent, server, wire::ROLE_AGENT, "agent");
 
   wire::Command toss;
   toss.mutable_throw_()->set_object("ball");
@@ -213,10 +216,8 @@ TEST_CASE("lockstep runs with the same seed are exactly repeatable", "[integrati
 TEST_CASE("a garbage frame closes only its own connection", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client good, bad;
-  good.connect("127.0.0.1", server.port());
-  good.hello(wire::ROLE_AGENT, "good");
-  bad.connect("127.0.0.1", server.port());
-  bad.hello(wire::ROLE_OBSERVER, "bad");
+  join(good, server, wire::ROLE_AGENT, "good");
+  join(bad, server, wire::ROLE_OBSERVER, "bad");
   bad.sendRaw(std::string("\0\0\0\x06", 4) + "\xff\xff\xff\xff\xff\xff");
   const wire::Error err = nextError(bad);
   CHECK(err.code() == wire::ERROR_BAD_FRAME);
@@ -236,8 +237,7 @@ TEST_CASE("a garbage frame closes only its own connection", "[integration]") {
 TEST_CASE("an oversized frame is refused and closes only that connection", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client c, other;
-  other.connect("127.0.0.1", server.port());
-  other.hello(wire::ROLE_OBSERVER, "other");
+  join(other, server, wire::ROLE_OBSERVER, "other");
   c.connect("127.0.0.1", server.port());
   c.sendRaw(std::string("\x7f\xff\xff\xff", 4));
   const wire::Error err = nextError(c);
@@ -251,8 +251,7 @@ TEST_CASE("commands the role may not send are rejected and the connection stays 
           "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client agent, observer, early;
-  agent.connect("127.0.0.1", server.port());
-  agent.hello(wire::ROLE_AGENT, "agent");
+  join(agent, server, wire::ROLE_AGENT, "agent");
   wire::Command toss;
   toss.mutable_throw_()->set_object("ball");
   toss.mutable_throw_()->mutable_direction()->set_x(1);
@@ -275,8 +274,7 @@ TEST_CASE("commands the role may not send are rejected and the connection stays 
   wire::Command empty;
   CHECK(agent.awaitReply(agent.send(empty)).code() == wire::REJECT_NO_ACTION);
 
-  observer.connect("127.0.0.1", server.port());
-  observer.hello(wire::ROLE_OBSERVER, "observer");
+  join(observer, server, wire::ROLE_OBSERVER, "observer");
   CHECK(observer.awaitReply(observer.send(turn)).code() == wire::REJECT_NOT_ALLOWED);
   CHECK(observer.awaitReply(observer.send(waitCommand())).accepted());
 
@@ -291,8 +289,7 @@ TEST_CASE("commands the role may not send are rejected and the connection stays 
 TEST_CASE("lockstep: the world waits for every agent's answer", "[integration]") {
   ServerProcess server({"--lockstep", "--speed", "max"});
   Client agent;
-  agent.connect("127.0.0.1", server.port());
-  agent.hello(wire::ROLE_AGENT, "agent");
+  join(agent, server, wire::ROLE_AGENT, "agent");
   const wire::Percept first = nextPercept(agent);
   // No answer: no new frame.
   auto e = agent.receive(300ms);
@@ -315,10 +312,8 @@ TEST_CASE("lockstep: the world waits for every agent's answer", "[integration]")
 TEST_CASE("a client that stops reading loses stale percepts but stalls nobody", "[integration]") {
   ServerProcess server({"--speed", "max"});
   Client slow, observer;
-  slow.connect("127.0.0.1", server.port());
-  slow.hello(wire::ROLE_AGENT, "slow");
-  observer.connect("127.0.0.1", server.port());
-  observer.hello(wire::ROLE_OBSERVER, "observer");
+  join(slow, server, wire::ROLE_AGENT, "slow");
+  join(observer, server, wire::ROLE_OBSERVER, "observer");
   const auto before = nextPercept(observer).frame();
   // The slow client reads nothing for a while; the observer keeps up.
   std::uint64_t latest = before;
