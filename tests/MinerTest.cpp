@@ -205,12 +205,19 @@ TEST_CASE("on the paper's stage-1 schedule the miner finds what section 6.2 repo
     miner.advance(t);
   }
   const Handle holding_ball = event(s, "holding", "Ball");
+  // A done lift always leaves the ball in hand here: it alone predicts
+  // holding, and the goto before it adds nothing.
+  const MinedPattern* lift = miner.find({done(s, "lift", "Ball")}, holding_ball);
+  REQUIRE(lift);
+  INFO("lift -> holding: " << lift->tv.toString());
+  CHECK(lift->surviving);
+  CHECK(lift->tv.strength() > 0.8);
   const MinedPattern* fetch =
       miner.find({done(s, "goto", "Ball"), done(s, "lift", "Ball")}, holding_ball);
   REQUIRE(fetch);
   INFO("goto+lift -> holding: " << fetch->tv.toString() << " lift " << fetch->lift);
-  CHECK(fetch->surviving);
-  CHECK(fetch->tv.strength() > 0.8);
+  CHECK(fetch->redundant);
+  CHECK_FALSE(fetch->surviving);
   const MinedPattern* rewarded = miner.find({holding_ball}, reward);
   REQUIRE(rewarded);
   INFO("holding -> Reward: " << rewarded->tv.toString());

@@ -29,9 +29,11 @@ struct AgentConfig {
   double plan_period = 0.5;       // simulated seconds between planning attempts
   double min_strength = 0.5;      // a plan is followed when its goal strength reaches this
   std::size_t max_steps = 20000;  // chainer budget
-  double action_period = 1.0;     // seconds between exploratory actions
-  double salience = 0.6;          // chance to aim at the object that moved last
-  double save_period = 30.0;      // wall seconds between saves of the knowledge
+  double failure_memory = 10.0;   // seconds an action that failed in a plan is left out of plans
+  double goal_wait = 3.0;      // seconds after a plan's last step within which the goal must come
+  double action_period = 1.0;  // seconds between exploratory actions
+  double salience = 0.6;       // chance to aim at the object that moved last
+  double save_period = 30.0;   // wall seconds between saves of the knowledge
 
   // Throws ConfigError naming the file and field.
   static AgentConfig load(const std::string& path);

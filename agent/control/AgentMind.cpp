@@ -38,6 +38,12 @@ void AgentMind::noticed(const std::string& name) {
   if (salient_.size() > 8) salient_.erase(salient_.begin());
 }
 
+const std::string& AgentMind::actionPredicate() const {
+  static const std::string fallback = pln::ChainerOptions{}.action_predicate;
+  const auto* d = config_.predicates.bySource(PredicateSource::kActionRunning);
+  return d ? d->name : fallback;
+}
+
 const ActionDefinition* AgentMind::actionNamed(const std::string& name) const {
   for (const auto& a : config_.actions) {
     if (a.name == name) return &a;
@@ -97,10 +103,14 @@ void AgentMind::planIfDue(double now) {
   // A step budget only: the same seed then gives the same plans on any machine.
   o.max_seconds = 1e9;
   o.require_action = true;
+  o.action_predicate = actionPredicate();
+  std::erase_if(failed_, [&](const auto& f) { return now - f.second > config_.failure_memory; });
+  for (const auto& f : failed_) o.unavailable.insert(f.first);
+  o.disappointments = disappointments_;
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
   if (!proof.found || proof.rootNode().tv.strength() < config_.min_strength) return;
-  pln::Schema schema = pln::schematize(space_, proof);
+  pln::Schema schema = pln::schematize(space_, proof, actionPredicate());
   if (schema.steps.empty()) return;  // the goal needs no action now: nothing to plan
   for (const auto& step : schema.steps) {
     if (!actionNamed(step.action)) return;  // a plan through actions this body lacks
@@ -153,7 +163,10 @@ std::optional<Intent> AgentMind::next(double now) {
         for (const auto& a : config_.actions) {
           if (a.command == "goto") go = &a;
         }
-        if (go) return intentFor(*go, target);
+        if (!go) return std::nullopt;
+        auto intent = intentFor(*go, target);
+        if (intent) intent->continues = true;
+        return intent;
       }
     }
     return std::nullopt;
@@ -196,33 +209,80 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
     if (source) noticed(source->name);
   }
   predicates_.update(p, objects_);
+  checkExpectation(now);
   miner_.advance(now);
   events_.forget(now);
   for (const auto& s : p.statuses()) {
     if (!running_ || s.request_id() != running_->request_id || s.state() == wire::ACTION_STARTED) {
       continue;
     }
-    const bool from_plan = running_->from_plan;
+    const Running done = *running_;
     running_.reset();
     if (s.state() == wire::ACTION_DONE) {
-      if (from_plan && !plan_.steps.empty()) plan_.steps.erase(plan_.steps.begin());
-    } else if (from_plan) {
-      plan_.steps.clear();  // failed: plan again
+      if (done.from_plan && !plan_.steps.empty()) {
+        plan_.steps.erase(plan_.steps.begin());
+        if (plan_.steps.empty()) awaitGoal(now);
+      }
+    } else if (done.from_plan) {
+      planStepFailed(done.execution, now);
     }
   }
   if (running_failed_) {
     running_failed_ = false;
-    if (running_ && running_->from_plan) plan_.steps.clear();
+    if (running_ && running_->from_plan) planStepFailed(running_->execution, now);
     running_.reset();
   }
   return next(now);
 }
 
+Handle AgentMind::planImplication() const {
+  if (!last_proof_.found) return Handle();
+  const pln::ProofNode& root = last_proof_.rootNode();
+  if (root.premises.empty()) return Handle();
+  const Handle implication = last_proof_.nodes[root.premises.front()].atom;
+  return isImplication(space_.type(implication)) ? implication : Handle();
+}
+
+void AgentMind::disappointed(Handle implication, double now, const char* why) {
+  FW_LOG(kDebug, "agent") << "t=" << now << " " << why << ": "
+                          << pln::shorthand(space_, implication);
+  disappointments_[implication] += 1.0;
+}
+
+void AgentMind::awaitGoal(double now) {
+  if (const Handle h = planImplication()) expecting_ = Expectation{h, now};
+}
+
+void AgentMind::checkExpectation(double now) {
+  if (!expecting_) return;
+  const Event* e = events_.latest(goal_);
+  if (e && e->start >= expecting_->since) {
+    expecting_.reset();
+  } else if (now - expecting_->since > config_.goal_wait) {
+    disappointed(expecting_->implication, now, "the plan did not bring the goal");
+    expecting_.reset();
+  }
+}
+
+void AgentMind::planStepFailed(Handle execution, double now) {
+  // Plan again, without what just failed, for a while.
+  plan_.steps.clear();
+  if (const Handle h = planImplication()) disappointed(h, now, "a step of the plan failed");
+  const Handle tries = space_.addNode(AtomType::kPredicateNode, actionPredicate());
+  failed_.emplace_back(space_.addLink(AtomType::kEvaluationLink, {tries, execution}), now);
+}
+
 void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time) {
-  predicates_.actionSent(request_id, intent.execution, time);
   Running r;
+  if (intent.continues && running_) {
+    predicates_.actionContinued(running_->request_id, request_id);
+    r.from_plan = running_->from_plan;
+  } else {
+    predicates_.actionSent(request_id, intent.execution, time);
+    r.from_plan = !plan_.steps.empty();
+  }
   r.request_id = request_id;
-  r.from_plan = !plan_.steps.empty();
+  r.execution = intent.execution;
   // Every accepted action reports done or failed, at once or later: wait for it.
   const auto& exec = space_.outgoing(intent.execution);
   if (intent.command.has_goto_() && exec.size() > 1) {
@@ -245,6 +305,30 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
     const TruthValue& tv = space_.truthValue(h);
     if (tv.isUnknown() || space_.hasVariables(h)) continue;
     out << "  " << pln::shorthand(space_, h) << " " << tv.toString() << "\n";
+  }
+  if (!disappointments_.empty()) {
+    out << "\nFollowed, and the consequent did not come (times):\n";
+    for (const auto& [h, n] : disappointments_) {
+      out << "  " << pln::shorthand(space_, h) << " " << n << "\n";
+    }
+  }
+  // What was followed but has not (or no longer) become knowledge: the
+  // strongest candidates for the goal, with why they fall short.
+  out << "\nStrongest candidates for the goal:\n";
+  auto candidates = miner_.candidates(goal_);
+  std::sort(candidates.begin(), candidates.end(), [](const MinedPattern* a, const MinedPattern* b) {
+    return a->tv.strength() > b->tv.strength();
+  });
+  if (candidates.size() > 12) candidates.resize(12);
+  for (const MinedPattern* m : candidates) {
+    std::string text;
+    for (Handle e : m->elements) text += (text.empty() ? "" : ", ") + pln::shorthand(space_, e);
+    out << "  " << (m->simultaneous ? "SimAnd(" : "SeqAnd(") << text << ") " << m->tv.toString()
+        << " seen " << m->occurrences << ", lift " << m->lift
+        << (m->surviving   ? " (an implication)"
+            : m->redundant ? " (redundant)"
+                           : "")
+        << "\n";
   }
   out << "\nCurrent plan:\n" << (plan_.steps.empty() ? "  (none)\n" : plan_.toString());
   out << "\nLast plan:\n" << (last_plan_.steps.empty() ? "  (none)\n" : last_plan_.toString());

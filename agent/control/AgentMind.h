@@ -11,6 +11,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "agent/atoms/AtomSpace.h"
@@ -29,6 +30,7 @@ namespace fetchworld::agent {
 struct Intent {
   wire::Command command;
   Handle execution;
+  bool continues = false;  // re-aims the running action rather than starting another
 };
 
 class AgentMind {
@@ -61,6 +63,8 @@ class AgentMind {
   void planIfDue(double now);
   void markCurrentState();
   const ActionDefinition* actionNamed(const std::string& name) const;
+  // The predicate of tried actions in the agent's knowledge (the paper's "try").
+  const std::string& actionPredicate() const;
 
   AgentConfig config_;
   std::mt19937_64 rng_;
@@ -82,8 +86,25 @@ class AgentMind {
     std::string object;  // the goto target being followed
     Eigen::Vector3d sent_at = Eigen::Vector3d::Zero();
     bool from_plan = false;
+    Handle execution;
   };
   std::optional<Running> running_;
+  // Actions that failed in a plan, (EvaluationLink try X), and when.
+  std::vector<std::pair<Handle, double>> failed_;
+  void planStepFailed(Handle execution, double now);
+  // After a plan's last step: the implication it rested on, and since when
+  // its consequent is awaited; when it does not come, that is evidence against.
+  struct Expectation {
+    Handle implication;
+    double since = 0;
+  };
+  std::optional<Expectation> expecting_;
+  std::unordered_map<Handle, double> disappointments_;
+  void checkExpectation(double now);
+  void awaitGoal(double now);
+  // The implication the last plan's goal was concluded through, if any.
+  Handle planImplication() const;
+  void disappointed(Handle implication, double now, const char* why);
   bool running_failed_ = false;
   // Objects that caught attention (moved, or were where a sound came from), latest last.
   std::vector<std::string> salient_;

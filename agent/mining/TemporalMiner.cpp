@@ -28,7 +28,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   const ConfigReader r(doc, source);
   r.allowOnly({"comment", "targets", "antecedents", "k", "lookback", "max_gap", "max_length",
                "max_recent", "min_weight", "min_count", "min_gain", "min_z", "min_lift",
-               "simultaneity", "base_sample_period", "max_patterns"});
+               "simultaneity", "base_sample_period", "max_patterns", "min_improvement"});
   MinerOptions o;
   auto names = [&](const std::string& key) {
     std::vector<std::string> out;
@@ -62,6 +62,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   o.min_gain = r.number("min_gain", o.min_gain);
   o.min_z = r.number("min_z", o.min_z);
   o.min_lift = r.number("min_lift", o.min_lift);
+  o.min_improvement = r.number("min_improvement", o.min_improvement);
   o.simultaneity = positive("simultaneity", o.simultaneity);
   o.base_sample_period = positive("base_sample_period", o.base_sample_period);
   o.max_patterns = static_cast<std::size_t>(positive("max_patterns", 20000));
@@ -102,7 +103,17 @@ bool TemporalMiner::isAntecedent(Handle atom) const {
          options_.antecedents.end();
 }
 
+bool TemporalMiner::holdsAlready(Handle target, double t) const {
+  for (const Event* e : events_.of(target, t, t)) {
+    if (e->start < t - options_.simultaneity && (e->open || e->end > t)) return true;
+  }
+  return false;
+}
+
 void TemporalMiner::addInstance(Pattern& p, const Event& last, double activation) {
+  // A target that already holds cannot begin: the occurrence says nothing of
+  // whether the antecedent brings it about.
+  if (holdsAlready(p.target, activation)) return;
   ++p.occurrences;
   Instance i{activation, last.seq, last.end, last.open};
   // A target that started in this same instant follows at once.
@@ -314,13 +325,21 @@ void TemporalMiner::evaluate(Pattern& p) {
       return std::min(1.0, (s.duration + static_cast<double>(s.count) * gap) / span);
     };
     p.lift = 1e300;
+    p.redundant = false;
     for (std::size_t i = 0; i < p.elements.size(); ++i) {
       std::vector<Handle> rest = p.elements;
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
       double rest_occurrences;
       if (auto it = known_.find({p.target, rest, p.simultaneous && rest.size() > 1});
           it != known_.end()) {
-        rest_occurrences = static_cast<double>(it->second->occurrences);
+        const Pattern& part = *it->second;
+        rest_occurrences = static_cast<double>(part.occurrences);
+        // Without this element it predicts as well: the element adds nothing.
+        if (static_cast<int>(part.resolved) >= options_.min_count && part.resolved > 0 &&
+            part.weight_sum / static_cast<double>(part.resolved) >=
+                strength - options_.min_improvement) {
+          p.redundant = true;
+        }
       } else if (rest.size() == 1) {
         rest_occurrences = static_cast<double>(events_.summary(rest[0]).count);
       } else {
@@ -334,7 +353,8 @@ void TemporalMiner::evaluate(Pattern& p) {
   } else {
     p.lift = 0;
   }
-  const bool conjunction_ok = p.elements.size() == 1 || p.lift >= options_.min_lift;
+  const bool conjunction_ok =
+      p.elements.size() == 1 || (p.lift >= options_.min_lift && !p.redundant);
   p.surviving = static_cast<int>(p.resolved) >= options_.min_count && gain >= options_.min_gain &&
                 gain >= options_.min_z * error && conjunction_ok;
   if (p.surviving) {
@@ -404,6 +424,14 @@ std::vector<const MinedPattern*> TemporalMiner::surviving() const {
   std::vector<const MinedPattern*> out;
   for (const auto& p : patterns_) {
     if (p->surviving) out.push_back(p.get());
+  }
+  return out;
+}
+
+std::vector<const MinedPattern*> TemporalMiner::candidates(Handle target) const {
+  std::vector<const MinedPattern*> out;
+  if (auto it = by_target_.find(target); it != by_target_.end()) {
+    for (const Pattern* p : it->second) out.push_back(p);
   }
   return out;
 }

@@ -7,7 +7,9 @@
 // event store, then online): every time it occurs, the miner waits for the
 // target and weighs the wait with w = k / (diff + k), so the strength is the
 // time-weighted frequency with which the target followed, and the count is the
-// number of occurrences, the times the target did not follow included.
+// number of occurrences, the times the target did not follow included. An
+// occurrence while a persistent target already holds is not counted: the
+// implication says what brings the target about.
 //
 // A candidate survives, and becomes a PredictiveImplication in the AtomSpace,
 // when it has been seen at least min_count times, predicts the target by at
@@ -15,7 +17,10 @@
 // min_z standard errors (so that a few lucky occurrences do not count), and, for a
 // conjunction, occurs at least min_lift times as often as its parts would
 // together by chance: for each way of splitting off one event, the rest's
-// occurrences times the chance of that event falling within max_gap of them.
+// occurrences times the chance of that event falling within max_gap of them;
+// and it must predict better, by min_improvement, than each of those rests
+// (once they have min_count occurrences), so that an element that adds
+// nothing (a superstitious extra action) does not make a longer pattern.
 
 #include <cstdint>
 #include <map>
@@ -43,6 +48,7 @@ struct MinerOptions {
   double min_gain = 0.2;            // strength above the base rate
   double min_z = 3.0;               // that gain in standard errors of the base rate at this count
   double min_lift = 2.0;            // conjunction frequency over chance
+  double min_improvement = 0.05;    // conjunction strength over each part without one element
   double simultaneity = 0.05;       // seconds within which two instants co-occur
   double base_sample_period = 1.0;  // seconds between the random moments of the base rate
   std::size_t max_patterns = 20000;
@@ -60,8 +66,9 @@ struct MinedPattern {
   double weight_sum = 0;
   std::uint64_t resolved = 0;  // occurrences whose outcome is known
   std::uint64_t occurrences = 0;
-  double lift = 0;     // occurrences over those expected by chance (conjunctions)
-  Handle implication;  // written to the AtomSpace once it survives
+  double lift = 0;         // occurrences over those expected by chance (conjunctions)
+  bool redundant = false;  // a part without one of its elements predicts as well
+  Handle implication;      // written to the AtomSpace once it survives
   bool surviving = false;
   bool rejected = false;  // clearly unpredictive: no longer followed
 };
@@ -83,6 +90,8 @@ class TemporalMiner {
   void advance(double now);
 
   std::vector<const MinedPattern*> surviving() const;
+  // Every pattern followed for `target`, surviving or not.
+  std::vector<const MinedPattern*> candidates(Handle target) const;
   const MinedPattern* find(const std::vector<Handle>& elements, Handle target,
                            bool simultaneous = false) const;
   // The strength with which the target follows a random moment.
@@ -106,6 +115,7 @@ class TemporalMiner {
   void create(bool simultaneous, std::vector<Handle> elements, Handle target);
   void replay(Pattern& p);
   bool isTarget(Handle atom) const;
+  bool holdsAlready(Handle target, double t) const;
   bool isAntecedent(Handle atom) const;
   const std::string& predicateOf(Handle atom) const;
   double horizon() const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "common/Log.h"
 #include "common/PolygonClusters.h"
 
 namespace fetchworld::agent {
@@ -120,14 +121,15 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     }
   }
   assign(pairs);
-  // Object permanence by appearance: an object out of sight is still the
-  // same one when it looks the same, wherever it turns up.
+  // Object permanence by appearance: an object out of sight, or gone from
+  // where it was (put somewhere else in an instant), is still the same one
+  // when it looks the same, wherever it turns up.
   pairs.clear();
   for (std::size_t i = 0; i < seen.size(); ++i) {
     if (object_of[i] >= 0) continue;
     for (std::size_t j = 0; j < objects_.size(); ++j) {
       const PerceivedObject& o = objects_[j];
-      if (taken[j] || o.visible || !sameColour(o, seen[i])) continue;
+      if (taken[j] || !sameColour(o, seen[i])) continue;
       pairs.push_back({(seen[i].position - o.position).norm(), i, j});
     }
   }
@@ -145,6 +147,8 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
       o.name = o.kind + "-" + std::to_string(++it->second);
       o.position = s.position;
       o.first_seen = now;
+      FW_LOG(kDebug, "recognizer") << "t=" << now << " new object " << o.name << " at "
+                                   << s.position.transpose() << " size " << s.features.size;
       object_of[i] = static_cast<int>(objects_.size());
       objects_.push_back(std::move(o));
     }

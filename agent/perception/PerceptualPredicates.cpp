@@ -157,6 +157,13 @@ void PredicateEvaluator::actionRejected(std::uint64_t request_id, double time) {
   sent_.erase(it);
 }
 
+void PredicateEvaluator::actionContinued(std::uint64_t earlier, std::uint64_t request_id) {
+  auto it = sent_.find(earlier);
+  if (it == sent_.end()) return;
+  sent_[request_id] = it->second;
+  sent_.erase(earlier);
+}
+
 void PredicateEvaluator::actionSent(std::uint64_t request_id, Handle execution, double time) {
   if (const auto* d = predicates_.bySource(PredicateSource::kActionTried)) {
     events_.instant(evaluation(d->name, {execution}), time);

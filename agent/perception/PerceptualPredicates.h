@@ -57,6 +57,9 @@ class PredicateEvaluator {
   void actionSent(std::uint64_t request_id, Handle execution, double time);
   // The server refused it: it ends at once, not done.
   void actionRejected(std::uint64_t request_id, double time);
+  // `request_id` carries on the action sent as `earlier` (a goto re-aimed at
+  // its moving target): one try, which ends when the new request ends.
+  void actionContinued(std::uint64_t earlier, std::uint64_t request_id);
 
   // (EvaluationLink (PredicateNode name) args...), added to the space.
   Handle evaluation(const std::string& predicate, std::vector<Handle> arguments);

@@ -63,6 +63,11 @@ ProofTree BackwardChainer::prove(Handle target) {
   return tree_;
 }
 
+double BackwardChainer::score(const TruthValue& tv) const {
+  const double n = tv.count();
+  return tv.strength() * n / (n + options_.evidence_prior);
+}
+
 bool BackwardChainer::overBudget() {
   if (stats_.budget_exhausted) return true;
   if (stats_.steps >= options_.max_steps ||
@@ -84,7 +89,13 @@ std::size_t BackwardChainer::addNode(Handle atom, const TruthValue& tv, std::str
 
 std::size_t BackwardChainer::axiomNode(Handle atom) {
   auto [it, inserted] = axiom_nodes_.try_emplace(atom, 0);
-  if (inserted) it->second = addNode(atom, space_.truthValue(atom), "axiom", {});
+  if (inserted) {
+    TruthValue tv = space_.truthValue(atom);
+    if (auto d = options_.disappointments.find(atom); d != options_.disappointments.end()) {
+      tv = revision(tv, TruthValue::fromCount(0.0, d->second), 0.0);
+    }
+    it->second = addNode(atom, tv, "axiom", {});
+  }
   return it->second;
 }
 
@@ -135,9 +146,10 @@ void BackwardChainer::tryDeduction(Handle goal, Candidate& best) {
   }
 }
 
-BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target) {
-  if (auto it = memo_.find(goal); it != memo_.end()) return it->second;
-  if (path_.count(goal) || overBudget()) return {};
+BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool after_action) {
+  const std::uint64_t key = (std::uint64_t{goal.index()} << 1) | (after_action ? 1 : 0);
+  if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+  if (path_.count(goal) || overBudget() || options_.unavailable.count(goal)) return {};
   ++stats_.steps;
   path_.insert(goal);
   Candidate best;
@@ -145,7 +157,8 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target) {
   const AtomType type = space_.type(goal);
 
   // A stored fact (the target itself must be derived, or nothing would be planned).
-  if (!is_target && !space_.hasVariables(goal) && !space_.truthValue(goal).isUnknown()) {
+  if (!is_target && !after_action && !space_.hasVariables(goal) &&
+      !space_.truthValue(goal).isUnknown()) {
     consider(best, space_.truthValue(goal), "axiom", {});
   }
   // CrispUnification with a quantified fact, e.g. (EvaluationLink try $X).
@@ -161,12 +174,14 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target) {
     std::vector<TruthValue> tvs;
     std::vector<std::size_t> premises;
     bool all = true;
+    bool acted = false;
     for (Handle child : std::vector<Handle>(space_.outgoing(goal))) {
-      const Result r = solve(child, false);
+      const Result r = solve(child, false, acted && type == AtomType::kSequentialAndLink);
       if (!r.ok) {
         all = false;
         break;
       }
+      acted = acted || tree_.nodes[r.node].acts;
       tvs.push_back(r.tv);
       premises.push_back(r.node);
     }
@@ -197,7 +212,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target) {
     ++stats_.proved;
   }
   ++stats_.goals;
-  memo_[goal] = result;
+  memo_[key] = result;
   return result;
 }
 

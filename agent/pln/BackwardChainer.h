@@ -5,9 +5,15 @@
 //
 // Each sub-goal is proved once per search and its best proof reused; a goal
 // already on the current path fails (cycles never loop). Among the proofs of a
-// goal the best is kept by score(tv) = strength * confidence: the strength
-// with missing evidence counted as failure, so that a strong but barely
-// observed implication does not beat a slightly weaker, well-observed one.
+// goal the best is kept by score(tv) = strength * n / (n + evidence_prior),
+// with n the evidence count: the strength as if evidence_prior more cases had
+// failed, so that an implication seen once or twice does not beat a slightly
+// weaker, well-observed one, while a few consistent observations are enough
+// to beat many poor ones.
+//
+// A SequentialAnd is an order in time: what comes after a tried action must
+// begin after it. Its later conjuncts are therefore not taken from stored
+// facts (what holds already began before any action taken now) but derived.
 
 #include <chrono>
 #include <string>
@@ -29,6 +35,13 @@ struct ChainerOptions {
   // paper's "try"); a filled PredictiveImplication($X, C) target puts the
   // tried actions of C's proof into $X.
   std::string action_predicate = "try";
+  // Tried actions, (EvaluationLink try X), that no proof may use (they failed just now).
+  std::unordered_set<Handle> unavailable;
+  // Plans followed through an implication that did not bring its consequent:
+  // failed observations revised into the implication's truth value.
+  std::unordered_map<Handle, double> disappointments;
+  // Imagined failures added to each proof's evidence when proofs are compared.
+  double evidence_prior = 2.0;
   // Count only proofs of the target that try some action: for planning, where
   // a proof that the goal holds by itself gives nothing to do.
   bool require_action = false;
@@ -55,7 +68,7 @@ class BackwardChainer {
   ProofTree prove(Handle target);
 
   const ChainerStats& stats() const { return stats_; }
-  static double score(const TruthValue& tv) { return tv.strength() * tv.confidence(); }
+  double score(const TruthValue& tv) const;
 
  private:
   struct Result {
@@ -71,7 +84,8 @@ class BackwardChainer {
     std::vector<std::size_t> premises;
   };
 
-  Result solve(Handle goal, bool is_target);
+  // `after_action`: the goal comes after a tried action in a SequentialAnd.
+  Result solve(Handle goal, bool is_target, bool after_action = false);
   void consider(Candidate& best, const TruthValue& tv, const char* rule,
                 std::vector<std::size_t> premises) const;
   std::size_t axiomNode(Handle atom);
@@ -87,7 +101,7 @@ class BackwardChainer {
   ChainerOptions options_;
   ChainerStats stats_;
   ProofTree tree_;
-  std::unordered_map<Handle, Result> memo_;
+  std::unordered_map<std::uint64_t, Result> memo_;  // by goal and after_action
   std::unordered_set<Handle> path_;
   std::unordered_map<Handle, std::size_t> axiom_nodes_;
   std::vector<Handle> quantified_facts_;         // known atoms with variables
