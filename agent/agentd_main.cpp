@@ -111,11 +111,11 @@ int main(int argc, char** argv) {
         client.send(wait);
       }
       if (!save.empty() && Clock::now() - last_save > std::chrono::duration<double>(save_period)) {
-        agent::saveAtomeseFile(mind.space(), save);
+        mind.save(save);
         last_save = Clock::now();
       }
     }
-    if (!save.empty()) agent::saveAtomeseFile(mind.space(), save);
+    if (!save.empty()) mind.save(save);
     if (vm.count("explain")) writeExplanation(mind, vm["explain"].as<std::string>());
     if (!frame_ms.empty()) {
       std::sort(frame_ms.begin(), frame_ms.end());

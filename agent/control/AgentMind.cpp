@@ -5,6 +5,7 @@
 
 #include "agent/atoms/Atomese.h"
 #include "agent/pln/BackwardChainer.h"
+#include "agent/pln/Formulas.h"
 #include "agent/pln/TrajectoryPrinter.h"
 #include "common/Log.h"
 
@@ -30,6 +31,22 @@ AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
 
 void AgentMind::load(const std::string& path) {
   loadAtomeseFile(space_, path);
+}
+
+void AgentMind::save(const std::string& path) {
+  std::vector<std::pair<Handle, TruthValue>> saved;
+  for (Handle h : current_facts_) {
+    saved.emplace_back(h, space_.truthValue(h));
+    space_.setTruthValue(h, TruthValue::unknown());
+  }
+  for (const auto& [h, n] : disappointments_) {
+    const TruthValue tv = space_.truthValue(h);
+    saved.emplace_back(h, tv);
+    space_.setTruthValue(h, pln::revision(tv, TruthValue::fromCount(0.0, n), 0.0));
+  }
+  saveAtomeseFile(space_, path);
+  for (auto it = saved.rbegin(); it != saved.rend(); ++it)
+    space_.setTruthValue(it->first, it->second);
 }
 
 void AgentMind::noticed(const std::string& name) {
@@ -267,9 +284,21 @@ void AgentMind::checkExpectation(double now) {
 void AgentMind::planStepFailed(Handle execution, double now) {
   // Plan again, without what just failed, for a while.
   plan_.steps.clear();
-  if (const Handle h = planImplication()) disappointed(h, now, "a step of the plan failed");
   const Handle tries = space_.addNode(AtomType::kPredicateNode, actionPredicate());
-  failed_.emplace_back(space_.addLink(AtomType::kEvaluationLink, {tries, execution}), now);
+  const Handle tried = space_.addLink(AtomType::kEvaluationLink, {tries, execution});
+  failed_.emplace_back(tried, now);
+  // The implications that promised something of this very try are wrong this time.
+  if (!last_proof_.found) return;
+  const auto& nodes = last_proof_.nodes;
+  for (const pln::ProofNode& n : nodes) {
+    if (n.rule != "ModusPonensRule" || n.premises.size() != 2) continue;
+    const pln::ProofNode& antecedent = nodes[n.premises[1]];
+    bool uses = antecedent.atom == tried;
+    if (antecedent.rule == "SimpleANDRule") {
+      for (std::size_t c : antecedent.premises) uses = uses || nodes[c].atom == tried;
+    }
+    if (uses) disappointed(nodes[n.premises[0]].atom, now, "a step of the plan failed");
+  }
 }
 
 void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time) {

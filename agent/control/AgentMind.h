@@ -39,6 +39,9 @@ class AgentMind {
 
   // Adds knowledge from an Atomese file (a saved AtomSpace).
   void load(const std::string& path);
+  // Writes what was learned as Atomese (atomically): the implications with
+  // the failed plans revised in, without what merely holds at this moment.
+  void save(const std::string& path);
   AtomSpace& space() { return space_; }
   const AtomSpace& space() const { return space_; }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "agent/pln/Formulas.h"
 #include "agent/pln/TemporalFormulas.h"
 #include "common/ConfigReader.h"
 
@@ -357,15 +358,17 @@ void TemporalMiner::evaluate(Pattern& p) {
       p.elements.size() == 1 || (p.lift >= options_.min_lift && !p.redundant);
   p.surviving = static_cast<int>(p.resolved) >= options_.min_count && gain >= options_.min_gain &&
                 gain >= options_.min_z * error && conjunction_ok;
-  if (p.surviving) {
-    if (!p.implication) {
-      p.implication =
-          space_.addLink(AtomType::kPredictiveImplicationLink, {antecedentAtom(p), p.target});
-      ++stats_.implications;
-    }
-    space_.setTruthValue(p.implication, p.tv);
-  } else if (p.implication) {
-    space_.setTruthValue(p.implication, p.tv);  // the evidence stays in the atom
+  if (p.surviving && !p.implication) {
+    p.implication =
+        space_.addLink(AtomType::kPredictiveImplicationLink, {antecedentAtom(p), p.target});
+    // Known already (loaded from a save): that evidence adds to this run's.
+    p.prior = space_.truthValue(p.implication);
+    ++stats_.implications;
+  }
+  if (p.implication) {
+    // The evidence stays in the atom, surviving or not.
+    space_.setTruthValue(p.implication,
+                         p.prior.isUnknown() ? p.tv : pln::revision(p.prior, p.tv, 0.0));
   }
   // Clearly unpredictive after plenty of evidence: stop following it.
   if (!p.implication && static_cast<int>(p.resolved) >= 4 * options_.min_count &&

@@ -69,6 +69,7 @@ struct MinedPattern {
   double lift = 0;         // occurrences over those expected by chance (conjunctions)
   bool redundant = false;  // a part without one of its elements predicts as well
   Handle implication;      // written to the AtomSpace once it survives
+  TruthValue prior;        // its truth value before this run (loaded from a save), if any
   bool surviving = false;
   bool rejected = false;  // clearly unpredictive: no longer followed
 };
