@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   add("seed", po::value<std::uint64_t>()->default_value(1), "seed of the exploration");
   add("load", po::value<std::string>(), "resume from this saved AtomSpace (Atomese)");
   add("save", po::value<std::string>(), "save the AtomSpace here periodically and at exit");
+  add("save-period", po::value<double>(),
+      "wall seconds between saves (default: the configuration's save_period)");
   add("explain", po::value<std::string>(),
       "at exit, write the learned implications, the plan and its inference trajectory here "
       "(and the trajectory as DOT to FILE.dot)");
@@ -61,15 +63,16 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
   const std::string save = vm.count("save") ? vm["save"].as<std::string>() : "";
   try {
-    agent::AgentMind mind(agent::AgentConfig::load(vm["config"].as<std::string>()),
-                          vm["seed"].as<std::uint64_t>());
+    agent::AgentConfig config = agent::AgentConfig::load(vm["config"].as<std::string>());
+    const double save_period =
+        vm.count("save-period") ? vm["save-period"].as<double>() : config.save_period;
+    agent::AgentMind mind(std::move(config), vm["seed"].as<std::uint64_t>());
     if (vm.count("load")) mind.load(vm["load"].as<std::string>());
     Client client;
     client.connect(vm["host"].as<std::string>(), *port);
     const wire::Welcome welcome = client.hello(wire::ROLE_AGENT, "agentd");
     FW_LOG(kInfo, "agentd") << "controlling '" << welcome.avatar() << "' in world '"
                             << welcome.world().name() << "'";
-    const double save_period = agent::AgentConfig::load(vm["config"].as<std::string>()).save_period;
     auto last_save = Clock::now();
     int status = kExitOk;
     double last_time = 0;

@@ -30,6 +30,7 @@ add_executable(fetchworld_tests
   MinerTest.cpp
   CurriculumTest.cpp
   AgentLearningTest.cpp
+  FetchAcceptanceTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
   fetchworld_testsupport fetchworld_teacher fetchworld_agent Catch2::Catch2 fetchworld_warnings)

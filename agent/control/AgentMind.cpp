@@ -196,7 +196,10 @@ std::optional<Intent> AgentMind::next(double now) {
         step.arguments.empty() ? nullptr : objects_.find(step.arguments.front());
     auto intent = action ? intentFor(*action, object) : std::nullopt;
     if (!intent) {
-      plan_.steps.clear();  // the world changed: the object is gone
+      // The object is gone, or not seen yet: this step cannot be taken now.
+      std::vector<Handle> exec = {space_.addNode(AtomType::kGroundedSchemaNode, step.action)};
+      for (const auto& a : step.arguments) exec.push_back(predicates_.objectNode(a));
+      planStepFailed(space_.addLink(AtomType::kExecutionLink, std::move(exec)), now);
       return std::nullopt;
     }
     return intent;
@@ -267,7 +270,10 @@ void AgentMind::disappointed(Handle implication, double now, const char* why) {
 }
 
 void AgentMind::awaitGoal(double now) {
-  if (const Handle h = planImplication()) expecting_ = Expectation{h, now};
+  const Handle h = planImplication();
+  if (!h) return;
+  // Plans that end at once, over and over, are still one wait for the goal.
+  if (!expecting_ || expecting_->implication != h) expecting_ = Expectation{h, now};
 }
 
 void AgentMind::checkExpectation(double now) {
@@ -290,6 +296,7 @@ void AgentMind::planStepFailed(Handle execution, double now) {
   // The implications that promised something of this very try are wrong this time.
   if (!last_proof_.found) return;
   const auto& nodes = last_proof_.nodes;
+  std::vector<Handle> blamed;
   for (const pln::ProofNode& n : nodes) {
     if (n.rule != "ModusPonensRule" || n.premises.size() != 2) continue;
     const pln::ProofNode& antecedent = nodes[n.premises[1]];
@@ -297,7 +304,11 @@ void AgentMind::planStepFailed(Handle execution, double now) {
     if (antecedent.rule == "SimpleANDRule") {
       for (std::size_t c : antecedent.premises) uses = uses || nodes[c].atom == tried;
     }
-    if (uses) disappointed(nodes[n.premises[0]].atom, now, "a step of the plan failed");
+    const Handle h = nodes[n.premises[0]].atom;
+    if (uses && std::find(blamed.begin(), blamed.end(), h) == blamed.end()) {
+      blamed.push_back(h);
+      disappointed(h, now, "a step of the plan failed");
+    }
   }
 }
 
