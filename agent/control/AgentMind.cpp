@@ -42,7 +42,7 @@ void AgentMind::save(const std::string& path) {
   for (const auto& [h, n] : disappointments_) {
     const TruthValue tv = space_.truthValue(h);
     saved.emplace_back(h, tv);
-    space_.setTruthValue(h, pln::revision(tv, TruthValue::fromCount(0.0, n), 0.0));
+    space_.setTruthValue(h, pln::withFailures(tv, n));
   }
   saveAtomeseFile(space_, path);
   for (auto it = saved.rbegin(); it != saved.rend(); ++it)
@@ -68,15 +68,22 @@ const ActionDefinition* AgentMind::actionNamed(const std::string& name) const {
   return nullptr;
 }
 
+Handle AgentMind::executionLink(const std::string& action,
+                                const std::vector<std::string>& arguments) {
+  std::vector<Handle> out = {space_.addNode(AtomType::kGroundedSchemaNode, action)};
+  for (const auto& a : arguments) out.push_back(predicates_.objectNode(a));
+  return space_.addLink(AtomType::kExecutionLink, std::move(out));
+}
+
 std::optional<Intent> AgentMind::intentFor(const ActionDefinition& action,
                                            const PerceivedObject* object) {
   Intent intent;
-  std::vector<Handle> exec = {space_.addNode(AtomType::kGroundedSchemaNode, action.name)};
+  std::vector<std::string> arguments;
   if (action.argument != ActionDefinition::Argument::kNone) {
     if (!object) return std::nullopt;
-    exec.push_back(predicates_.objectNode(object->name));
+    arguments.push_back(object->name);
   }
-  intent.execution = space_.addLink(AtomType::kExecutionLink, std::move(exec));
+  intent.execution = executionLink(action.name, arguments);
   wire::Command& c = intent.command;
   const Eigen::Vector3d at = object ? object->position : Eigen::Vector3d::Zero();
   if (action.command == "goto") {
@@ -197,9 +204,7 @@ std::optional<Intent> AgentMind::next(double now) {
     auto intent = action ? intentFor(*action, object) : std::nullopt;
     if (!intent) {
       // The object is gone, or not seen yet: this step cannot be taken now.
-      std::vector<Handle> exec = {space_.addNode(AtomType::kGroundedSchemaNode, step.action)};
-      for (const auto& a : step.arguments) exec.push_back(predicates_.objectNode(a));
-      planStepFailed(space_.addLink(AtomType::kExecutionLink, std::move(exec)), now);
+      planStepFailed(executionLink(step.action, step.arguments), now);
       return std::nullopt;
     }
     return intent;
@@ -290,8 +295,7 @@ void AgentMind::checkExpectation(double now) {
 void AgentMind::planStepFailed(Handle execution, double now) {
   // Plan again, without what just failed, for a while.
   plan_.steps.clear();
-  const Handle tries = space_.addNode(AtomType::kPredicateNode, actionPredicate());
-  const Handle tried = space_.addLink(AtomType::kEvaluationLink, {tries, execution});
+  const Handle tried = predicates_.evaluation(actionPredicate(), {execution});
   failed_.emplace_back(tried, now);
   // The implications that promised something of this very try are wrong this time.
   if (!last_proof_.found) return;

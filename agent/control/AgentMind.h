@@ -61,6 +61,8 @@ class AgentMind {
 
  private:
   std::optional<Intent> next(double now);
+  // (ExecutionLink (GroundedSchemaNode action) (ConceptNode argument)...)
+  Handle executionLink(const std::string& action, const std::vector<std::string>& arguments);
   std::optional<Intent> intentFor(const ActionDefinition& action, const PerceivedObject* object);
   std::optional<Intent> explore(double now);
   void planIfDue(double now);

@@ -92,7 +92,7 @@ std::size_t BackwardChainer::axiomNode(Handle atom) {
   if (inserted) {
     TruthValue tv = space_.truthValue(atom);
     if (auto d = options_.disappointments.find(atom); d != options_.disappointments.end()) {
-      tv = revision(tv, TruthValue::fromCount(0.0, d->second), 0.0);
+      tv = withFailures(tv, d->second);
     }
     it->second = addNode(atom, tv, "axiom", {});
   }

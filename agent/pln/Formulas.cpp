@@ -56,4 +56,8 @@ TruthValue revision(const TruthValue& a, const TruthValue& b, double overlap) {
   return TruthValue::fromCount(s, n);
 }
 
+TruthValue withFailures(const TruthValue& tv, double failures) {
+  return revision(tv, TruthValue::fromCount(0.0, failures));
+}
+
 }  // namespace fetchworld::agent::pln

@@ -47,6 +47,8 @@ TruthValue simpleAnd(std::span<const TruthValue> conjuncts);
 // Revision of two estimates of one atom: n = n1 + n2 - overlap min(n1, n2),
 // s = (n1 s1 + n2 s2) / (n1 + n2). Two unknowns stay unknown.
 TruthValue revision(const TruthValue& a, const TruthValue& b, double overlap = 0.0);
+// `tv` revised with `failures` more observations in which it did not hold.
+TruthValue withFailures(const TruthValue& tv, double failures);
 
 // Rewriting: AND then modus ponens through a crisp implication; the truth
 // value passes through unchanged.
