@@ -183,3 +183,62 @@ TEST_CASE("for planning, a proof of the goal that tries no action does not count
   REQUIRE(any.found);
   CHECK(plan(s, any).empty());
 }
+
+namespace {
+// Knowledge in the form the agent mines it: tried actions and states.
+const char* kTriedKnowledge = R"(
+(EvaluationLink (stv 1 0.9999) (PredicateNode "try") (VariableNode "$X"))
+(EvaluationLink (stv 1 0.9) (PredicateNode "holding") (ConceptNode "Ball"))
+(PredictiveImplicationLink (stv 1 0.05)
+  (SequentialAndLink
+    (EvaluationLink (PredicateNode "try")
+      (ExecutionLink (GroundedSchemaNode "lift") (ConceptNode "Ball")))
+    (EvaluationLink (PredicateNode "holding") (ConceptNode "Ball")))
+  (EvaluationLink (PredicateNode "Reward")))
+(PredictiveImplicationLink (stv 0.6 0.05)
+  (SequentialAndLink
+    (EvaluationLink (PredicateNode "holding") (ConceptNode "Ball"))
+    (EvaluationLink (PredicateNode "try")
+      (ExecutionLink (GroundedSchemaNode "drop") (ConceptNode "Ball"))))
+  (EvaluationLink (PredicateNode "Reward")))
+)";
+}  // namespace
+
+TEST_CASE("in a SequentialAnd, what comes after a tried action is not taken from current facts") {
+  AtomSpace s;
+  readAtomese(s, kTriedKnowledge, "test");
+  ChainerOptions o;
+  o.require_action = true;
+  // Holding already began: a lift now cannot be what makes it begin, so
+  // the stronger implication gives no plan and the weaker one does.
+  const ProofTree proof = BackwardChainer(s, o).prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == "try drop Ball\n");
+  // An action that just failed is left out: then nothing is left to do.
+  o.unavailable.insert(readAtomese(s, R"((EvaluationLink (PredicateNode "try")
+      (ExecutionLink (GroundedSchemaNode "drop") (ConceptNode "Ball"))))",
+                                   "test")
+                           .at(0));
+  CHECK_FALSE(BackwardChainer(s, o).prove(rewardGoal(s)).found);
+}
+
+TEST_CASE("plans that failed count against the implication they rested on") {
+  AtomSpace s;
+  const auto atoms = readAtomese(s, R"(
+(EvaluationLink (stv 1 0.9999) (PredicateNode "try") (VariableNode "$X"))
+(PredictiveImplicationLink (stv 0.9 0.05)
+  (EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode "bark")))
+  (EvaluationLink (PredicateNode "Reward")))
+(PredictiveImplicationLink (stv 0.7 0.05)
+  (EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode "sit")))
+  (EvaluationLink (PredicateNode "Reward")))
+)",
+                                 "test");
+  ChainerOptions o;
+  o.require_action = true;
+  CHECK(plan(s, BackwardChainer(s, o).prove(rewardGoal(s))) == "try bark\n");
+  // About 42 observations at 0.9, then 100 failed plans: 0.9 * 42 / 142 < 0.7.
+  o.disappointments[atoms.at(1)] = 100;
+  const ProofTree proof = BackwardChainer(s, o).prove(rewardGoal(s));
+  CHECK(plan(s, proof) == "try sit\n");
+}

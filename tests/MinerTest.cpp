@@ -229,6 +229,42 @@ TEST_CASE("on the paper's stage-1 schedule the miner finds what section 6.2 repo
   CHECK((!block || !block->surviving));
 }
 
+TEST_CASE("an occurrence while the target already holds is not evidence about it") {
+  AtomSpace s;
+  EventStore store;
+  TemporalMiner miner(s, store, options({"near"}));
+  const Handle near = event(s, "near", "Ball");
+  const Handle go = done(s, "goto", "Ball");
+  double t = 0;
+  auto at = [&](double time) {
+    t = time;
+    miner.advance(t);
+  };
+  // Already near: five gotos that cannot bring nearness about.
+  store.begin(near, 0);
+  for (int i = 1; i <= 5; ++i) {
+    store.instant(go, i);
+    at(i);
+  }
+  store.end(near, 6);
+  at(6);
+  // Then four gotos from afar, each followed by coming near.
+  for (int k = 0; k < 4; ++k) {
+    const double start = 10 + 10 * k;
+    store.instant(go, start);
+    at(start);
+    store.begin(near, start + 0.5);
+    at(start + 0.5);
+    store.end(near, start + 5);
+    at(start + 5);
+  }
+  at(t + 20);
+  const MinedPattern* p = miner.find({go}, near);
+  REQUIRE(p);
+  CHECK(p->occurrences == 4);
+  CHECK(p->tv.strength() == Approx(0.5));  // each came 0.5 s later: w = k / (diff + k), k = 0.5
+}
+
 TEST_CASE("the miner's data file loads, and its mistakes name the file and field") {
   const MinerOptions o = MinerOptions::load(FETCHWORLD_AGENT_DATA_DIR "/miner.json");
   CHECK(o.targets == std::vector<std::string>{"Reward", "holding", "near"});

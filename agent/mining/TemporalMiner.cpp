@@ -29,8 +29,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   const ConfigReader r(doc, source);
   r.allowOnly({"comment", "targets", "antecedents", "k", "lookback", "max_gap", "max_length",
                "max_recent", "min_weight", "min_count", "min_gain", "min_z", "min_lift",
-               "simultaneity", "base_sample_period", "max_patterns", "min_improvement",
-               "min_improvement_z"});
+               "simultaneity", "base_sample_period", "max_patterns", "min_improvement"});
   MinerOptions o;
   auto names = [&](const std::string& key) {
     std::vector<std::string> out;
@@ -65,7 +64,6 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   o.min_z = r.number("min_z", o.min_z);
   o.min_lift = r.number("min_lift", o.min_lift);
   o.min_improvement = r.number("min_improvement", o.min_improvement);
-  o.min_improvement_z = r.number("min_improvement_z", o.min_improvement_z);
   o.simultaneity = positive("simultaneity", o.simultaneity);
   o.base_sample_period = positive("base_sample_period", o.base_sample_period);
   o.max_patterns = static_cast<std::size_t>(positive("max_patterns", 20000));
@@ -337,16 +335,11 @@ void TemporalMiner::evaluate(Pattern& p) {
           it != known_.end()) {
         const Pattern& part = *it->second;
         rest_occurrences = static_cast<double>(part.occurrences);
-        // Without this element it predicts as well, or not clearly worse at
-        // this count: the element adds nothing.
-        if (static_cast<int>(part.resolved) >= options_.min_count) {
-          const double without = part.weight_sum / static_cast<double>(part.resolved);
-          const double spread =
-              std::sqrt(std::max(without * (1 - without), 0.01) / static_cast<double>(p.resolved));
-          if (strength - without <
-              std::max(options_.min_improvement, options_.min_improvement_z * spread)) {
-            p.redundant = true;
-          }
+        // Without this element it predicts as well: the element adds nothing.
+        if (static_cast<int>(part.resolved) >= options_.min_count &&
+            strength - part.weight_sum / static_cast<double>(part.resolved) <
+                options_.min_improvement) {
+          p.redundant = true;
         }
       } else if (rest.size() == 1) {
         rest_occurrences = static_cast<double>(events_.summary(rest[0]).count);

@@ -18,10 +18,9 @@
 // conjunction, occurs at least min_lift times as often as its parts would
 // together by chance: for each way of splitting off one event, the rest's
 // occurrences times the chance of that event falling within max_gap of them;
-// and it must predict better than each of those rests (once they have
-// min_count occurrences), by min_improvement and by min_improvement_z
-// standard errors, so that an element that adds nothing (a superstitious
-// extra action, lucky a few times) does not make a longer pattern.
+// and it must predict better, by min_improvement, than each of those rests
+// (once they have min_count occurrences), so that an element that adds
+// nothing (a superstitious extra action) does not make a longer pattern.
 
 #include <cstdint>
 #include <map>
@@ -46,12 +45,11 @@ struct MinerOptions {
   int max_recent = 6;        // latest distinct events before a target that propose candidates
   double min_weight = 0.05;  // an occurrence not followed while w is above this failed
   int min_count = 10;
-  double min_gain = 0.2;           // strength above the base rate
-  double min_z = 3.0;              // that gain in standard errors of the base rate at this count
-  double min_lift = 2.0;           // conjunction frequency over chance
-  double min_improvement = 0.05;   // conjunction strength over each part without one element
-  double min_improvement_z = 0.0;  // that improvement in standard errors at the conjunction's count
-  double simultaneity = 0.05;      // seconds within which two instants co-occur
+  double min_gain = 0.2;            // strength above the base rate
+  double min_z = 3.0;               // that gain in standard errors of the base rate at this count
+  double min_lift = 2.0;            // conjunction frequency over chance
+  double min_improvement = 0.05;    // conjunction strength over each part without one element
+  double simultaneity = 0.05;       // seconds within which two instants co-occur
   double base_sample_period = 1.0;  // seconds between the random moments of the base rate
   std::size_t max_patterns = 20000;
 
