@@ -1,6 +1,8 @@
 #include "simserver/Simulation.h"
 
+#include <algorithm>
 #include <chrono>
+#include <climits>
 #include <thread>
 
 #include "common/Frame.h"
@@ -190,6 +192,35 @@ void Simulation::handle(Incoming& item) {
       }
     }
   }
+}
+
+bool Simulation::holdTurnEnd(Incoming& item) {
+  // Commands with `more` apply at once: their client may wait for the reply.
+  if (!options_.lockstep || item.kind != Incoming::Kind::kEnvelope ||
+      !item.envelope.has_command() || item.envelope.command().more()) {
+    return false;
+  }
+  auto it = clients_.find(item.client);
+  if (it == clients_.end() || !it->second->welcomed) return false;
+  Client& c = *it->second;
+  if (c.awaiting_answer) {
+    c.awaiting_answer = false;
+    c.answered_frame = c.last_frame_sent;
+  }
+  held_.push_back(std::move(item));
+  return true;
+}
+
+void Simulation::applyHeld() {
+  auto avatarOf = [&](const Incoming& item) {
+    auto it = clients_.find(item.client);
+    // Observers (no avatar) and clients gone since come last.
+    return it == clients_.end() || it->second->avatar < 0 ? INT_MAX : it->second->avatar;
+  };
+  std::stable_sort(held_.begin(), held_.end(),
+                   [&](const Incoming& a, const Incoming& b) { return avatarOf(a) < avatarOf(b); });
+  for (auto& item : held_) handle(item);
+  held_.clear();
 }
 
 void Simulation::handleHello(Client& c, const wire::Envelope& e) {
@@ -474,7 +505,9 @@ void Simulation::run() {
       batch.swap(inbox_);
       has_input_.store(false, std::memory_order_relaxed);
     }
-    for (auto& item : batch) handle(item);
+    for (auto& item : batch) {
+      if (!holdTurnEnd(item)) handle(item);
+    }
     batch.clear();
 
     if (!started_) {
@@ -502,6 +535,7 @@ void Simulation::run() {
         }
       }
     }
+    applyHeld();
     advance();
     if (options_.speed > 0) {
       next_frame += std::chrono::duration_cast<Clock::duration>(

@@ -74,6 +74,10 @@ class Simulation {
   struct Incoming;
 
   void handle(Incoming& item);
+  // In lockstep, a turn's last command waits for every controller's, so that
+  // the frame's commands apply in avatar order, not in order of arrival.
+  bool holdTurnEnd(Incoming& item);
+  void applyHeld();
   void handleHello(Client& client, const wire::Envelope& envelope);
   void handleCommand(Client& client, const wire::Envelope& envelope);
   CommandResult apply(Client& client, const wire::Command& command, std::uint64_t request_id);
@@ -100,6 +104,7 @@ class Simulation {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::vector<Incoming> inbox_;
+  std::vector<Incoming> held_;  // turn-ending commands of this frame (simulation thread only)
   bool stop_ = false;
   std::atomic<bool> has_input_{false};  // inbox_ is not empty; read without the mutex
   SimulationStats live_;                // the simulation thread's own counters

@@ -232,8 +232,8 @@ TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",
     REQUIRE(teacher.step(&now));
   }
   const std::size_t ended = teacher.bot->episodes().size();
-  const double third_ended = now;
-  while (now < third_ended + 4.0 && teacher.bot->episodes().size() == ended) {
+  const double last_ended = now;
+  while (now < last_ended + 4.0 && teacher.bot->episodes().size() == ended) {
     REQUIRE(teacher.step(&now));
   }
   first->kill9();

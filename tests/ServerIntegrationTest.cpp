@@ -309,6 +309,44 @@ TEST_CASE("lockstep: the world waits for every agent's answer", "[integration]")
   CHECK(second.time() == Approx(first.time() + 0.1));
 }
 
+TEST_CASE("lockstep: a frame's commands apply in avatar order, whoever sends first",
+          "[integration]") {
+  ServerProcess server({"--lockstep", "--speed", "max", "--wait-clients", "2"});
+  Client teacher, agent, observer;
+  join(teacher, server, wire::ROLE_TEACHER, "teacher");
+  join(agent, server, wire::ROLE_AGENT, "agent");
+  join(observer, server, wire::ROLE_OBSERVER, "observer");
+  nextPercept(teacher);
+  nextPercept(agent);
+  auto say = [](const std::string& text) {
+    wire::Command c;
+    c.mutable_say()->set_text(text);
+    return c;
+  };
+  // Who spoke, in the order the world applied it.
+  auto speakers = [&](Client& first, const std::string& a, Client& second, const std::string& b) {
+    first.send(say(a));
+    std::this_thread::sleep_for(100ms);
+    second.send(say(b));
+    std::vector<std::string> order;
+    const auto deadline = std::chrono::steady_clock::now() + 5s;
+    while (order.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+      const wire::Percept p = nextPercept(observer);
+      for (const auto& e : p.events()) {
+        if (e.kind() == wire::WorldEvent::SAID) order.push_back(e.actor());
+      }
+    }
+    nextPercept(teacher);
+    nextPercept(agent);
+    return order;
+  };
+  const auto agent_first = speakers(agent, "woof", teacher, "fetch");
+  const auto teacher_first = speakers(teacher, "fetch", agent, "woof");
+  REQUIRE(agent_first.size() == 2);
+  CHECK(agent_first == teacher_first);
+  CHECK(agent_first.front() == "teacher");  // the world file lists the teacher's avatar first
+}
+
 TEST_CASE("a client that stops reading loses stale percepts but stalls nobody", "[integration]") {
   ServerProcess server({"--speed", "max"});
   Client slow, observer;
