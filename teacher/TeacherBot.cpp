@@ -134,8 +134,10 @@ void TeacherBot::endEpisode(bool success, double now) {
       finished_ = true;
     }
   }
+  // The ball is taken back at once: an agent that repeats what was just
+  // rewarded, with no throw, would learn that it is rewarded only sometimes.
   state_ = State::kPause;
-  pause_until_ = now + 1.0;
+  pause_until_ = now;
 }
 
 std::optional<EpisodeRecord> TeacherBot::onPercept(const wire::Percept& p, Client& client) {

@@ -132,6 +132,9 @@ int main(int argc, char** argv) {
                   << std::flush;
       }
     }
+    // A second more, so that the agent perceives the last reward (in lockstep
+    // the world stops when the teacher leaves).
+    for (int i = 0; i < 10; ++i) bot.onPercept(nextPercept(client), client);
     if (tty) std::cerr << "\n";
     const nlohmann::json summary =
         bot.summary(sim, std::chrono::duration<double>(Clock::now() - start).count());

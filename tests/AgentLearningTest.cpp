@@ -43,6 +43,14 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
     REQUIRE(env);
     if (env->has_percept()) bot.onPercept(env->percept(), link);
   }
+  // A second more: the agent perceives the last reward.
+  for (int frames = 0; frames < 10;) {
+    auto env = link.receive(30000ms);
+    REQUIRE(env);
+    if (!env->has_percept()) continue;
+    bot.onPercept(env->percept(), link);
+    ++frames;
+  }
   int successes = 0;
   for (const auto& e : bot.episodes()) successes += e.success;
   CHECK(successes >= 3);       // measured: 4 of 5 for seed 1

@@ -221,14 +221,15 @@ TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",
   auto first = std::make_unique<test::ChildProcess>(
       agentArgs(server, 2, kb, {"--save-period", std::to_string(save_period)}));
   teacher::Curriculum c = curriculumFor({}, 2);
-  c.stages[0].episodes = 20;  // the restarted agent comes back in stage 1, whenever the kill falls
+  c.stages[0].episodes = 200;  // the restarted agent comes back in stage 1, whenever the kill falls
   Teacher teacher(server, c);
-  // Into stage 1, after a few saves (the period is wall time, and
+  // Into stage 1, once the agent has been rewarded a few times (so that there
+  // is knowledge to lose), after a few saves (the period is wall time, and
   // lockstep runs far faster), in the middle of an episode.
   double now = 0;
   const auto start = std::chrono::steady_clock::now();
-  while (teacher.bot->episodes().size() < 4 || std::chrono::steady_clock::now() - start <
-                                                   3 * std::chrono::duration<double>(save_period)) {
+  while (teacher.successes() < 3 || std::chrono::steady_clock::now() - start <
+                                        3 * std::chrono::duration<double>(save_period)) {
     REQUIRE(teacher.step(&now));
   }
   const std::size_t ended = teacher.bot->episodes().size();

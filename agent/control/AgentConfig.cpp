@@ -36,11 +36,15 @@ AgentConfig AgentConfig::load(const std::string& path) {
   }
   if (c.actions.empty()) r.fail("actions", "expected at least one action");
   if (auto p = r.optionalChild("planning")) {
-    p->allowOnly({"period", "min_strength", "max_steps", "failure_memory", "goal_wait"});
+    p->allowOnly({"period", "min_strength", "evidence_prior", "max_steps", "failure_memory",
+                  "disappointment_memory", "goal_wait"});
     c.plan_period = p->number("period", c.plan_period);
     c.min_strength = p->number("min_strength", c.min_strength);
+    c.evidence_prior = p->number("evidence_prior", c.evidence_prior);
+    if (c.evidence_prior < 0) p->fail("evidence_prior", "expected a number of at least 0");
     c.max_steps = static_cast<std::size_t>(p->number("max_steps", 20000));
     c.failure_memory = p->number("failure_memory", c.failure_memory);
+    c.disappointment_memory = p->number("disappointment_memory", c.disappointment_memory);
     c.goal_wait = p->number("goal_wait", c.goal_wait);
   }
   if (auto e = r.optionalChild("exploration")) {

@@ -28,8 +28,10 @@ struct AgentConfig {
   std::vector<ActionDefinition> actions;
   double plan_period = 0.5;       // simulated seconds between planning attempts
   double min_strength = 0.5;      // a plan is followed when its goal strength reaches this
+  double evidence_prior = 2.0;    // imagined failures when proofs are compared (ChainerOptions)
   std::size_t max_steps = 20000;  // chainer budget
   double failure_memory = 10.0;   // seconds an action that failed in a plan is left out of plans
+  double disappointment_memory = 20.0;  // seconds a plan that did not bring the goal counts against
   double goal_wait = 3.0;      // seconds after a plan's last step within which the goal must come
   double action_period = 1.0;  // seconds between exploratory actions
   double salience = 0.6;       // chance to aim at the object that moved last

@@ -39,11 +39,6 @@ void AgentMind::save(const std::string& path) {
     saved.emplace_back(h, space_.truthValue(h));
     space_.setTruthValue(h, TruthValue::unknown());
   }
-  for (const auto& [h, n] : disappointments_) {
-    const TruthValue tv = space_.truthValue(h);
-    saved.emplace_back(h, tv);
-    space_.setTruthValue(h, pln::withFailures(tv, n));
-  }
   saveAtomeseFile(space_, path);
   for (auto it = saved.rbegin(); it != saved.rend(); ++it)
     space_.setTruthValue(it->first, it->second);
@@ -124,13 +119,16 @@ void AgentMind::planIfDue(double now) {
   markCurrentState();
   pln::ChainerOptions o;
   o.max_steps = config_.max_steps;
+  o.evidence_prior = config_.evidence_prior;
   // A step budget only: the same seed then gives the same plans on any machine.
   o.max_seconds = 1e9;
   o.require_action = true;
   o.action_predicate = actionPredicate();
   std::erase_if(failed_, [&](const auto& f) { return now - f.second > config_.failure_memory; });
   for (const auto& f : failed_) o.unavailable.insert(f.first);
-  o.disappointments = disappointments_;
+  std::erase_if(disappointments_,
+                [&](const auto& d) { return now - d.second > config_.disappointment_memory; });
+  o.disappointments = recentDisappointments();
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
   if (!proof.found || proof.rootNode().tv.strength() < config_.min_strength) return;
@@ -271,7 +269,14 @@ Handle AgentMind::planImplication() const {
 void AgentMind::disappointed(Handle implication, double now, const char* why) {
   FW_LOG(kDebug, "agent") << "t=" << now << " " << why << ": "
                           << pln::shorthand(space_, implication);
-  disappointments_[implication] += 1.0;
+  disappointments_.emplace_back(implication, now);
+  disappointment_totals_[implication] += 1.0;
+}
+
+std::unordered_map<Handle, double> AgentMind::recentDisappointments() const {
+  std::unordered_map<Handle, double> out;
+  for (const auto& [h, t] : disappointments_) out[h] += 1.0;
+  return out;
 }
 
 void AgentMind::awaitGoal(double now) {
@@ -350,9 +355,9 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
     if (tv.isUnknown() || space_.hasVariables(h)) continue;
     out << "  " << pln::shorthand(space_, h) << " " << tv.toString() << "\n";
   }
-  if (!disappointments_.empty()) {
+  if (!disappointment_totals_.empty()) {
     out << "\nFollowed, and the consequent did not come (times):\n";
-    for (const auto& [h, n] : disappointments_) {
+    for (const auto& [h, n] : disappointment_totals_) {
       out << "  " << pln::shorthand(space_, h) << " " << n << "\n";
     }
   }

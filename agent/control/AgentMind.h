@@ -39,8 +39,8 @@ class AgentMind {
 
   // Adds knowledge from an Atomese file (a saved AtomSpace).
   void load(const std::string& path);
-  // Writes what was learned as Atomese (atomically): the implications with
-  // the failed plans revised in, without what merely holds at this moment.
+  // Writes what was learned as Atomese (atomically): the implications as
+  // mined, without what merely holds at this moment.
   void save(const std::string& path);
   AtomSpace& space() { return space_; }
   const AtomSpace& space() const { return space_; }
@@ -104,7 +104,11 @@ class AgentMind {
     double since = 0;
   };
   std::optional<Expectation> expecting_;
-  std::unordered_map<Handle, double> disappointments_;
+  // Each (implication, when). They stand in, for disappointment_memory
+  // seconds, for the miner's own verdict on the case, which comes later.
+  std::vector<std::pair<Handle, double>> disappointments_;
+  std::unordered_map<Handle, double> recentDisappointments() const;
+  std::unordered_map<Handle, double> disappointment_totals_;  // since start, for explain
   void checkExpectation(double now);
   void awaitGoal(double now);
   // The implication the last plan's goal was concluded through, if any.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <queue>
 
 #include "agent/pln/Formulas.h"
 #include "agent/pln/TemporalFormulas.h"
@@ -14,6 +16,7 @@ struct TemporalMiner::Instance {
   std::uint64_t seq = 0;  // that last event
   double end = 0;
   bool open = false;
+  bool acts = false;  // the last event is one of the agent's actions
 };
 
 struct TemporalMiner::Pattern : MinedPattern {
@@ -27,9 +30,10 @@ struct TemporalMiner::Pattern : MinedPattern {
 MinerOptions MinerOptions::parse(const std::string& json_text, const std::string& source) {
   const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
   const ConfigReader r(doc, source);
-  r.allowOnly({"comment", "targets", "antecedents", "k", "lookback", "max_gap", "max_length",
-               "max_recent", "min_weight", "min_count", "min_gain", "min_z", "min_lift",
-               "simultaneity", "base_sample_period", "max_patterns", "min_improvement"});
+  r.allowOnly({"comment", "targets", "antecedents", "actions", "context_gap", "k", "lookback",
+               "max_gap", "max_length", "max_recent", "min_weight", "min_count", "min_gain",
+               "min_z", "min_lift", "simultaneity", "base_sample_period", "max_patterns",
+               "min_improvement"});
   MinerOptions o;
   auto names = [&](const std::string& key) {
     std::vector<std::string> out;
@@ -45,12 +49,14 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   o.targets = names("targets");
   if (o.targets.empty()) r.fail("targets", "expected at least one target predicate");
   o.antecedents = names("antecedents");
+  o.actions = names("actions");
   auto positive = [&](const std::string& key, double fallback) {
     const double v = r.number(key, fallback);
     if (!(v > 0)) r.fail(key, "expected a positive number");
     return v;
   };
   o.k = positive("k", o.k);
+  o.context_gap = positive("context_gap", o.context_gap);
   o.lookback = positive("lookback", o.lookback);
   o.max_gap = positive("max_gap", o.max_gap);
   o.max_length = static_cast<int>(positive("max_length", o.max_length));
@@ -85,6 +91,40 @@ double TemporalMiner::horizon() const {
   return options_.k * (1.0 / options_.min_weight - 1.0);
 }
 
+bool TemporalMiner::isAction(Handle atom) const {
+  const std::string& p = predicateOf(atom);
+  return std::find(options_.actions.begin(), options_.actions.end(), p) != options_.actions.end();
+}
+
+TemporalMiner::Key TemporalMiner::keyOf(Handle target, std::vector<Handle> elements,
+                                        bool simultaneous) const {
+  if (schematic() && !simultaneous && elements.size() > 2) {
+    std::sort(elements.begin(), elements.end() - 1);
+  }
+  return {target, std::move(elements), simultaneous};
+}
+
+bool TemporalMiner::inContext(const Event& e, double t) const {
+  const double sim = options_.simultaneity;
+  if (e.start > t + sim) return false;
+  // An instant counts for a while; a state only while it holds (one that ended
+  // as the action began was ended by what came before).
+  if (!e.open && e.end == e.start) return e.start >= t - options_.context_gap;
+  return e.open || e.end > t + sim;
+}
+
+bool TemporalMiner::contextHolds(const Pattern& p, double t) const {
+  for (std::size_t i = 0; i + 1 < p.elements.size(); ++i) {
+    const auto events =
+        events_.of(p.elements[i], t - options_.context_gap, t + options_.simultaneity);
+    if (std::none_of(events.begin(), events.end(),
+                     [&](const Event* e) { return inContext(*e, t); })) {
+      return false;
+    }
+  }
+  return true;
+}
+
 const std::string& TemporalMiner::predicateOf(Handle atom) const {
   static const std::string none;
   if (space_.type(atom) != AtomType::kEvaluationLink) return none;
@@ -116,7 +156,7 @@ void TemporalMiner::addInstance(Pattern& p, const Event& last, double activation
   // whether the antecedent brings it about.
   if (holdsAlready(p.target, activation)) return;
   ++p.occurrences;
-  Instance i{activation, last.seq, last.end, last.open};
+  Instance i{activation, last.seq, last.end, last.open, last.atom && isAction(last.atom)};
   // A target that started in this same instant follows at once.
   auto t = last_target_start_.find(p.target);
   if (t != last_target_start_.end() && std::abs(t->second - activation) <= options_.simultaneity) {
@@ -128,6 +168,10 @@ void TemporalMiner::addInstance(Pattern& p, const Event& last, double activation
 }
 
 void TemporalMiner::step(Pattern& p, const Event& e) {
+  if (schematic()) {
+    if (e.atom == p.elements.back() && contextHolds(p, e.start)) addInstance(p, e, e.start);
+    return;
+  }
   if (p.simultaneous) {
     // The other element holds at this event's start (or started with it).
     const Handle other = e.atom == p.elements[0] ? p.elements[1] : p.elements[0];
@@ -196,9 +240,25 @@ void TemporalMiner::expire(Pattern& p, double now) {
   }
 }
 
+void TemporalMiner::cutOff(Pattern& p, double action_end) {
+  auto it = p.pending.begin();
+  while (it != p.pending.end()) {
+    // An action counts from when it ended; a state or an instant from when it began.
+    const bool after = it->acts ? !it->open && it->end < action_end - options_.simultaneity
+                                : it->activation < action_end - options_.simultaneity;
+    if (after) {
+      ++p.resolved;
+      it = p.pending.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 void TemporalMiner::onEvent(const Event& e, EventStore::Change change) {
   now_ = std::max(now_, e.start);
   if (change == EventStore::Change::kEnded) {
+    if (schematic() && isAction(e.atom)) action_ends_.push_back(e.end);
     auto it = by_element_.find(e.atom);
     if (it == by_element_.end()) return;
     for (Pattern* p : it->second) {
@@ -228,14 +288,14 @@ void TemporalMiner::onEvent(const Event& e, EventStore::Change change) {
 }
 
 void TemporalMiner::create(bool simultaneous, std::vector<Handle> elements, Handle target) {
-  if (known_.count({target, elements, simultaneous})) return;
+  if (known_.count(keyOf(target, elements, simultaneous))) return;
   if (patterns_.size() >= options_.max_patterns) return;
   auto p = std::make_unique<Pattern>();
   p->simultaneous = simultaneous;
   p->elements = std::move(elements);
   p->target = target;
   Pattern& ref = *p;
-  known_[{target, ref.elements, simultaneous}] = &ref;
+  known_[keyOf(target, ref.elements, simultaneous)] = &ref;
   patterns_.push_back(std::move(p));
   std::vector<Handle> distinct = ref.elements;
   std::sort(distinct.begin(), distinct.end());
@@ -250,7 +310,19 @@ void TemporalMiner::replay(Pattern& p) {
   // The stored past, as if the pattern had been followed from the start.
   const auto saved = last_target_start_;
   last_target_start_.clear();
+  // The ends of the actions started so far, earliest on top.
+  std::priority_queue<double, std::vector<double>, std::greater<>> ends;
+  double cut = -1e300;
   for (const Event& e : events_.events()) {
+    if (schematic()) {
+      // Cut-offs apply from the frame after the later action ended, as they do online.
+      while (!ends.empty() && ends.top() < e.start - options_.simultaneity) {
+        cut = std::max(cut, ends.top());
+        ends.pop();
+      }
+      cutOff(p, cut);
+      if (isAction(e.atom) && !e.open) ends.push(e.end);
+    }
     if (e.atom == p.target) {
       resolveTarget(p, e.start);
       last_target_start_[p.target] = e.start;
@@ -279,6 +351,10 @@ void TemporalMiner::propose(Handle target, double start) {
     if (static_cast<int>(recent.size()) >= options_.max_recent) break;
   }
   std::reverse(recent.begin(), recent.end());  // in order of start
+  if (schematic()) {
+    proposeSchematic(target, recent);
+    return;
+  }
   const int n = static_cast<int>(recent.size());
   // Ordered subsets of up to max_length events: SequentialAnd chains.
   for (int mask = 1; mask < (1 << n); ++mask) {
@@ -308,6 +384,46 @@ void TemporalMiner::propose(Handle target, double start) {
   }
 }
 
+void TemporalMiner::proposeSchematic(Handle target, const std::vector<const Event*>& recent) {
+  for (const Event* action : recent) {
+    // The context: what held as the last event (an action, or a state's onset)
+    // began, latest onset kept first.
+    std::vector<const Event*> context;
+    const auto around = events_.between(action->start - options_.context_gap,
+                                        action->start + options_.simultaneity);
+    for (auto it = around.rbegin(); it != around.rend(); ++it) {
+      const Event* e = *it;
+      if (e->atom == target || e->atom == action->atom || isAction(e->atom) ||
+          !isAntecedent(e->atom)) {
+        continue;
+      }
+      if (!inContext(*e, action->start)) continue;
+      if (std::any_of(context.begin(), context.end(),
+                      [&](const Event* c) { return c->atom == e->atom; })) {
+        continue;
+      }
+      context.push_back(e);
+      if (static_cast<int>(context.size()) >= options_.max_recent) break;
+    }
+    std::sort(context.begin(), context.end(),
+              [](const Event* a, const Event* b) { return a->start < b->start; });
+    // A state's onset stands alone: with a context it would take the credit
+    // of the action that brought it about (the ball landing near the agent
+    // as it drops it where the drop is rewarded).
+    if (!isAction(action->atom)) context.clear();
+    const int n = static_cast<int>(context.size());
+    for (int mask = 0; mask < (1 << n); ++mask) {
+      if (__builtin_popcount(static_cast<unsigned>(mask)) > options_.max_length - 1) continue;
+      std::vector<Handle> elements;
+      for (int i = 0; i < n; ++i) {
+        if (mask & (1 << i)) elements.push_back(context[i]->atom);
+      }
+      elements.push_back(action->atom);
+      create(false, std::move(elements), target);
+    }
+  }
+}
+
 void TemporalMiner::evaluate(Pattern& p) {
   if (p.resolved == 0 || p.rejected) return;
   const double strength = p.weight_sum / static_cast<double>(p.resolved);
@@ -327,11 +443,13 @@ void TemporalMiner::evaluate(Pattern& p) {
     };
     p.lift = 1e300;
     p.redundant = false;
-    for (std::size_t i = 0; i < p.elements.size(); ++i) {
+    // In the schematic form the action stays: only the context is split.
+    const std::size_t splittable = schematic() ? p.elements.size() - 1 : p.elements.size();
+    for (std::size_t i = 0; i < splittable; ++i) {
       std::vector<Handle> rest = p.elements;
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
       double rest_occurrences;
-      if (auto it = known_.find({p.target, rest, p.simultaneous && rest.size() > 1});
+      if (auto it = known_.find(keyOf(p.target, rest, p.simultaneous && rest.size() > 1));
           it != known_.end()) {
         const Pattern& part = *it->second;
         rest_occurrences = static_cast<double>(part.occurrences);
@@ -395,6 +513,12 @@ void TemporalMiner::advance(double now) {
     }
     next_base_sample_ += options_.base_sample_period;
   }
+  // The latest action that ended before this frame.
+  std::erase_if(action_ends_, [&](double t) {
+    if (t >= now - options_.simultaneity) return false;
+    cut_off_ = std::max(cut_off_, t);
+    return true;
+  });
   auto targets = std::move(new_targets_);
   new_targets_.clear();
   for (const auto& [target, start] : targets) {
@@ -412,6 +536,7 @@ void TemporalMiner::advance(double now) {
   }
   for (auto& p : patterns_) {
     if (p->rejected) continue;
+    if (schematic()) cutOff(*p, cut_off_);
     expire(*p, now);
     evaluate(*p);
   }

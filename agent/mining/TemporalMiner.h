@@ -11,6 +11,19 @@
 // occurrence while a persistent target already holds is not counted: the
 // implication says what brings the target about.
 //
+// With `actions` set (the predicates of the agent's own actions), candidates
+// take the form of the cognitive schematic, Context & Procedure => Goal: the
+// states and events that held when one action began, then that action. The
+// context is a set: an occurrence is any start of the action while each of
+// its elements holds (or happened within context_gap before). It is written
+// as SequentialAnd(context..., action), the context in the order in which its
+// states began when the pattern was first proposed, which is the order a plan
+// brings them about in. Only the action brings the target about, so that a
+// state that merely lasts until the target takes no credit for it; and once
+// a later action has ended, the target is that one's to bring, not an
+// earlier action's (an occurrence whose action ended before another's
+// fails), so that a step of a habit does not take the credit for the next.
+//
 // A candidate survives, and becomes a PredictiveImplication in the AtomSpace,
 // when it has been seen at least min_count times, predicts the target by at
 // least min_gain better than a random moment does (the base rate), by at least
@@ -38,6 +51,8 @@ namespace fetchworld::agent {
 struct MinerOptions {
   std::vector<std::string> targets;      // predicates whose events are consequents
   std::vector<std::string> antecedents;  // predicates allowed in antecedents; empty: all
+  std::vector<std::string> actions;      // the agent's action predicates: the schematic form
+  double context_gap = 1.0;              // seconds before an action within which its context holds
   double k = 1.0;                        // seconds, of the time weight k / (diff + k)
   double lookback = 30.0;    // seconds before a target in which events propose candidates
   double max_gap = 2.0;      // seconds between one chained event's end and the next's start
@@ -111,6 +126,8 @@ class TemporalMiner {
   void resolveTarget(Pattern& p, double target_start);
   void addInstance(Pattern& p, const Event& last, double activation);
   void expire(Pattern& p, double now);
+  // Fails the occurrences whose action ended before another that ended at `action_end`.
+  void cutOff(Pattern& p, double action_end);
   void evaluate(Pattern& p);
   void propose(Handle target, double start);
   void create(bool simultaneous, std::vector<Handle> elements, Handle target);
@@ -118,6 +135,15 @@ class TemporalMiner {
   bool isTarget(Handle atom) const;
   bool holdsAlready(Handle target, double t) const;
   bool isAntecedent(Handle atom) const;
+  bool isAction(Handle atom) const;
+  bool schematic() const { return !options_.actions.empty(); }
+  void proposeSchematic(Handle target, const std::vector<const Event*>& recent);
+  // Whether each context element of `p` holds as its action starts at `t`.
+  bool contextHolds(const Pattern& p, double t) const;
+  bool inContext(const Event& e, double t) const;
+  using Key = std::tuple<Handle, std::vector<Handle>, bool>;  // target, elements, simultaneous
+  // The context is a set: one key for every order of it.
+  Key keyOf(Handle target, std::vector<Handle> elements, bool simultaneous) const;
   const std::string& predicateOf(Handle atom) const;
   double horizon() const;
 
@@ -129,10 +155,11 @@ class TemporalMiner {
   std::unordered_map<Handle, std::vector<Pattern*>> by_element_;
   std::unordered_map<Handle, std::vector<Pattern*>> by_target_;
   std::unordered_map<Handle, std::unique_ptr<Pattern>> base_;  // per target: random moments
-  using Key = std::tuple<Handle, std::vector<Handle>, bool>;   // target, elements, simultaneous
   std::map<Key, Pattern*> known_;
   std::vector<std::pair<Handle, double>> new_targets_;  // target starts of this frame
   std::unordered_map<Handle, double> last_target_start_;
+  std::vector<double> action_ends_;  // of the agent's actions, not yet applied as cut-offs
+  double cut_off_ = -1e300;
   double next_base_sample_ = 0;
   double now_ = 0;
 };

@@ -1,5 +1,8 @@
 #include "agent/pln/BackwardChainer.h"
 
+#include <algorithm>
+#include <utility>
+
 #include "agent/pln/Schematizer.h"
 #include "agent/pln/Unifier.h"
 
@@ -30,6 +33,7 @@ ProofTree BackwardChainer::prove(Handle target) {
   tree_ = {};
   memo_.clear();
   path_.clear();
+  cuts_.clear();
   axiom_nodes_.clear();
   collectQuantified();
   action_predicate_ = space_.findNode(AtomType::kPredicateNode, options_.action_predicate);
@@ -127,6 +131,43 @@ void BackwardChainer::tryImplication(std::size_t implication_node, Handle antece
   }
 }
 
+std::size_t BackwardChainer::implicationNode(Handle l) {
+  const std::size_t general = axiomNode(l);
+  const Handle antecedent = space_.outgoing(l, 0), consequent = space_.outgoing(l, 1);
+  const AtomType type = space_.type(l);
+  std::vector<Handle> parts = {antecedent};
+  if (space_.type(antecedent) == AtomType::kSequentialAndLink) parts = space_.outgoing(antecedent);
+  std::size_t best = general;
+  for (Handle s : space_.incoming(consequent)) {
+    if (s == l || space_.type(s) != type || space_.outgoing(s, 1) != consequent) continue;
+    const Handle sa = space_.outgoing(s, 0);
+    if (space_.type(sa) != AtomType::kSequentialAndLink) continue;
+    const auto& more = space_.outgoing(sa);
+    if (more.size() != parts.size() + 1) continue;
+    // `more` is `parts` in order with one extra condition.
+    Handle extra;
+    std::size_t i = 0;
+    for (Handle m : more) {
+      if (i < parts.size() && m == parts[i]) {
+        ++i;
+      } else if (!extra) {
+        extra = m;
+      } else {
+        extra = Handle();
+        break;
+      }
+    }
+    if (i != parts.size() || !extra) continue;
+    const TruthValue& holds = space_.truthValue(extra);
+    if (!holds.isUnknown() && holds.strength() >= 0.5) continue;
+    const std::size_t specific = axiomNode(s);
+    const TruthValue tv = remainder(tree_.nodes[general].tv, tree_.nodes[specific].tv);
+    if (tv.isUnknown() || tv.strength() >= tree_.nodes[best].tv.strength()) continue;
+    best = addNode(l, tv, "ExceptionRule", {general, specific});
+  }
+  return best;
+}
+
 void BackwardChainer::tryDeduction(Handle goal, Candidate& best) {
   const AtomType type = space_.type(goal);
   const Handle a = space_.outgoing(goal, 0), c = space_.outgoing(goal, 1);
@@ -148,10 +189,21 @@ void BackwardChainer::tryDeduction(Handle goal, Candidate& best) {
 
 BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool after_action) {
   const std::uint64_t key = (std::uint64_t{goal.index()} << 1) | (after_action ? 1 : 0);
-  if (auto it = memo_.find(key); it != memo_.end()) return it->second;
-  if (path_.count(goal) || overBudget() || options_.unavailable.count(goal)) return {};
+  if (auto it = memo_.find(key); it != memo_.end()) {
+    const auto& cuts = it->second.cuts;
+    if (std::all_of(cuts.begin(), cuts.end(), [&](Handle c) { return path_.count(c) > 0; })) {
+      cuts_.insert(cuts_.end(), cuts.begin(), cuts.end());
+      return it->second.result;
+    }
+  }
+  if (path_.count(goal)) {
+    cuts_.push_back(goal);
+    return {};
+  }
+  if (overBudget() || options_.unavailable.count(goal)) return {};
   ++stats_.steps;
   path_.insert(goal);
+  std::vector<Handle> outer_cuts = std::exchange(cuts_, {});
   Candidate best;
   best.require_action = is_target && options_.require_action;
   const AtomType type = space_.type(goal);
@@ -191,7 +243,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
   for (Handle l : std::vector<Handle>(space_.incoming(goal))) {
     if (!isImplication(space_.type(l)) || space_.outgoing(l, 1) != goal) continue;
     if (space_.truthValue(l).isUnknown()) continue;
-    tryImplication(axiomNode(l), space_.outgoing(l, 0), best);
+    tryImplication(implicationNode(l), space_.outgoing(l, 0), best);
   }
   // ...and through quantified ones, instantiated by CrispUnification.
   for (Handle l : quantified_implications_) {
@@ -205,6 +257,9 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
   if (isImplication(type) && !space_.hasVariables(goal)) tryDeduction(goal, best);
 
   path_.erase(goal);
+  std::erase(cuts_, goal);
+  std::sort(cuts_.begin(), cuts_.end());
+  cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   Result result;
   if (best.ok) {
     result = {true, addNode(goal, best.tv, std::move(best.rule), std::move(best.premises)),
@@ -212,7 +267,9 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     ++stats_.proved;
   }
   ++stats_.goals;
-  memo_[key] = result;
+  memo_[key] = {result, cuts_};
+  outer_cuts.insert(outer_cuts.end(), cuts_.begin(), cuts_.end());
+  cuts_ = std::move(outer_cuts);
   return result;
 }
 

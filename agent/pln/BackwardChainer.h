@@ -4,12 +4,20 @@
 // (Rewriting through crisp implications) and Deduction.
 //
 // Each sub-goal is proved once per search and its best proof reused; a goal
-// already on the current path fails (cycles never loop). Among the proofs of a
+// already on the current path fails (cycles never loop). A proof found while
+// such a cut hid some of its ancestors is reused only where those are
+// ancestors too: elsewhere it could have a better proof through them. Among the proofs of a
 // goal the best is kept by score(tv) = strength * n / (n + evidence_prior),
 // with n the evidence count: the strength as if evidence_prior more cases had
 // failed, so that an implication seen once or twice does not beat a slightly
 // weaker, well-observed one, while a few consistent observations are enough
 // to beat many poor ones.
+//
+// An implication is used as what it says of the present case: when a known
+// implication adds one more condition to its antecedent and that condition
+// does not hold now, only the evidence of the cases without it counts
+// (ExceptionRule), so that PredImp(SeqAnd(near T, try drop X), Reward), seen
+// only while holding X, does not promise a reward when X is not held.
 //
 // A SequentialAnd is an order in time: what comes after a tried action must
 // begin after it. Its later conjuncts are therefore not taken from stored
@@ -94,6 +102,8 @@ class BackwardChainer {
   // Modus ponens, or rewriting when the implication is crisp.
   void tryImplication(std::size_t implication_node, Handle antecedent, Candidate& best);
   void tryDeduction(Handle goal, Candidate& best);
+  // The node of implication `l` as it applies now (see ExceptionRule above).
+  std::size_t implicationNode(Handle l);
   bool overBudget();
   void collectQuantified();
 
@@ -101,8 +111,13 @@ class BackwardChainer {
   ChainerOptions options_;
   ChainerStats stats_;
   ProofTree tree_;
-  std::unordered_map<std::uint64_t, Result> memo_;  // by goal and after_action
+  struct Memo {
+    Result result;
+    std::vector<Handle> cuts;  // ancestors it was proved without (cycles cut)
+  };
+  std::unordered_map<std::uint64_t, Memo> memo_;  // by goal and after_action
   std::unordered_set<Handle> path_;
+  std::vector<Handle> cuts_;  // goals on the path that cycles below the current goal cut
   std::unordered_map<Handle, std::size_t> axiom_nodes_;
   std::vector<Handle> quantified_facts_;         // known atoms with variables
   std::vector<Handle> quantified_implications_;  // known implications with a variable consequent

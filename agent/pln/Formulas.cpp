@@ -60,4 +60,12 @@ TruthValue withFailures(const TruthValue& tv, double failures) {
   return revision(tv, TruthValue::fromCount(0.0, failures));
 }
 
+TruthValue remainder(const TruthValue& general, const TruthValue& specific) {
+  const double n = general.count() - specific.count();
+  if (n < 1.0) return TruthValue::unknown();
+  const double positive =
+      general.strength() * general.count() - specific.strength() * specific.count();
+  return TruthValue::fromCount(std::clamp(positive / n, 0.0, 1.0), n);
+}
+
 }  // namespace fetchworld::agent::pln

@@ -50,6 +50,11 @@ TruthValue revision(const TruthValue& a, const TruthValue& b, double overlap = 0
 // `tv` revised with `failures` more observations in which it did not hold.
 TruthValue withFailures(const TruthValue& tv, double failures);
 
+// PredImp(A, C) from PredImp(A, C) and PredImp(A & B, C) when B does not
+// hold: the evidence of the first that the second does not cover (the cases
+// of A without B). Unknown when the second covers all of it.
+TruthValue remainder(const TruthValue& general, const TruthValue& specific);
+
 // Rewriting: AND then modus ponens through a crisp implication; the truth
 // value passes through unchanged.
 inline TruthValue rewriting(const TruthValue& premise) {
