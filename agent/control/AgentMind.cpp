@@ -310,7 +310,7 @@ void AgentMind::planStepFailed(Handle execution, double now) {
     if (n.rule != "ModusPonensRule" || n.premises.size() != 2) continue;
     const pln::ProofNode& antecedent = nodes[n.premises[1]];
     bool uses = antecedent.atom == tried;
-    if (antecedent.rule == "SimpleANDRule") {
+    if (antecedent.rule == "SimpleANDRule" || antecedent.rule == "SequentialANDRule") {
       for (std::size_t c : antecedent.premises) uses = uses || nodes[c].atom == tried;
     }
     const Handle h = nodes[n.premises[0]].atom;

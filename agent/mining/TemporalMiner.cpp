@@ -255,10 +255,35 @@ void TemporalMiner::cutOff(Pattern& p, double action_end) {
   }
 }
 
+void TemporalMiner::notePersistence(const Event& action) {
+  const double sim = options_.simultaneity;
+  for (const Event* s : events_.between(action.start, action.start)) {
+    if (s->atom == action.atom || isAction(s->atom) || !isAntecedent(s->atom)) continue;
+    if (!s->open && s->end == s->start) continue;  // an instant: nothing to keep
+    if (!inContext(*s, action.start)) continue;
+    Persistence& p = persistence_[{s->atom, action.atom}];
+    p.held += 1;
+    if (s->open || s->end >= action.end - sim) p.kept += 1;
+    if (p.held < options_.min_count) continue;
+    if (!p.implication) {
+      const Handle seq = space_.addLink(AtomType::kSequentialAndLink, {s->atom, action.atom});
+      p.implication = space_.addLink(AtomType::kPredictiveImplicationLink, {seq, s->atom});
+      p.prior = space_.truthValue(p.implication);  // loaded from a save, if any
+    }
+    const TruthValue tv = TruthValue::fromCount(p.kept / p.held, p.held);
+    space_.setTruthValue(p.implication, p.prior.isUnknown() ? tv : pln::revision(p.prior, tv, 0.0));
+  }
+}
+
 void TemporalMiner::onEvent(const Event& e, EventStore::Change change) {
   now_ = std::max(now_, e.start);
   if (change == EventStore::Change::kEnded) {
-    if (schematic() && isAction(e.atom)) action_ends_.push_back(e.end);
+    if (schematic() && isAction(e.atom)) {
+      // A frame's reward comes before its actions' ends: what this action
+      // ended in time for is settled already.
+      for (auto& p : patterns_) cutOff(*p, e.end);
+      notePersistence(e);
+    }
     auto it = by_element_.find(e.atom);
     if (it == by_element_.end()) return;
     for (Pattern* p : it->second) {
@@ -315,7 +340,7 @@ void TemporalMiner::replay(Pattern& p) {
   double cut = -1e300;
   for (const Event& e : events_.events()) {
     if (schematic()) {
-      // Cut-offs apply from the frame after the later action ended, as they do online.
+      // A target in the frame an action ended came before that end, as online.
       while (!ends.empty() && ends.top() < e.start - options_.simultaneity) {
         cut = std::max(cut, ends.top());
         ends.pop();
@@ -513,12 +538,6 @@ void TemporalMiner::advance(double now) {
     }
     next_base_sample_ += options_.base_sample_period;
   }
-  // The latest action that ended before this frame.
-  std::erase_if(action_ends_, [&](double t) {
-    if (t >= now - options_.simultaneity) return false;
-    cut_off_ = std::max(cut_off_, t);
-    return true;
-  });
   auto targets = std::move(new_targets_);
   new_targets_.clear();
   for (const auto& [target, start] : targets) {
@@ -536,7 +555,6 @@ void TemporalMiner::advance(double now) {
   }
   for (auto& p : patterns_) {
     if (p->rejected) continue;
-    if (schematic()) cutOff(*p, cut_off_);
     expire(*p, now);
     evaluate(*p);
   }

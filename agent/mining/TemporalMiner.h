@@ -24,6 +24,12 @@
 // earlier action's (an occurrence whose action ended before another's
 // fails), so that a step of a habit does not take the credit for the next.
 //
+// In that form the miner also learns what an action leaves as it was: for
+// each state held as an action began, whether it still held as the action
+// ended, written as PredictiveImplication(SequentialAnd(state, action),
+// state) once seen min_count times (near(me, T) rarely survives a goto to
+// something else; holding X survives it). Plans use it to order their steps.
+//
 // A candidate survives, and becomes a PredictiveImplication in the AtomSpace,
 // when it has been seen at least min_count times, predicts the target by at
 // least min_gain better than a random moment does (the base rate), by at least
@@ -126,6 +132,8 @@ class TemporalMiner {
   void resolveTarget(Pattern& p, double target_start);
   void addInstance(Pattern& p, const Event& last, double activation);
   void expire(Pattern& p, double now);
+  // Counts, for each state held as `action` began, whether it held to its end.
+  void notePersistence(const Event& action);
   // Fails the occurrences whose action ended before another that ended at `action_end`.
   void cutOff(Pattern& p, double action_end);
   void evaluate(Pattern& p);
@@ -158,8 +166,12 @@ class TemporalMiner {
   std::map<Key, Pattern*> known_;
   std::vector<std::pair<Handle, double>> new_targets_;  // target starts of this frame
   std::unordered_map<Handle, double> last_target_start_;
-  std::vector<double> action_ends_;  // of the agent's actions, not yet applied as cut-offs
-  double cut_off_ = -1e300;
+  struct Persistence {
+    double held = 0, kept = 0;
+    Handle implication;
+    TruthValue prior;
+  };
+  std::map<std::pair<Handle, Handle>, Persistence> persistence_;  // (state, action)
   double next_base_sample_ = 0;
   double now_ = 0;
 };

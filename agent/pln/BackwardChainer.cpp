@@ -131,6 +131,20 @@ void BackwardChainer::tryImplication(std::size_t implication_node, Handle antece
   }
 }
 
+void BackwardChainer::triesUnder(std::size_t node, std::vector<Handle>& out) const {
+  const ProofNode& n = tree_.nodes[node];
+  if (!n.acts) return;
+  if (n.premises.empty() || n.rule == "CrispUnificationRule") {
+    if (action_predicate_ && space_.type(n.atom) == AtomType::kEvaluationLink &&
+        space_.outgoing(n.atom, 0) == action_predicate_ &&
+        std::find(out.begin(), out.end(), n.atom) == out.end()) {
+      out.push_back(n.atom);
+    }
+    if (n.premises.empty()) return;
+  }
+  for (std::size_t p : n.premises) triesUnder(p, out);
+}
+
 std::size_t BackwardChainer::implicationNode(Handle l) {
   const std::size_t general = axiomNode(l);
   const Handle antecedent = space_.outgoing(l, 0), consequent = space_.outgoing(l, 1);
@@ -227,8 +241,11 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     std::vector<std::size_t> premises;
     bool all = true;
     bool acted = false;
-    for (Handle child : std::vector<Handle>(space_.outgoing(goal))) {
-      const Result r = solve(child, false, acted && type == AtomType::kSequentialAndLink);
+    const bool sequential = type == AtomType::kSequentialAndLink;
+    const std::vector<Handle> children = space_.outgoing(goal);
+    std::vector<std::size_t> lasting;  // persistence implications used
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      const Result r = solve(children[i], false, acted && sequential);
       if (!r.ok) {
         all = false;
         break;
@@ -236,8 +253,29 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
       acted = acted || tree_.nodes[r.node].acts;
       tvs.push_back(r.tv);
       premises.push_back(r.node);
+      if (!sequential || !tree_.nodes[r.node].acts) continue;
+      std::vector<Handle> tries;
+      triesUnder(r.node, tries);
+      for (std::size_t j = 0; j < i; ++j) {
+        for (Handle t : tries) {
+          if (t == children[i]) continue;  // the action itself: what held as it began counts
+          const Handle seq = space_.findLink(AtomType::kSequentialAndLink, {children[j], t});
+          const Handle keeps =
+              seq ? space_.findLink(AtomType::kPredictiveImplicationLink, {seq, children[j]})
+                  : Handle();
+          if (!keeps || space_.truthValue(keeps).isUnknown()) continue;
+          const std::size_t node = axiomNode(keeps);
+          tvs[j] = TruthValue(tvs[j].strength() * tree_.nodes[node].tv.strength(),
+                              std::min(tvs[j].confidence(), tree_.nodes[node].tv.confidence()));
+          lasting.push_back(node);
+        }
+      }
     }
-    if (all) consider(best, simpleAnd(tvs), "SimpleANDRule", std::move(premises));
+    if (all) {
+      const char* rule = lasting.empty() ? "SimpleANDRule" : "SequentialANDRule";
+      premises.insert(premises.end(), lasting.begin(), lasting.end());
+      consider(best, simpleAnd(tvs), rule, std::move(premises));
+    }
   }
   // Modus ponens (or rewriting) through ground implications with this consequent...
   for (Handle l : std::vector<Handle>(space_.incoming(goal))) {

@@ -22,6 +22,9 @@
 // A SequentialAnd is an order in time: what comes after a tried action must
 // begin after it. Its later conjuncts are therefore not taken from stored
 // facts (what holds already began before any action taken now) but derived.
+// And an earlier state conjunct must last through the actions that bring
+// about the later ones: where PredImp(SeqAnd(S, try A), S) is known, S's
+// strength is multiplied by it for each such try A (SequentialANDRule).
 
 #include <chrono>
 #include <string>
@@ -102,6 +105,8 @@ class BackwardChainer {
   // Modus ponens, or rewriting when the implication is crisp.
   void tryImplication(std::size_t implication_node, Handle antecedent, Candidate& best);
   void tryDeduction(Handle goal, Candidate& best);
+  // The tried actions (ground) in the proof below `node`.
+  void triesUnder(std::size_t node, std::vector<Handle>& out) const;
   // The node of implication `l` as it applies now (see ExceptionRule above).
   std::size_t implicationNode(Handle l);
   bool overBudget();
