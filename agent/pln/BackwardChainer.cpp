@@ -281,6 +281,13 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
   for (Handle l : std::vector<Handle>(space_.incoming(goal))) {
     if (!isImplication(space_.type(l)) || space_.outgoing(l, 1) != goal) continue;
     if (space_.truthValue(l).isUnknown()) continue;
+    // What needs the goal already (what an action leaves as it was) brings nothing about.
+    const Handle antecedent = space_.outgoing(l, 0);
+    const auto& parts = space_.outgoing(antecedent);
+    if (isConjunction(space_.type(antecedent)) &&
+        std::find(parts.begin(), parts.end(), goal) != parts.end()) {
+      continue;
+    }
     tryImplication(implicationNode(l), space_.outgoing(l, 0), best);
   }
   // ...and through quantified ones, instantiated by CrispUnification.
