@@ -29,7 +29,7 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
                             "--seed", "1", "--save", kb, "--explain", explain});
   teacher::Curriculum c = teacher::Curriculum::load(FETCHWORLD_CURRICULA_DIR "/fetch.json");
   c.stages.resize(1);  // stage 1 only: lifting the ball is rewarded
-  c.stages[0].episodes = 5;
+  c.stages[0].episodes = 10;
   Client link;
   link.connect("127.0.0.1", server.port());
   const wire::Welcome welcome = link.hello(wire::ROLE_TEACHER, "test-teacher");
@@ -53,7 +53,7 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
   }
   int successes = 0;
   for (const auto& e : bot.episodes()) successes += e.success;
-  CHECK(successes >= 3);       // measured: 4 of 5 for seed 1
+  CHECK(successes >= 6);       // measured: 8 of 10 for seed 1
   REQUIRE(agent.stop() == 0);  // SIGTERM: saves and explains, exit 0
 
   agent::AtomSpace space;
@@ -72,7 +72,7 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
         text.find("), holding ball-") != std::string::npos &&
         (text.find("try goto ball-") != std::string::npos ||
          text.find("near(me, ball-") != std::string::npos) &&
-        s > 0.6) {  // measured 0.66 for seed 1: 'near' (1.2 m) is not always within reach (0.8 m)
+        s > 0.6) {  // measured 0.64 for seed 1: 'near' (1.2 m) is not always within reach (0.8 m)
       lift_to_holding = true;
     }
     if (text.find("PredImp(holding ball-") == 0 && text.find(", Reward)") != std::string::npos &&

@@ -235,12 +235,14 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
   checkExpectation(now);
   miner_.advance(now);
   events_.forget(now);
+  bool finished = false;
   for (const auto& s : p.statuses()) {
     if (!running_ || s.request_id() != running_->request_id || s.state() == wire::ACTION_STARTED) {
       continue;
     }
     const Running done = *running_;
     running_.reset();
+    finished = true;
     if (s.state() == wire::ACTION_DONE) {
       if (done.from_plan && !plan_.steps.empty()) {
         plan_.steps.erase(plan_.steps.begin());
@@ -254,7 +256,11 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
     running_failed_ = false;
     if (running_ && running_->from_plan) planStepFailed(running_->execution, now);
     running_.reset();
+    finished = true;
   }
+  // A reaction time of one frame: what an action brought about is perceived
+  // before the next action starts, so that it is not taken for the next one's.
+  if (finished) return std::nullopt;
   return next(now);
 }
 

@@ -297,6 +297,11 @@ void TemporalMiner::onEvent(const Event& e, EventStore::Change change) {
     return;
   }
   ++stats_.events;
+  // What follows a new action is that action's to claim (a frame's
+  // percepts come before the agent's next command).
+  if (schematic() && isAction(e.atom)) {
+    for (auto& p : patterns_) cutOff(*p, e.start);
+  }
   if (isTarget(e.atom)) {
     last_target_start_[e.atom] = e.start;
     if (auto it = by_target_.find(e.atom); it != by_target_.end()) {
@@ -346,7 +351,10 @@ void TemporalMiner::replay(Pattern& p) {
         ends.pop();
       }
       cutOff(p, cut);
-      if (isAction(e.atom) && !e.open) ends.push(e.end);
+      if (isAction(e.atom)) {
+        cutOff(p, e.start);
+        if (!e.open) ends.push(e.end);
+      }
     }
     if (e.atom == p.target) {
       resolveTarget(p, e.start);
@@ -478,8 +486,11 @@ void TemporalMiner::evaluate(Pattern& p) {
           it != known_.end()) {
         const Pattern& part = *it->second;
         rest_occurrences = static_cast<double>(part.occurrences);
-        // Without this element it predicts as well: the element adds nothing.
+        // Without this element it predicts as well: the element adds nothing;
+        // unless the rest was never seen without it (a precondition, as far
+        // as experience goes: an object is only ever dropped while held).
         if (static_cast<int>(part.resolved) >= options_.min_count &&
+            part.occurrences > p.occurrences &&
             strength - part.weight_sum / static_cast<double>(part.resolved) <
                 options_.min_improvement) {
           p.redundant = true;

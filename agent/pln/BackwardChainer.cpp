@@ -145,7 +145,7 @@ void BackwardChainer::triesUnder(std::size_t node, std::vector<Handle>& out) con
   for (std::size_t p : n.premises) triesUnder(p, out);
 }
 
-std::size_t BackwardChainer::implicationNode(Handle l) {
+std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
   const std::size_t general = axiomNode(l);
   const Handle antecedent = space_.outgoing(l, 0), consequent = space_.outgoing(l, 1);
   const AtomType type = space_.type(l);
@@ -176,7 +176,9 @@ std::size_t BackwardChainer::implicationNode(Handle l) {
     if (!holds.isUnknown() && holds.strength() >= 0.5) continue;
     const std::size_t specific = axiomNode(s);
     const TruthValue tv = remainder(tree_.nodes[general].tv, tree_.nodes[specific].tv);
-    if (tv.isUnknown() || tv.strength() >= tree_.nodes[best].tv.strength()) continue;
+    // All its evidence had the condition: none speaks for the present case.
+    if (tv.isUnknown()) return std::nullopt;
+    if (tv.strength() >= tree_.nodes[best].tv.strength()) continue;
     best = addNode(l, tv, "ExceptionRule", {general, specific});
   }
   return best;
@@ -288,7 +290,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
         std::find(parts.begin(), parts.end(), goal) != parts.end()) {
       continue;
     }
-    tryImplication(implicationNode(l), space_.outgoing(l, 0), best);
+    if (const auto node = implicationNode(l)) tryImplication(*node, space_.outgoing(l, 0), best);
   }
   // ...and through quantified ones, instantiated by CrispUnification.
   for (Handle l : quantified_implications_) {

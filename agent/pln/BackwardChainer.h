@@ -27,6 +27,7 @@
 // strength is multiplied by it for each such try A (SequentialANDRule).
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -108,7 +109,8 @@ class BackwardChainer {
   // The tried actions (ground) in the proof below `node`.
   void triesUnder(std::size_t node, std::vector<Handle>& out) const;
   // The node of implication `l` as it applies now (see ExceptionRule above).
-  std::size_t implicationNode(Handle l);
+  // None when its evidence all had a condition that does not hold now.
+  std::optional<std::size_t> implicationNode(Handle l);
   bool overBudget();
   void collectQuantified();
 
