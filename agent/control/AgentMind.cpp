@@ -106,7 +106,9 @@ void AgentMind::markCurrentState() {
   for (Handle h : current_facts_) space_.setTruthValue(h, TruthValue::unknown());
   current_facts_.clear();
   for (const Event& e : events_.events()) {
-    if (e.open) {
+    const bool distrusted = std::any_of(distrusted_.begin(), distrusted_.end(),
+                                        [&](const auto& d) { return d.first == e.atom; });
+    if (e.open && !distrusted) {
       space_.setTruthValue(e.atom, {1.0, 0.9});
       current_facts_.push_back(e.atom);
     }
@@ -116,6 +118,9 @@ void AgentMind::markCurrentState() {
 void AgentMind::planIfDue(double now) {
   if (now - last_plan_time_ < config_.plan_period) return;
   last_plan_time_ = now;
+  std::erase_if(failed_, [&](const auto& f) { return now - f.second > config_.failure_memory; });
+  std::erase_if(distrusted_,
+                [&](const auto& f) { return now - f.second > config_.failure_memory; });
   markCurrentState();
   pln::ChainerOptions o;
   o.max_steps = config_.max_steps;
@@ -124,7 +129,6 @@ void AgentMind::planIfDue(double now) {
   o.max_seconds = 1e9;
   o.require_action = true;
   o.action_predicate = actionPredicate();
-  std::erase_if(failed_, [&](const auto& f) { return now - f.second > config_.failure_memory; });
   for (const auto& f : failed_) o.unavailable.insert(f.first);
   std::erase_if(disappointments_,
                 [&](const auto& d) { return now - d.second > config_.disappointment_memory; });
@@ -304,20 +308,29 @@ void AgentMind::checkExpectation(double now) {
 }
 
 void AgentMind::planStepFailed(Handle execution, double now) {
-  // Plan again, without what just failed, for a while.
   plan_.steps.clear();
   const Handle tried = predicates_.evaluation(actionPredicate(), {execution});
-  failed_.emplace_back(tried, now);
   // The implications that promised something of this very try are wrong this time.
-  if (!last_proof_.found) return;
   const auto& nodes = last_proof_.nodes;
   std::vector<Handle> blamed;
-  for (const pln::ProofNode& n : nodes) {
+  bool relied_on_facts = false;
+  for (const pln::ProofNode& n : last_proof_.found ? nodes : std::vector<pln::ProofNode>{}) {
     if (n.rule != "ModusPonensRule" || n.premises.size() != 2) continue;
     const pln::ProofNode& antecedent = nodes[n.premises[1]];
     bool uses = antecedent.atom == tried;
     if (antecedent.rule == "SimpleANDRule" || antecedent.rule == "SequentialANDRule") {
       for (std::size_t c : antecedent.premises) uses = uses || nodes[c].atom == tried;
+      // What the try's context was taken to be, from what seemed to hold, was
+      // not so: for a while, plan to bring it about instead.
+      for (std::size_t c : antecedent.premises) {
+        if (!uses || nodes[c].rule != "axiom" || nodes[c].atom == tried) continue;
+        if (std::find(current_facts_.begin(), current_facts_.end(), nodes[c].atom) ==
+            current_facts_.end()) {
+          continue;
+        }
+        distrusted_.emplace_back(nodes[c].atom, now);
+        relied_on_facts = true;
+      }
     }
     const Handle h = nodes[n.premises[0]].atom;
     if (uses && std::find(blamed.begin(), blamed.end(), h) == blamed.end()) {
@@ -325,6 +338,8 @@ void AgentMind::planStepFailed(Handle execution, double now) {
       disappointed(h, now, "a step of the plan failed");
     }
   }
+  // Otherwise plan again without what just failed, for a while.
+  if (!relied_on_facts) failed_.emplace_back(tried, now);
 }
 
 void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time) {

@@ -96,6 +96,8 @@ class AgentMind {
   std::optional<Running> running_;
   // Actions that failed in a plan, (EvaluationLink try X), and when.
   std::vector<std::pair<Handle, double>> failed_;
+  // Facts that a failed step relied on (it was tried in their context), and when.
+  std::vector<std::pair<Handle, double>> distrusted_;
   void planStepFailed(Handle execution, double now);
   // After a plan's last step: the implication it rested on, and since when
   // its consequent is awaited; when it does not come, that is evidence against.

@@ -171,7 +171,8 @@ std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
         break;
       }
     }
-    if (i != parts.size() || !extra) continue;
+    // (Not what an action leaves as it was: those cases are not among the first's.)
+    if (i != parts.size() || !extra || extra == consequent) continue;
     const TruthValue& holds = space_.truthValue(extra);
     if (!holds.isUnknown() && holds.strength() >= 0.5) continue;
     const std::size_t specific = axiomNode(s);
