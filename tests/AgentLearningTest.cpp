@@ -58,7 +58,8 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
 
   agent::AtomSpace space;
   agent::loadAtomeseFile(space, kb);
-  bool lift_to_holding = false, holding_to_reward = false;
+  bool holding_to_reward = false;
+  double lift_alone = -1, lift_in_context = -1;
   std::string learned;
   for (agent::Handle h : space.ofType(agent::AtomType::kPredictiveImplicationLink)) {
     const std::string text = agent::pln::shorthand(space, h);
@@ -66,14 +67,10 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
     if (text.find("holding ball") != std::string::npos) {
       learned += text + " " + space.truthValue(h).toString() + "\n";
     }
-    // How to come to hold the ball: a lift, with what makes it work (a goto
-    // before it, or being near).
-    if (text.find("try lift ball-") != std::string::npos &&
-        text.find("), holding ball-") != std::string::npos &&
-        (text.find("try goto ball-") != std::string::npos ||
-         text.find("near(me, ball-") != std::string::npos) &&
-        s > 0.6) {  // measured 0.64 for seed 1: 'near' (1.2 m) is not always within reach (0.8 m)
-      lift_to_holding = true;
+    // How to come to hold the ball: a lift, and what makes it work (being near).
+    if (text == "PredImp(try lift ball-1, holding ball-1)") lift_alone = s;
+    if (text == "PredImp(SeqAnd(near(me, ball-1), try lift ball-1), holding ball-1)") {
+      lift_in_context = s;
     }
     if (text.find("PredImp(holding ball-") == 0 && text.find(", Reward)") != std::string::npos &&
         s > 0.8) {
@@ -81,7 +78,10 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
     }
   }
   INFO("learned about holding:\n" << learned);
-  CHECK(lift_to_holding);
+  // Measured for seed 1: 0.21 alone, 0.52 near the ball ('near', 1.2 m, is not
+  // always within reach, 0.8 m).
+  CHECK(lift_alone >= 0);
+  CHECK(lift_in_context > lift_alone + 0.2);
   CHECK(holding_to_reward);
   std::ifstream in(explain);
   std::stringstream text;

@@ -30,10 +30,27 @@ struct TemporalMiner::Pattern : MinedPattern {
 MinerOptions MinerOptions::parse(const std::string& json_text, const std::string& source) {
   const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
   const ConfigReader r(doc, source);
-  r.allowOnly({"comment", "targets", "antecedents", "actions", "context_gap", "k", "lookback",
-               "max_gap", "max_length", "max_recent", "min_weight", "min_count", "min_gain",
-               "min_z", "min_lift", "simultaneity", "base_sample_period", "max_patterns",
-               "min_improvement"});
+  r.allowOnly({"comment",
+               "targets",
+               "antecedents",
+               "actions",
+               "context_gap",
+               "k",
+               "lookback",
+               "max_gap",
+               "max_length",
+               "max_recent",
+               "min_weight",
+               "min_count",
+               "min_gain",
+               "min_z",
+               "min_lift",
+               "simultaneity",
+               "base_sample_period",
+               "max_patterns",
+               "min_improvement",
+               "evidence_half_life",
+               "latency"});
   MinerOptions o;
   auto names = [&](const std::string& key) {
     std::vector<std::string> out;
@@ -70,6 +87,9 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   o.min_z = r.number("min_z", o.min_z);
   o.min_lift = r.number("min_lift", o.min_lift);
   o.min_improvement = r.number("min_improvement", o.min_improvement);
+  o.evidence_half_life = r.number("evidence_half_life", o.evidence_half_life);
+  o.latency = r.number("latency", o.latency);
+  if (o.latency < 0) r.fail("latency", "expected a number of at least 0");
   o.simultaneity = positive("simultaneity", o.simultaneity);
   o.base_sample_period = positive("base_sample_period", o.base_sample_period);
   o.max_patterns = static_cast<std::size_t>(positive("max_patterns", 20000));
@@ -162,6 +182,8 @@ void TemporalMiner::addInstance(Pattern& p, const Event& last, double activation
   if (t != last_target_start_.end() && std::abs(t->second - activation) <= options_.simultaneity) {
     p.weight_sum += 1.0;
     ++p.resolved;
+    p.recent_weight += 1.0;
+    p.recent_count += 1.0;
     return;
   }
   p.pending.push_back(i);
@@ -219,11 +241,15 @@ void TemporalMiner::resolveTarget(Pattern& p, double t) {
       ++it;
       continue;
     }
-    const double w = (it->open || t <= it->end)
+    // What comes within a percept of the end comes at once: perception samples time.
+    const double seen = t - options_.latency;
+    const double w = (it->open || seen <= it->end)
                          ? 1.0
-                         : pln::timeWeight({it->activation, it->end}, {t, t}, options_.k);
+                         : pln::timeWeight({it->activation, it->end}, {seen, seen}, options_.k);
     p.weight_sum += w;
     ++p.resolved;
+    p.recent_weight += w;
+    p.recent_count += 1.0;
     it = p.pending.erase(it);
   }
 }
@@ -233,6 +259,7 @@ void TemporalMiner::expire(Pattern& p, double now) {
   while (it != p.pending.end()) {
     if (!it->open && now - it->end > horizon()) {
       ++p.resolved;  // the target did not follow: evidence against
+      p.recent_count += 1.0;
       it = p.pending.erase(it);
     } else {
       ++it;
@@ -248,6 +275,7 @@ void TemporalMiner::cutOff(Pattern& p, double action_end) {
                                 : it->activation < action_end - options_.simultaneity;
     if (after) {
       ++p.resolved;
+      p.recent_count += 1.0;
       it = p.pending.erase(it);
     } else {
       ++it;
@@ -460,7 +488,11 @@ void TemporalMiner::proposeSchematic(Handle target, const std::vector<const Even
 void TemporalMiner::evaluate(Pattern& p) {
   if (p.resolved == 0 || p.rejected) return;
   const double strength = p.weight_sum / static_cast<double>(p.resolved);
-  p.tv = TruthValue::fromCount(strength, static_cast<double>(p.resolved));
+  // The knowledge says what holds lately: older evidence fades (a teacher
+  // may change what it rewards).
+  p.tv = options_.evidence_half_life > 0 && p.recent_count > 0
+             ? TruthValue::fromCount(p.recent_weight / p.recent_count, p.recent_count)
+             : TruthValue::fromCount(strength, static_cast<double>(p.resolved));
   const double base = baseStrength(p.target);
   const double gain = strength - base;
   // The weights as Bernoulli trials at the base rate: the standard error at this count.
@@ -564,8 +596,14 @@ void TemporalMiner::advance(double now) {
     if (base->resolved > 0)
       base->tv = TruthValue::fromCount(base->weight_sum / base->resolved, base->resolved);
   }
+  const double fade = options_.evidence_half_life > 0
+                          ? std::exp2(-(now - last_advance_) / options_.evidence_half_life)
+                          : 1.0;
+  last_advance_ = now;
   for (auto& p : patterns_) {
     if (p->rejected) continue;
+    p->recent_weight *= fade;
+    p->recent_count *= fade;
     expire(*p, now);
     evaluate(*p);
   }

@@ -66,11 +66,13 @@ struct MinerOptions {
   int max_recent = 6;        // latest distinct events before a target that propose candidates
   double min_weight = 0.05;  // an occurrence not followed while w is above this failed
   int min_count = 10;
-  double min_gain = 0.2;            // strength above the base rate
-  double min_z = 3.0;               // that gain in standard errors of the base rate at this count
-  double min_lift = 2.0;            // conjunction frequency over chance
-  double min_improvement = 0.05;    // conjunction strength over each part without one element
-  double simultaneity = 0.05;       // seconds within which two instants co-occur
+  double min_gain = 0.2;          // strength above the base rate
+  double min_z = 3.0;             // that gain in standard errors of the base rate at this count
+  double min_lift = 2.0;          // conjunction frequency over chance
+  double min_improvement = 0.05;  // conjunction strength over each part without one element
+  double evidence_half_life = 0;  // seconds after which evidence counts half (0: it never fades)
+  double simultaneity = 0.05;     // seconds within which two instants co-occur
+  double latency = 0.0;  // seconds after an antecedent within which the target counts as at once
   double base_sample_period = 1.0;  // seconds between the random moments of the base rate
   std::size_t max_patterns = 20000;
 
@@ -87,6 +89,7 @@ struct MinedPattern {
   double weight_sum = 0;
   std::uint64_t resolved = 0;  // occurrences whose outcome is known
   std::uint64_t occurrences = 0;
+  double recent_weight = 0, recent_count = 0;  // the same, faded by age (evidence_half_life)
   double lift = 0;         // occurrences over those expected by chance (conjunctions)
   bool redundant = false;  // a part without one of its elements predicts as well
   Handle implication;      // written to the AtomSpace once it survives
@@ -173,6 +176,7 @@ class TemporalMiner {
   };
   std::map<std::pair<Handle, Handle>, Persistence> persistence_;  // (state, action)
   double next_base_sample_ = 0;
+  double last_advance_ = 0;
   double now_ = 0;
 };
 
