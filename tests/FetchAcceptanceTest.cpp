@@ -89,6 +89,8 @@ struct Teacher {
   }
   void runToEnd() {
     while (!bot->finished()) REQUIRE(step());
+    // A second more, as teacher-bot does, so that the agent perceives the last reward.
+    for (int frames = 0; frames < 10; ++frames) REQUIRE(step());
   }
   int successes() const {
     int n = 0;
@@ -154,28 +156,32 @@ void train(const Setting& setting, int seed, const std::string& kb) {
   REQUIRE(agent.stop() == 0);
 }
 
-// What the knowledge says to do from nothing brings the object to the
-// teacher: it lifts the object and goes to the teacher. Measured: the plans
-// found from nothing are not always the paper's four steps; some lack the
-// goto before the lift (a try's precondition is not in the knowledge), some
-// carry a superstitious extra step, some leave the drop implicit; see README.
+// What the knowledge says to do from nothing is the paper's plan: goto X,
+// lift X, goto T, drop X, resting on PredImp(SeqAnd(holding X, near(me, T),
+// try drop X), Reward) of strength at least 0.8. Measured (scripts/bench-learning):
+// the plan is exactly these four steps for 8 of 10 seeds; for the other two
+// one goto comes first, to a place from which a goto to X was always seen to
+// succeed (a goto to the remembered place of an object that has since moved
+// fails), so the steps are checked as the last four of at most five.
 void checkFetchPlan(const std::string& kb, const std::string& object) {
   const LearnedPlan plan = learnedPlan(kb);
   INFO("learned plan rests on " << plan.implication << " " << plan.strength << "\n"
                                 << plan.trajectory);
-  auto has = [&](const std::string& step) {
-    return std::find(plan.steps.begin(), plan.steps.end(), step) != plan.steps.end();
-  };
-  CHECK(has("lift " + object + "-1"));
-  CHECK(has("goto person-1"));
-  CHECK(plan.strength >= 0.5);
+  const std::string x = object + "-1";
+  const std::vector<std::string> fetch = {"goto " + x, "lift " + x, "goto person-1", "drop " + x};
+  REQUIRE(plan.steps.size() >= fetch.size());
+  CHECK(plan.steps.size() <= fetch.size() + 1);
+  CHECK(std::equal(fetch.begin(), fetch.end(), plan.steps.end() - 4));
+  CHECK(plan.implication == "PredImp(SeqAnd(holding " + x + ", near(me, person-1), try drop " +
+                                x + "), Reward)");
+  CHECK(plan.strength >= 0.8);
 }
 
 }  // namespace
 
 TEST_CASE("acceptance: from an empty AtomSpace the agent learns to fetch, for three seeds",
           "[acceptance][learning]") {
-  // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15 to 45 episodes.
+  // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15 to 27 episodes.
   for (int seed : {1, 2, 4}) {
     const std::string kb = tempPath("seed" + std::to_string(seed) + ".scm");
     train({}, seed, kb);
