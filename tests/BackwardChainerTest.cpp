@@ -242,3 +242,124 @@ TEST_CASE("plans that failed count against the implication they rested on") {
   const ProofTree proof = BackwardChainer(s, o).prove(rewardGoal(s));
   CHECK(plan(s, proof) == "try sit\n");
 }
+
+namespace {
+// Knowledge in the form the agent's miner writes it: (stv s c) with c = n / (n + 800).
+void load(AtomSpace& s, const std::string& atomese) {
+  readAtomese(s, atomese, "test knowledge");
+}
+
+const char* kAtoms = R"(
+  (EvaluationLink (stv 1 0.9999) (PredicateNode "try") (VariableNode "$X"))
+)";
+
+std::string nearOf(const std::string& what) {
+  return "(EvaluationLink (PredicateNode \"near\") (ListLink (ConceptNode \"me\") (ConceptNode \"" +
+         what + "\")))";
+}
+std::string tryOf(const std::string& action, const std::string& object) {
+  return "(EvaluationLink (PredicateNode \"try\") (ExecutionLink (GroundedSchemaNode \"" + action +
+         "\") (ConceptNode \"" + object + "\")))";
+}
+const std::string kHolding = "(EvaluationLink (PredicateNode \"holding\") (ConceptNode \"X\"))";
+const std::string kReward = "(EvaluationLink (PredicateNode \"Reward\"))";
+
+std::string implication(const std::string& stv, const std::string& antecedent,
+                        const std::string& consequent) {
+  return "(PredictiveImplicationLink (stv " + stv + ") " + antecedent + " " + consequent + ")\n";
+}
+std::string seq(const std::vector<std::string>& parts) {
+  std::string out = "(SequentialAndLink";
+  for (const auto& p : parts) out += " " + p;
+  return out + ")";
+}
+
+// How to come near things and to hold X.
+std::string means() {
+  return implication("0.95 0.0476", tryOf("goto", "X"), nearOf("X")) +
+         implication("0.95 0.0476", tryOf("goto", "T"), nearOf("T")) +
+         implication("0.9 0.0476", seq({nearOf("X"), tryOf("lift", "X")}), kHolding);
+}
+}  // namespace
+
+TEST_CASE("an implication is used for what it says of the present case (ExceptionRule)") {
+  // Dropping near T was rewarded 64% of 24 times, 91% of the 16 of them while holding X:
+  // without holding X, (0.64 * 24 - 0.91 * 16) / 8 = 0.1 of 8.
+  AtomSpace s;
+  load(s, kAtoms);
+  load(s, means());
+  load(s, implication("0.64 0.0291262", seq({nearOf("T"), tryOf("drop", "X")}), kReward));
+  load(s, implication("0.91 0.0196078", seq({kHolding, nearOf("T"), tryOf("drop", "X")}), kReward));
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == "try goto X\ntry lift X\ntry goto T\ntry drop X\n");
+  bool exception = false;
+  for (const auto& n : proof.nodes) {
+    if (n.rule != "ExceptionRule") continue;
+    exception = true;
+    CHECK(n.tv.strength() == Approx(0.1).margin(0.005));
+    CHECK(n.tv.count() == Approx(8).margin(0.1));
+  }
+  CHECK(exception);
+}
+
+TEST_CASE("an implication whose evidence all had a condition that does not hold is not used") {
+  // Every drop near T was made while holding X, and there is no way to hold X.
+  AtomSpace s;
+  load(s, kAtoms);
+  load(s, implication("0.95 0.0476", tryOf("goto", "T"), nearOf("T")));
+  load(s, implication("0.9 0.0196", seq({nearOf("T"), tryOf("drop", "X")}), kReward));
+  load(s, implication("0.9 0.0196", seq({kHolding, nearOf("T"), tryOf("drop", "X")}), kReward));
+  BackwardChainer chainer(s);
+  CHECK_FALSE(chainer.prove(rewardGoal(s)).found);
+  // Holding X now, the drop near T is the plan.
+  s.setTruthValue(readAtomese(s, kHolding, "fact").at(0), {1.0, 0.9});
+  BackwardChainer again(s);
+  const ProofTree proof = again.prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == "try goto T\ntry drop X\n");
+}
+
+TEST_CASE("an earlier state must last through the actions of the later ones (SequentialANDRule)") {
+  // A stale reward for lifting X near T, and the fetch; near T rarely lasts
+  // through a goto to X, holding X always lasts through a goto to T.
+  AtomSpace s;
+  load(s, kAtoms);
+  load(s, means());
+  load(s, implication("1 0.0123", seq({nearOf("T"), nearOf("X"), tryOf("lift", "X")}), kReward));
+  load(s, implication("0.9 0.0244", seq({kHolding, nearOf("T"), tryOf("drop", "X")}), kReward));
+  BackwardChainer before(s);
+  const ProofTree stale = before.prove(rewardGoal(s));
+  REQUIRE(stale.found);
+  CHECK(plan(s, stale) == "try goto T\ntry goto X\ntry lift X\n");
+
+  load(s, implication("0.05 0.0244", seq({nearOf("T"), tryOf("goto", "X")}), nearOf("T")));
+  load(s, implication("1 0.0244", seq({kHolding, tryOf("goto", "T")}), kHolding));
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == "try goto X\ntry lift X\ntry goto T\ntry drop X\n");
+  std::ostringstream text;
+  writeTrajectory(s, proof, text);
+  CHECK_THAT(text.str(), Catch::Contains("by SequentialANDRule from"));
+}
+
+TEST_CASE("a proof found while a cycle hid an ancestor is not reused where it is not hidden") {
+  // Reward through being near X (weak), or through holding X; holding X comes
+  // of lifting near X, and being near X of holding it, so that the first
+  // search for holding X, under 'near X', is cut off from the lift.
+  AtomSpace s;
+  load(s, kAtoms);
+  load(s, implication("0.2 0.0588", nearOf("X"), kReward));
+  load(s, implication("0.9 0.0588", kHolding, nearOf("X")));
+  load(s, implication("0.9 0.0588", seq({nearOf("X"), tryOf("lift", "X")}), kHolding));
+  load(s, implication("0.9 0.0588", tryOf("goto", "X"), nearOf("X")));
+  load(s, implication("0.1 0.0588", tryOf("sit", "X"), kHolding));
+  load(s, implication("0.9 0.0588", seq({kHolding, tryOf("drop", "X")}), kReward));
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == "try goto X\ntry lift X\ntry drop X\n");
+  CHECK(proof.rootNode().tv.strength() > 0.6);
+}

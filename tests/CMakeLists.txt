@@ -28,6 +28,8 @@ add_executable(fetchworld_tests
   BackwardChainerTest.cpp
   RecognitionTest.cpp
   MinerTest.cpp
+  SchematicMinerTest.cpp
+  AgentConfigTest.cpp
   CurriculumTest.cpp
   AgentLearningTest.cpp
   FetchAcceptanceTest.cpp

@@ -172,8 +172,8 @@ void checkFetchPlan(const std::string& kb, const std::string& object) {
   REQUIRE(plan.steps.size() >= fetch.size());
   CHECK(plan.steps.size() <= fetch.size() + 1);
   CHECK(std::equal(fetch.begin(), fetch.end(), plan.steps.end() - 4));
-  CHECK(plan.implication == "PredImp(SeqAnd(holding " + x + ", near(me, person-1), try drop " +
-                                x + "), Reward)");
+  CHECK(plan.implication ==
+        "PredImp(SeqAnd(holding " + x + ", near(me, person-1), try drop " + x + "), Reward)");
   CHECK(plan.strength >= 0.8);
 }
 

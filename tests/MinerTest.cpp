@@ -275,4 +275,7 @@ TEST_CASE("the miner's data file loads, and its mistakes name the file and field
                     "m.json: max_length: expected at most 4");
   CHECK_THROWS_WITH(MinerOptions::parse(R"({"targets": ["R"], "k": -1})", "m.json"),
                     "m.json: k: expected a positive number");
+  CHECK_THROWS_WITH(MinerOptions::parse(R"({"targets": ["R"], "latency": -1})", "m.json"),
+                    "m.json: latency: expected a number of at least 0");
+  CHECK(o.actions == std::vector<std::string>{"try"});
 }

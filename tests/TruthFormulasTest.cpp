@@ -70,6 +70,17 @@ TEST_CASE("revision of disjoint evidence adds the counts") {
   CHECK(revision(a, TruthValue::unknown()).strength() == Approx(1.0));
 }
 
+TEST_CASE("the remainder of an implication is the evidence a more specific one does not cover") {
+  const TruthValue general = TruthValue::fromCount(0.64, 24);
+  const TruthValue specific = TruthValue::fromCount(0.91, 16);
+  const TruthValue r = remainder(general, specific);
+  CHECK(r.strength() == Approx((0.64 * 24 - 0.91 * 16) / 8));
+  CHECK(r.count() == Approx(8));
+  CHECK(remainder(general, TruthValue::fromCount(0.64, 24)).isUnknown());  // all covered
+  CHECK(remainder(TruthValue::fromCount(0.2, 10), TruthValue::fromCount(1.0, 5)).strength() ==
+        0.0);  // clamped: inconsistent counts claim no negative evidence
+}
+
 TEST_CASE("the time weight w = k / (diff + k)") {
   const double k = 2.0;
   CHECK(timeWeight({0, 1}, {1, 2}, k) == 1.0);          // y starts as x ends
