@@ -310,32 +310,35 @@ void AgentMind::checkExpectation(double now) {
 void AgentMind::planStepFailed(Handle execution, double now) {
   plan_.steps.clear();
   const Handle tried = predicates_.evaluation(actionPredicate(), {execution});
-  // The implications that promised something of this very try are wrong this time.
-  const auto& nodes = last_proof_.nodes;
-  std::vector<Handle> blamed;
   bool relied_on_facts = false;
-  for (const pln::ProofNode& n : last_proof_.found ? nodes : std::vector<pln::ProofNode>{}) {
-    if (n.rule != "ModusPonensRule" || n.premises.size() != 2) continue;
-    const pln::ProofNode& antecedent = nodes[n.premises[1]];
-    bool uses = antecedent.atom == tried;
-    if (antecedent.rule == "SimpleANDRule" || antecedent.rule == "SequentialANDRule") {
-      for (std::size_t c : antecedent.premises) uses = uses || nodes[c].atom == tried;
-      // What the try's context was taken to be, from what seemed to hold, was
-      // not so: for a while, plan to bring it about instead.
-      for (std::size_t c : antecedent.premises) {
-        if (!uses || nodes[c].rule != "axiom" || nodes[c].atom == tried) continue;
-        if (std::find(current_facts_.begin(), current_facts_.end(), nodes[c].atom) ==
-            current_facts_.end()) {
-          continue;
+  if (last_proof_.found) {
+    // The implications that promised something of this very try are wrong this time.
+    const auto& nodes = last_proof_.nodes;
+    std::vector<Handle> blamed;
+    for (const pln::ProofNode& n : nodes) {
+      if (n.rule != "ModusPonensRule" || n.premises.size() != 2) continue;
+      const pln::ProofNode& antecedent = nodes[n.premises[1]];
+      bool uses = antecedent.atom == tried;
+      if (antecedent.rule == "SimpleANDRule" || antecedent.rule == "SequentialANDRule") {
+        for (std::size_t c : antecedent.premises) uses = uses || nodes[c].atom == tried;
+        // What the try's context was taken to be, from what seemed to hold,
+        // was not so: for a while, plan to bring it about instead.
+        for (std::size_t c : antecedent.premises) {
+          const Handle fact = nodes[c].atom;
+          if (!uses || nodes[c].rule != "axiom" || fact == tried ||
+              std::find(current_facts_.begin(), current_facts_.end(), fact) ==
+                  current_facts_.end()) {
+            continue;
+          }
+          distrusted_.emplace_back(fact, now);
+          relied_on_facts = true;
         }
-        distrusted_.emplace_back(nodes[c].atom, now);
-        relied_on_facts = true;
       }
-    }
-    const Handle h = nodes[n.premises[0]].atom;
-    if (uses && std::find(blamed.begin(), blamed.end(), h) == blamed.end()) {
-      blamed.push_back(h);
-      disappointed(h, now, "a step of the plan failed");
+      const Handle h = nodes[n.premises[0]].atom;
+      if (uses && std::find(blamed.begin(), blamed.end(), h) == blamed.end()) {
+        blamed.push_back(h);
+        disappointed(h, now, "a step of the plan failed");
+      }
     }
   }
   // Otherwise plan again without what just failed, for a while.

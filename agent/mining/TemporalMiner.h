@@ -13,16 +13,18 @@
 //
 // With `actions` set (the predicates of the agent's own actions), candidates
 // take the form of the cognitive schematic, Context & Procedure => Goal: the
-// states and events that held when one action began, then that action. The
-// context is a set: an occurrence is any start of the action while each of
-// its elements holds (or happened within context_gap before). It is written
-// as SequentialAnd(context..., action), the context in the order in which its
+// states and events that held when one action began, then that action; or
+// the onset of one state alone (holding X => Reward). The context is a set:
+// an occurrence is any start of the action while each of its elements holds
+// (or, for an instant, happened within context_gap before). It is written as
+// SequentialAnd(context..., action), the context in the order in which its
 // states began when the pattern was first proposed, which is the order a plan
 // brings them about in. Only the action brings the target about, so that a
 // state that merely lasts until the target takes no credit for it; and once
-// a later action has ended, the target is that one's to bring, not an
-// earlier action's (an occurrence whose action ended before another's
-// fails), so that a step of a habit does not take the credit for the next.
+// a later action starts or ends, the target is that one's to bring (an
+// earlier occurrence fails), so that a step of a habit does not take the
+// credit for the next. What follows within `latency` of the end counts as at
+// once: perception samples time a percept at a time.
 //
 // In that form the miner also learns what an action leaves as it was: for
 // each state held as an action began, whether it still held as the action
@@ -39,7 +41,11 @@
 // occurrences times the chance of that event falling within max_gap of them;
 // and it must predict better, by min_improvement, than each of those rests
 // (once they have min_count occurrences), so that an element that adds
-// nothing (a superstitious extra action) does not make a longer pattern.
+// nothing (a superstitious extra action) does not make a longer pattern;
+// unless the rest never occurred without it (a precondition, as far as
+// experience goes). These tests weigh the whole history; the truth value
+// written says what holds lately: with evidence_half_life set, older cases
+// count less (a teacher may withdraw a reward).
 
 #include <cstdint>
 #include <map>

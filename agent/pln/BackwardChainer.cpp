@@ -81,11 +81,15 @@ bool BackwardChainer::overBudget() {
   return stats_.budget_exhausted;
 }
 
+bool BackwardChainer::isTry(Handle atom) const {
+  return action_predicate_ && space_.type(atom) == AtomType::kEvaluationLink &&
+         space_.outgoing(atom).size() == 2 && space_.outgoing(atom, 0) == action_predicate_ &&
+         !space_.hasVariables(atom);
+}
+
 std::size_t BackwardChainer::addNode(Handle atom, const TruthValue& tv, std::string rule,
                                      std::vector<std::size_t> premises) {
-  bool acts = action_predicate_ && space_.type(atom) == AtomType::kEvaluationLink &&
-              space_.outgoing(atom).size() == 2 && space_.outgoing(atom, 0) == action_predicate_ &&
-              !space_.hasVariables(atom);
+  bool acts = isTry(atom);
   for (std::size_t p : premises) acts = acts || tree_.nodes[p].acts;
   tree_.nodes.push_back({atom, tv, std::move(rule), std::move(premises), acts});
   return tree_.nodes.size() - 1;
@@ -134,13 +138,9 @@ void BackwardChainer::tryImplication(std::size_t implication_node, Handle antece
 void BackwardChainer::triesUnder(std::size_t node, std::vector<Handle>& out) const {
   const ProofNode& n = tree_.nodes[node];
   if (!n.acts) return;
-  if (n.premises.empty() || n.rule == "CrispUnificationRule") {
-    if (action_predicate_ && space_.type(n.atom) == AtomType::kEvaluationLink &&
-        space_.outgoing(n.atom, 0) == action_predicate_ &&
-        std::find(out.begin(), out.end(), n.atom) == out.end()) {
-      out.push_back(n.atom);
-    }
-    if (n.premises.empty()) return;
+  if (isTry(n.atom)) {
+    if (std::find(out.begin(), out.end(), n.atom) == out.end()) out.push_back(n.atom);
+    return;
   }
   for (std::size_t p : n.premises) triesUnder(p, out);
 }

@@ -106,7 +106,9 @@ class BackwardChainer {
   // Modus ponens, or rewriting when the implication is crisp.
   void tryImplication(std::size_t implication_node, Handle antecedent, Candidate& best);
   void tryDeduction(Handle goal, Candidate& best);
-  // The tried actions (ground) in the proof below `node`.
+  // A ground tried action, (EvaluationLink try X).
+  bool isTry(Handle atom) const;
+  // The tried actions in the proof below `node`.
   void triesUnder(std::size_t node, std::vector<Handle>& out) const;
   // The node of implication `l` as it applies now (see ExceptionRule above).
   // None when its evidence all had a condition that does not hold now.
