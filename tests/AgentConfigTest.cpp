@@ -16,6 +16,7 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   CHECK(c.min_strength == Approx(0.2));
   CHECK(c.evidence_prior == Approx(2.0));
   CHECK(c.disappointment_memory == Approx(20.0));
+  CHECK(c.weak_plan_chance == Approx(0.3));
   CHECK(c.miner.actions == std::vector<std::string>{"try"});
 
   // A copy of the data directory with one planning field wrong.
@@ -35,5 +36,12 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   const std::string path = (dir / "agent.json").string();
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": planning.evidence_prior: expected a number of at least 0");
+  const std::string chance = "\"weak_plan_chance\": 0.3";
+  text.replace(text.find(", \"evidence_prior\": -1"), 22, "");
+  REQUIRE(text.find(chance) != std::string::npos);
+  text.replace(text.find(chance), chance.size(), "\"weak_plan_chance\": 2");
+  std::ofstream(dir / "agent.json") << text;
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": exploration.weak_plan_chance: expected a probability, from 0 to 1");
   std::filesystem::remove_all(dir);
 }

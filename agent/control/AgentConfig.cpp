@@ -48,9 +48,12 @@ AgentConfig AgentConfig::load(const std::string& path) {
     c.goal_wait = p->number("goal_wait", c.goal_wait);
   }
   if (auto e = r.optionalChild("exploration")) {
-    e->allowOnly({"action_period", "salience"});
+    e->allowOnly({"action_period", "salience", "weak_plan_chance"});
     c.action_period = e->number("action_period", c.action_period);
     c.salience = e->number("salience", c.salience);
+    c.weak_plan_chance = e->number("weak_plan_chance", c.weak_plan_chance);
+    if (c.weak_plan_chance < 0 || c.weak_plan_chance > 1)
+      e->fail("weak_plan_chance", "expected a probability, from 0 to 1");
   }
   c.save_period = r.number("save_period", c.save_period);
   return c;

@@ -35,7 +35,8 @@ struct AgentConfig {
   double goal_wait = 3.0;      // seconds after a plan's last step within which the goal must come
   double action_period = 1.0;  // seconds between exploratory actions
   double salience = 0.6;       // chance to aim at the object that moved last
-  double save_period = 30.0;   // wall seconds between saves of the knowledge
+  double weak_plan_chance = 0.0;  // chance, per exploratory action, to follow a weak plan instead
+  double save_period = 30.0;      // wall seconds between saves of the knowledge
 
   // Throws ConfigError naming the file and field.
   static AgentConfig load(const std::string& path);

@@ -135,16 +135,25 @@ void AgentMind::planIfDue(double now) {
   o.disappointments = recentDisappointments();
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
-  if (!proof.found || proof.rootNode().tv.strength() < config_.min_strength) return;
+  weak_plan_.reset();
+  if (!proof.found) return;
   pln::Schema schema = pln::schematize(space_, proof, actionPredicate());
   if (schema.steps.empty()) return;  // the goal needs no action now: nothing to plan
   for (const auto& step : schema.steps) {
     if (!actionNamed(step.action)) return;  // a plan through actions this body lacks
   }
+  if (proof.rootNode().tv.strength() < config_.min_strength) {
+    weak_plan_ = WeakPlan{std::move(schema), std::move(proof)};
+    return;
+  }
+  adopt(std::move(schema), std::move(proof), now);
+}
+
+void AgentMind::adopt(pln::Schema schema, pln::ProofTree proof, double now) {
   FW_LOG(kDebug, "agent") << "t=" << now << " plan " << proof.rootNode().tv.toString() << ": "
                           << schema.toString();
   plan_ = schema;
-  last_plan_ = schema;
+  last_plan_ = std::move(schema);
   last_proof_ = std::move(proof);
 }
 
@@ -198,6 +207,13 @@ std::optional<Intent> AgentMind::next(double now) {
     return std::nullopt;
   }
   if (plan_.steps.empty()) planIfDue(now);
+  // Exploring, sometimes try what the knowledge suggests, however weakly: what
+  // was rewarded once, then random actions from where it leads.
+  if (plan_.steps.empty() && weak_plan_ && now - last_action_time_ >= config_.action_period &&
+      std::uniform_real_distribution<double>(0, 1)(rng_) < config_.weak_plan_chance) {
+    adopt(std::move(weak_plan_->schema), std::move(weak_plan_->proof), now);
+    weak_plan_.reset();
+  }
   if (!plan_.steps.empty()) {
     const pln::SchemaStep step = plan_.steps.front();
     const ActionDefinition* action = actionNamed(step.action);

@@ -66,6 +66,13 @@ class AgentMind {
   std::optional<Intent> intentFor(const ActionDefinition& action, const PerceivedObject* object);
   std::optional<Intent> explore(double now);
   void planIfDue(double now);
+  void adopt(pln::Schema schema, pln::ProofTree proof, double now);
+  // The best plan of the last planning when it fell short of min_strength.
+  struct WeakPlan {
+    pln::Schema schema;
+    pln::ProofTree proof;
+  };
+  std::optional<WeakPlan> weak_plan_;
   void markCurrentState();
   const ActionDefinition* actionNamed(const std::string& name) const;
   // The predicate of tried actions in the agent's knowledge (the paper's "try").
