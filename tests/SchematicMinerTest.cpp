@@ -46,6 +46,15 @@ struct Timeline {
     store.instant(h, t);
     miner.advance(t);
   }
+  // A state begins or ends at `t`, and the frame is processed.
+  void begin(Handle h, double t) {
+    store.begin(h, t);
+    miner.advance(t);
+  }
+  void end(Handle h, double t) {
+    store.end(h, t);
+    miner.advance(t);
+  }
   const MinedPattern* pattern(std::vector<Handle> elements, Handle target) const {
     return miner.find(elements, target);
   }
@@ -82,22 +91,17 @@ TEST_CASE(
   double t = 0;
   for (int i = 0; i < 6; ++i, t += 30) {
     // Holding X, then near T, then the drop: rewarded a frame after it ends.
-    w.store.begin(holding, t);
-    w.miner.advance(t);
+    w.begin(holding, t);
     w.act(goto_t, t + 1, 2.0);
-    w.store.begin(near, t + 2.9);
-    w.miner.advance(t + 2.9);
+    w.begin(near, t + 2.9);
     w.act(drop, t + 3.2);
     w.store.end(holding, t + 3.3);
     w.instant(reward, t + 3.4);
-    w.store.end(near, t + 8);
-    w.miner.advance(t + 8);
+    w.end(near, t + 8);
     // And a drop near T without holding X (it fails at once): nothing.
-    w.store.begin(near, t + 12);
-    w.miner.advance(t + 12);
+    w.begin(near, t + 12);
     w.act(drop, t + 13, 0.0);
-    w.store.end(near, t + 16);
-    w.miner.advance(t + 16);
+    w.end(near, t + 16);
   }
   w.miner.advance(t + 60);
   INFO(w.implications());
@@ -129,13 +133,11 @@ TEST_CASE("schematic form: a condition the action was never seen without is kept
   for (int i = 0; i < 6; ++i, t += 30) {
     // Every drop is made while holding X (one can only drop what one holds).
     w.store.begin(holding, t);
-    w.store.begin(near, t + 1);
-    w.miner.advance(t + 1);
+    w.begin(near, t + 1);
     w.act(drop, t + 2);
     w.store.end(holding, t + 2.1);
     w.instant(reward, t + 2.2);
-    w.store.end(near, t + 5);
-    w.miner.advance(t + 5);
+    w.end(near, t + 5);
   }
   w.miner.advance(t + 60);
   const MinedPattern* full = w.pattern({holding, near, drop}, reward);
@@ -156,16 +158,11 @@ TEST_CASE("schematic form: what an action leaves as it was is learned") {
   for (int i = 0; i < 4; ++i, t += 20) {
     // Holding X and near T; a goto to B keeps the first and ends the second.
     w.store.begin(holding, t);
-    w.store.begin(near, t);
-    w.miner.advance(t);
-    w.store.begin(goto_b, t + 1);
-    w.miner.advance(t + 1);
-    w.store.end(near, t + 2);
-    w.miner.advance(t + 2);
-    w.store.end(goto_b, t + 4);
-    w.miner.advance(t + 4);
-    w.store.end(holding, t + 6);
-    w.miner.advance(t + 6);
+    w.begin(near, t);
+    w.begin(goto_b, t + 1);
+    w.end(near, t + 2);
+    w.end(goto_b, t + 4);
+    w.end(holding, t + 6);
   }
   auto lasts = [&](Handle state) {
     const Handle seq = w.space.findLink(AtomType::kSequentialAndLink, {state, goto_b});
@@ -192,11 +189,9 @@ TEST_CASE("schematic form: with a half-life, a reward that stopped coming stops 
       const double t = 30.0 * i;
       // Rewarded for the first ten lifts, then not.
       w->act(lift, t);
-      w->store.begin(holding, t + 0.1);
-      w->miner.advance(t + 0.1);
+      w->begin(holding, t + 0.1);
       if (i < 10) w->instant(reward, t + 0.2);
-      w->store.end(holding, t + 2);
-      w->miner.advance(t + 2);
+      w->end(holding, t + 2);
     }
     w->miner.advance(20 * 30.0 + 60);
   }
