@@ -14,7 +14,7 @@ using namespace fetchworld::agent;
 TEST_CASE("the agent's configuration loads, and its mistakes name the file and field") {
   const AgentConfig c = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
   CHECK(c.min_strength == Approx(0.2));
-  CHECK(c.evidence_prior == Approx(2.0));
+  CHECK(c.evidence_prior == Approx(4.0));
   CHECK(c.disappointment_memory == Approx(20.0));
   CHECK(c.weak_plan_chance == Approx(0.3));
   CHECK(c.miner.actions == std::vector<std::string>{"try"});

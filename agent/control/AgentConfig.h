@@ -28,7 +28,7 @@ struct AgentConfig {
   std::vector<ActionDefinition> actions;
   double plan_period = 0.5;       // simulated seconds between planning attempts
   double min_strength = 0.5;      // a plan is followed when its goal strength reaches this
-  double evidence_prior = 2.0;    // imagined failures when proofs are compared (ChainerOptions)
+  double evidence_prior = 4.0;    // imagined failures when proofs are compared (ChainerOptions)
   std::size_t max_steps = 20000;  // chainer budget
   double failure_memory = 10.0;   // seconds an action that failed in a plan is left out of plans
   double disappointment_memory = 20.0;  // seconds a plan that did not bring the goal counts against

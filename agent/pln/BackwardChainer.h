@@ -53,7 +53,7 @@ struct ChainerOptions {
   // failed observations revised into the implication's truth value.
   std::unordered_map<Handle, double> disappointments;
   // Imagined failures added to each proof's evidence when proofs are compared.
-  double evidence_prior = 2.0;
+  double evidence_prior = 4.0;
   // Count only proofs of the target that try some action: for planning, where
   // a proof that the goal holds by itself gives nothing to do.
   bool require_action = false;
