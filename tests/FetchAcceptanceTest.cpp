@@ -158,13 +158,11 @@ void train(const Setting& setting, int seed, const std::string& kb) {
 
 // What the knowledge says to do from nothing is the paper's plan: goto X,
 // lift X, goto T, drop X, resting on PredImp(SeqAnd(holding X, near(me, T),
-// try drop X), Reward) of strength at least 0.8 (seeds 1, 2, 4: 0.90, 1.00,
-// 0.89). Measured over seeds 1 to 10 (see README): the plan is exactly these
-// four steps for 9 of them; for seed 8 a goto comes first, to a place from
-// which a goto to X was always seen to succeed (a goto to the remembered
-// place of an object that has since moved fails), and in the stick room 2 of
-// 5 seeds put a goto first, so the steps are checked as the last four of at
-// most five.
+// try drop X), Reward) of strength at least 0.8 (seeds 1, 2, 4: 0.89 each).
+// Measured over seeds 1 to 10 (see README): exactly these four steps for 8 of
+// them (for seeds 3 and 10 the plan from nothing rests on a stale stage-1
+// implication); in the stick room 4 of 5 seeds put a goto first, so the steps
+// are checked as the last four of at most five.
 void checkFetchPlan(const std::string& kb, const std::string& object) {
   const LearnedPlan plan = learnedPlan(kb);
   INFO("learned plan rests on " << plan.implication << " " << plan.strength << "\n"
@@ -183,7 +181,7 @@ void checkFetchPlan(const std::string& kb, const std::string& object) {
 
 TEST_CASE("acceptance: from an empty AtomSpace the agent learns to fetch, for three seeds",
           "[acceptance][learning]") {
-  // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15 to 23 episodes.
+  // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15 or 16 episodes.
   for (int seed : {1, 2, 4}) {
     const std::string kb = tempPath("seed" + std::to_string(seed) + ".scm");
     train({}, seed, kb);
