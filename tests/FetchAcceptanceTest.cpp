@@ -161,16 +161,17 @@ void train(const Setting& setting, int seed, const std::string& kb) {
 // try drop X), Reward) of strength at least 0.8 (seeds 1, 2, 4: 0.89 each).
 // Measured over seeds 1 to 10 (see README): exactly these four steps for 8 of
 // them (for seeds 3 and 10 the plan from nothing rests on a stale stage-1
-// implication); in the stick room 4 of 5 seeds put a goto first, so the steps
-// are checked as the last four of at most five.
-void checkFetchPlan(const std::string& kb, const std::string& object) {
+// implication), and seeds 1, 2 and 4 must give exactly them; in the stick
+// room 4 of 5 seeds put a goto first, so there the steps are checked as the
+// last four of at most five.
+void checkFetchPlan(const std::string& kb, const std::string& object, bool exactly) {
   const LearnedPlan plan = learnedPlan(kb);
   INFO("learned plan rests on " << plan.implication << " " << plan.strength << "\n"
                                 << plan.trajectory);
   const std::string x = object + "-1";
   const std::vector<std::string> fetch = {"goto " + x, "lift " + x, "goto person-1", "drop " + x};
   REQUIRE(plan.steps.size() >= fetch.size());
-  CHECK(plan.steps.size() <= fetch.size() + 1);
+  CHECK(plan.steps.size() <= fetch.size() + (exactly ? 0 : 1));
   CHECK(std::equal(fetch.begin(), fetch.end(), plan.steps.end() - 4));
   CHECK(plan.implication ==
         "PredImp(SeqAnd(holding " + x + ", near(me, person-1), try drop " + x + "), Reward)");
@@ -185,7 +186,7 @@ TEST_CASE("acceptance: from an empty AtomSpace the agent learns to fetch, for th
   for (int seed : {1, 2, 4}) {
     const std::string kb = tempPath("seed" + std::to_string(seed) + ".scm");
     train({}, seed, kb);
-    checkFetchPlan(kb, "ball");
+    checkFetchPlan(kb, "ball", true);
     std::remove(kb.c_str());
   }
 }
@@ -196,7 +197,7 @@ TEST_CASE("acceptance: a stick thrown in another room, the teacher elsewhere, is
                       FETCHWORLD_CURRICULA_DIR "/fetch-stick.json"};
   const std::string kb = tempPath("stick.scm");
   train(stick, 1, kb);
-  checkFetchPlan(kb, "stick");
+  checkFetchPlan(kb, "stick", false);
   std::remove(kb.c_str());
 }
 
