@@ -35,6 +35,7 @@ ProofTree BackwardChainer::prove(Handle target) {
   path_.clear();
   cuts_.clear();
   axiom_nodes_.clear();
+  implication_nodes_.clear();
   collectQuantified();
   action_predicate_ = space_.findNode(AtomType::kPredicateNode, options_.action_predicate);
 
@@ -146,6 +147,14 @@ void BackwardChainer::triesUnder(std::size_t node, std::vector<Handle>& out) con
 }
 
 std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
+  // The same within a search: what holds now does not change.
+  if (auto it = implication_nodes_.find(l); it != implication_nodes_.end()) return it->second;
+  const std::optional<std::size_t> node = applicableNode(l);
+  implication_nodes_.emplace(l, node);
+  return node;
+}
+
+std::optional<std::size_t> BackwardChainer::applicableNode(Handle l) {
   const std::size_t general = axiomNode(l);
   const Handle antecedent = space_.outgoing(l, 0), consequent = space_.outgoing(l, 1);
   const AtomType type = space_.type(l);

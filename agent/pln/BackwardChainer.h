@@ -113,6 +113,7 @@ class BackwardChainer {
   // The node of implication `l` as it applies now (see ExceptionRule above).
   // None when its evidence all had a condition that does not hold now.
   std::optional<std::size_t> implicationNode(Handle l);
+  std::optional<std::size_t> applicableNode(Handle l);
   bool overBudget();
   void collectQuantified();
 
@@ -128,6 +129,7 @@ class BackwardChainer {
   std::unordered_set<Handle> path_;
   std::vector<Handle> cuts_;  // goals on the path that cycles below the current goal cut
   std::unordered_map<Handle, std::size_t> axiom_nodes_;
+  std::unordered_map<Handle, std::optional<std::size_t>> implication_nodes_;
   std::vector<Handle> quantified_facts_;         // known atoms with variables
   std::vector<Handle> quantified_implications_;  // known implications with a variable consequent
   std::chrono::steady_clock::time_point deadline_;
