@@ -147,7 +147,8 @@ bool TemporalMiner::contextHolds(const Pattern& p, double t) const {
 
 const std::string& TemporalMiner::predicateOf(Handle atom) const {
   static const std::string none;
-  if (space_.type(atom) != AtomType::kEvaluationLink) return none;
+  // (No atom: a base-rate moment.)
+  if (!atom || space_.type(atom) != AtomType::kEvaluationLink) return none;
   const Handle p = space_.outgoing(atom, 0);
   return space_.isNode(p) ? space_.name(p) : none;
 }
@@ -176,7 +177,7 @@ void TemporalMiner::addInstance(Pattern& p, const Event& last, double activation
   // whether the antecedent brings it about.
   if (holdsAlready(p.target, activation)) return;
   ++p.occurrences;
-  Instance i{activation, last.seq, last.end, last.open, last.atom && isAction(last.atom)};
+  Instance i{activation, last.seq, last.end, last.open, isAction(last.atom)};
   // A target that started in this same instant follows at once.
   auto t = last_target_start_.find(p.target);
   if (t != last_target_start_.end() && std::abs(t->second - activation) <= options_.simultaneity) {
@@ -374,11 +375,13 @@ void TemporalMiner::replay(Pattern& p) {
   for (const Event& e : events_.events()) {
     if (schematic()) {
       // A target in the frame an action ended came before that end, as online.
+      bool later = false;
       while (!ends.empty() && ends.top() < e.start - options_.simultaneity) {
         cut = std::max(cut, ends.top());
         ends.pop();
+        later = true;
       }
-      cutOff(p, cut);
+      if (later) cutOff(p, cut);
       if (isAction(e.atom)) {
         cutOff(p, e.start);
         if (!e.open) ends.push(e.end);

@@ -136,16 +136,6 @@ void BackwardChainer::tryImplication(std::size_t implication_node, Handle antece
   }
 }
 
-void BackwardChainer::triesUnder(std::size_t node, std::vector<Handle>& out) const {
-  const ProofNode& n = tree_.nodes[node];
-  if (!n.acts) return;
-  if (isTry(n.atom)) {
-    if (std::find(out.begin(), out.end(), n.atom) == out.end()) out.push_back(n.atom);
-    return;
-  }
-  for (std::size_t p : n.premises) triesUnder(p, out);
-}
-
 std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
   // The same within a search: what holds now does not change.
   if (auto it = implication_nodes_.find(l); it != implication_nodes_.end()) return it->second;
@@ -266,8 +256,12 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
       tvs.push_back(r.tv);
       premises.push_back(r.node);
       if (!sequential || !tree_.nodes[r.node].acts) continue;
+      // The tries that bring this conjunct about, each once.
       std::vector<Handle> tries;
-      triesUnder(r.node, tries);
+      for (Handle x : triedActions(space_, tree_.nodes, r.node, action_predicate_)) {
+        const Handle t = space_.findLink(AtomType::kEvaluationLink, {action_predicate_, x});
+        if (std::find(tries.begin(), tries.end(), t) == tries.end()) tries.push_back(t);
+      }
       for (std::size_t j = 0; j < i; ++j) {
         for (Handle t : tries) {
           if (t == children[i]) continue;  // the action itself: what held as it began counts

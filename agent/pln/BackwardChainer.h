@@ -108,8 +108,6 @@ class BackwardChainer {
   void tryDeduction(Handle goal, Candidate& best);
   // A ground tried action, (EvaluationLink try X).
   bool isTry(Handle atom) const;
-  // The tried actions in the proof below `node`.
-  void triesUnder(std::size_t node, std::vector<Handle>& out) const;
   // The node of implication `l` as it applies now (see ExceptionRule above).
   // None when its evidence all had a condition that does not hold now.
   std::optional<std::size_t> implicationNode(Handle l);

@@ -6,11 +6,16 @@ namespace fetchworld::agent::pln {
 
 std::vector<Handle> triedActions(const AtomSpace& space, const ProofTree& proof,
                                  const std::string& action_predicate) {
+  if (!proof.found) return {};
+  return triedActions(space, proof.nodes, proof.root,
+                      space.findNode(AtomType::kPredicateNode, action_predicate));
+}
+
+std::vector<Handle> triedActions(const AtomSpace& space, const std::vector<ProofNode>& nodes,
+                                 std::size_t from, Handle predicate) {
   std::vector<Handle> actions;
-  if (!proof.found) return actions;
-  const Handle predicate = space.findNode(AtomType::kPredicateNode, action_predicate);
   std::function<void(std::size_t)> walk = [&](std::size_t i) {
-    const ProofNode& n = proof.nodes[i];
+    const ProofNode& n = nodes[i];
     const Handle a = n.atom;
     if (predicate && space.type(a) == AtomType::kEvaluationLink && space.outgoing(a).size() == 2 &&
         space.outgoing(a, 0) == predicate && !space.hasVariables(a)) {
@@ -19,7 +24,7 @@ std::vector<Handle> triedActions(const AtomSpace& space, const ProofTree& proof,
     }
     for (std::size_t p : n.premises) walk(p);
   };
-  walk(proof.root);
+  walk(from);
   return actions;
 }
 

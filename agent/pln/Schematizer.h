@@ -28,6 +28,9 @@ struct Schema {
 // a sub-proof used twice contributes its actions twice.
 std::vector<Handle> triedActions(const AtomSpace& space, const ProofTree& proof,
                                  const std::string& action_predicate);
+// The same for the proof below node `from` of `nodes`.
+std::vector<Handle> triedActions(const AtomSpace& space, const std::vector<ProofNode>& nodes,
+                                 std::size_t from, Handle action_predicate);
 
 // Removes immediately repeated runs of steps (goto B, lift B, goto B, lift B
 // becomes goto B, lift B): the paper's "simple reduction process".
