@@ -39,7 +39,7 @@ TEST_CASE("the chainer finds the fetch plan in the paper's knowledge base") {
   // Reward = MP(<0.8, 0.0099>, <1, 0.01>) = <0.8 * 1 + 0.2 * 0, min(0.0099, 0.01)>.
   CHECK(proof.rootNode().tv.strength() == Approx(0.80));
   CHECK(proof.rootNode().tv.confidence() == Approx(0.0099));
-  CHECK(proof.rootNode().rule == "ModusPonensRule");
+  CHECK(proof.rootNode().rule == pln::Rule::kModusPonens);
   CHECK(chainer.stats().steps > 5);
   CHECK_FALSE(chainer.stats().budget_exhausted);
 
@@ -66,7 +66,7 @@ TEST_CASE("the chainer fills PredictiveImplication($X, Reward) with the action s
   BackwardChainer chainer(s);
   const ProofTree proof = chainer.prove(target);
   REQUIRE(proof.found);
-  CHECK(proof.rootNode().rule == "ActionSequenceFill");
+  CHECK(proof.rootNode().rule == pln::Rule::kActionSequenceFill);
   CHECK(shorthand(s, proof.rootNode().atom) ==
         "PredImp(SeqAnd(try goto Ball, try lift Ball, try goto Teacher, try drop Ball), Reward)");
   CHECK(proof.rootNode().tv.strength() == Approx(0.8));
@@ -148,7 +148,7 @@ TEST_CASE("deduction chains implications when the node probabilities are known")
   BackwardChainer chainer(s);
   const ProofTree proof = chainer.prove(goal);
   REQUIRE(proof.found);
-  CHECK(proof.rootNode().rule == "DeductionRule");
+  CHECK(proof.rootNode().rule == pln::Rule::kDeduction);
   CHECK(proof.rootNode().tv.strength() == Approx(0.6333333333));
 }
 
@@ -215,10 +215,10 @@ TEST_CASE("in a SequentialAnd, what comes after a tried action is not taken from
   REQUIRE(proof.found);
   CHECK(plan(s, proof) == "try drop Ball\n");
   // An action that just failed is left out: then nothing is left to do.
-  o.unavailable.insert(readAtomese(s, R"((EvaluationLink (PredicateNode "try")
+  o.context.unavailable.insert(readAtomese(s, R"((EvaluationLink (PredicateNode "try")
       (ExecutionLink (GroundedSchemaNode "drop") (ConceptNode "Ball"))))",
-                                   "test")
-                           .at(0));
+                                           "test")
+                                   .at(0));
   CHECK_FALSE(BackwardChainer(s, o).prove(rewardGoal(s)).found);
 }
 
@@ -238,7 +238,7 @@ TEST_CASE("plans that failed count against the implication they rested on") {
   o.require_action = true;
   CHECK(plan(s, BackwardChainer(s, o).prove(rewardGoal(s))) == "try bark\n");
   // About 42 observations at 0.9, then 100 failed plans: 0.9 * 42 / 142 < 0.7.
-  o.disappointments[atoms.at(1)] = 100;
+  o.context.disappointments[atoms.at(1)] = 100;
   const ProofTree proof = BackwardChainer(s, o).prove(rewardGoal(s));
   CHECK(plan(s, proof) == "try sit\n");
 }
@@ -296,7 +296,7 @@ TEST_CASE("an implication is used for what it says of the present case (Exceptio
   CHECK(plan(s, proof) == "try goto X\ntry lift X\ntry goto T\ntry drop X\n");
   bool exception = false;
   for (const auto& n : proof.nodes) {
-    if (n.rule != "ExceptionRule") continue;
+    if (n.rule != pln::Rule::kException) continue;
     exception = true;
     CHECK(n.tv.strength() == Approx(0.1).margin(0.005));
     CHECK(n.tv.count() == Approx(8).margin(0.1));
@@ -362,4 +362,29 @@ TEST_CASE("a proof found while a cycle hid an ancestor is not reused where it is
   REQUIRE(proof.found);
   CHECK(plan(s, proof) == "try goto X\ntry lift X\ntry drop X\n");
   CHECK(proof.rootNode().tv.strength() > 0.6);
+}
+
+TEST_CASE("a fact of the overlay holds for the search and is not written to the space") {
+  AtomSpace s;
+  // kTriedKnowledge without the stored fact that the ball is held.
+  std::string knowledge = kTriedKnowledge;
+  const std::string held =
+      R"((EvaluationLink (stv 1 0.9) (PredicateNode "holding") (ConceptNode "Ball")))";
+  knowledge.erase(knowledge.find(held), held.size());
+  readAtomese(s, knowledge, "test");
+  const Handle holding =
+      readAtomese(s, R"((EvaluationLink (PredicateNode "holding") (ConceptNode "Ball")))", "test")
+          .at(0);
+  ChainerOptions o;
+  o.require_action = true;
+  // Nothing held, and nothing known brings holding about: no plan.
+  CHECK_FALSE(BackwardChainer(s, o).prove(rewardGoal(s)).found);
+  o.context.facts.emplace(holding, TruthValue(1.0, 0.9));
+  const ProofTree proof = BackwardChainer(s, o).prove(rewardGoal(s));
+  CHECK(plan(s, proof) == "try drop Ball\n");
+  CHECK(s.truthValue(holding).isUnknown());
+  bool fact_used = false;
+  for (const ProofNode& n : proof.nodes)
+    fact_used = fact_used || (n.atom == holding && n.rule == Rule::kAxiom);
+  CHECK(fact_used);
 }

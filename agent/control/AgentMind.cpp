@@ -34,14 +34,7 @@ void AgentMind::load(const std::string& path) {
 }
 
 void AgentMind::save(const std::string& path) {
-  std::vector<std::pair<Handle, TruthValue>> saved;
-  for (Handle h : current_facts_) {
-    saved.emplace_back(h, space_.truthValue(h));
-    space_.setTruthValue(h, TruthValue::unknown());
-  }
   saveAtomeseFile(space_, path);
-  for (auto it = saved.rbegin(); it != saved.rend(); ++it)
-    space_.setTruthValue(it->first, it->second);
 }
 
 void AgentMind::noticed(const std::string& name) {
@@ -101,18 +94,21 @@ std::optional<Intent> AgentMind::intentFor(const ActionDefinition& action,
   return intent;
 }
 
-void AgentMind::markCurrentState() {
+pln::Overlay AgentMind::currentContext() {
   // What holds now is a fact for planning: a plan need not bring it about.
-  for (Handle h : current_facts_) space_.setTruthValue(h, TruthValue::unknown());
+  pln::Overlay context;
   current_facts_.clear();
   for (const Event& e : events_.events()) {
     const bool distrusted = std::any_of(distrusted_.begin(), distrusted_.end(),
                                         [&](const auto& d) { return d.first == e.atom; });
     if (e.open && !distrusted) {
-      space_.setTruthValue(e.atom, {1.0, 0.9});
+      context.facts.insert_or_assign(e.atom, TruthValue(1.0, 0.9));
       current_facts_.push_back(e.atom);
     }
   }
+  for (const auto& f : failed_) context.unavailable.insert(f.first);
+  context.disappointments = recentDisappointments();
+  return context;
 }
 
 void AgentMind::planIfDue(double now) {
@@ -121,7 +117,8 @@ void AgentMind::planIfDue(double now) {
   std::erase_if(failed_, [&](const auto& f) { return now - f.second > config_.failure_memory; });
   std::erase_if(distrusted_,
                 [&](const auto& f) { return now - f.second > config_.failure_memory; });
-  markCurrentState();
+  std::erase_if(disappointments_,
+                [&](const auto& d) { return now - d.second > config_.disappointment_memory; });
   pln::ChainerOptions o;
   o.max_steps = config_.max_steps;
   o.evidence_prior = config_.evidence_prior;
@@ -129,10 +126,7 @@ void AgentMind::planIfDue(double now) {
   o.max_seconds = 1e9;
   o.require_action = true;
   o.action_predicate = actionPredicate();
-  for (const auto& f : failed_) o.unavailable.insert(f.first);
-  std::erase_if(disappointments_,
-                [&](const auto& d) { return now - d.second > config_.disappointment_memory; });
-  o.disappointments = recentDisappointments();
+  o.context = currentContext();
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
   weak_plan_.reset();
@@ -332,16 +326,17 @@ void AgentMind::planStepFailed(Handle execution, double now) {
     const auto& nodes = last_proof_.nodes;
     std::vector<Handle> blamed;
     for (const pln::ProofNode& n : nodes) {
-      if (n.rule != "ModusPonensRule" || n.premises.size() != 2) continue;
+      if (n.rule != pln::Rule::kModusPonens || n.premises.size() != 2) continue;
       const pln::ProofNode& antecedent = nodes[n.premises[1]];
       bool uses = antecedent.atom == tried;
-      if (antecedent.rule == "SimpleANDRule" || antecedent.rule == "SequentialANDRule") {
+      if (antecedent.rule == pln::Rule::kSimpleAnd ||
+          antecedent.rule == pln::Rule::kSequentialAnd) {
         for (std::size_t c : antecedent.premises) uses = uses || nodes[c].atom == tried;
         // What the try's context was taken to be, from what seemed to hold,
         // was not so: for a while, plan to bring it about instead.
         for (std::size_t c : antecedent.premises) {
           const Handle fact = nodes[c].atom;
-          if (!uses || nodes[c].rule != "axiom" || fact == tried ||
+          if (!uses || nodes[c].rule != pln::Rule::kAxiom || fact == tried ||
               std::find(current_facts_.begin(), current_facts_.end(), fact) ==
                   current_facts_.end()) {
             continue;

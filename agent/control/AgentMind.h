@@ -20,6 +20,7 @@
 #include "agent/mining/TemporalMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
+#include "agent/pln/Overlay.h"
 #include "agent/pln/ProofTree.h"
 #include "agent/pln/Schematizer.h"
 #include "fetchworld.pb.h"
@@ -39,8 +40,8 @@ class AgentMind {
 
   // Adds knowledge from an Atomese file (a saved AtomSpace).
   void load(const std::string& path);
-  // Writes what was learned as Atomese (atomically): the implications as
-  // mined, without what merely holds at this moment.
+  // Writes what was learned as Atomese (atomically): the AtomSpace as it is,
+  // which holds no momentary facts (those live in the planner's Overlay).
   void save(const std::string& path);
   AtomSpace& space() { return space_; }
   const AtomSpace& space() const { return space_; }
@@ -73,7 +74,9 @@ class AgentMind {
     pln::ProofTree proof;
   };
   std::optional<WeakPlan> weak_plan_;
-  void markCurrentState();
+  // The planner's momentary context: current facts (less the distrusted),
+  // unavailable tries and recent disappointments.
+  pln::Overlay currentContext();
   const ActionDefinition* actionNamed(const std::string& name) const;
   // The predicate of tried actions in the agent's knowledge (the paper's "try").
   const std::string& actionPredicate() const;
@@ -86,7 +89,7 @@ class AgentMind {
   PredicateEvaluator predicates_;
   TemporalMiner miner_;
   Handle goal_;
-  std::vector<Handle> current_facts_;
+  std::vector<Handle> current_facts_;  // of the last planning
 
   pln::Schema plan_;       // what remains to do
   pln::Schema last_plan_;  // the whole plan last adopted

@@ -16,7 +16,7 @@ void BackwardChainer::collectQuantified() {
   quantified_implications_.clear();
   for (Handle h : space_.withVariables()) {
     const AtomType type = space_.type(h);
-    if (type == AtomType::kVariableNode || space_.truthValue(h).isUnknown()) continue;
+    if (type == AtomType::kVariableNode || tvOf(h).isUnknown()) continue;
     if (isImplication(type) && space_.hasVariables(space_.outgoing(h, 1))) {
       quantified_implications_.push_back(h);
     } else if (!isImplication(type)) {
@@ -58,7 +58,7 @@ ProofTree BackwardChainer::prove(Handle target) {
                                  ? actions.front()
                                  : space_.addLink(AtomType::kSequentialAndLink, actions);
         const Handle filled = space_.addLink(type, {tried, space_.outgoing(target, 1)});
-        tree_.root = addNode(filled, r.tv, "ActionSequenceFill", {r.node});
+        tree_.root = addNode(filled, r.tv, Rule::kActionSequenceFill, {r.node});
       } else {
         tree_.found = false;  // proved without any action: nothing to do
       }
@@ -88,27 +88,28 @@ bool BackwardChainer::isTry(Handle atom) const {
          !space_.hasVariables(atom);
 }
 
-std::size_t BackwardChainer::addNode(Handle atom, const TruthValue& tv, std::string rule,
+std::size_t BackwardChainer::addNode(Handle atom, const TruthValue& tv, Rule rule,
                                      std::vector<std::size_t> premises) {
   bool acts = isTry(atom);
   for (std::size_t p : premises) acts = acts || tree_.nodes[p].acts;
-  tree_.nodes.push_back({atom, tv, std::move(rule), std::move(premises), acts});
+  tree_.nodes.push_back({atom, tv, rule, std::move(premises), acts});
   return tree_.nodes.size() - 1;
 }
 
 std::size_t BackwardChainer::axiomNode(Handle atom) {
   auto [it, inserted] = axiom_nodes_.try_emplace(atom, 0);
   if (inserted) {
-    TruthValue tv = space_.truthValue(atom);
-    if (auto d = options_.disappointments.find(atom); d != options_.disappointments.end()) {
+    TruthValue tv = tvOf(atom);
+    if (auto d = options_.context.disappointments.find(atom);
+        d != options_.context.disappointments.end()) {
       tv = withFailures(tv, d->second);
     }
-    it->second = addNode(atom, tv, "axiom", {});
+    it->second = addNode(atom, tv, Rule::kAxiom, {});
   }
   return it->second;
 }
 
-void BackwardChainer::consider(Candidate& best, const TruthValue& tv, const char* rule,
+void BackwardChainer::consider(Candidate& best, const TruthValue& tv, Rule rule,
                                std::vector<std::size_t> premises) const {
   if (best.require_action) {
     bool acts = false;
@@ -129,9 +130,9 @@ void BackwardChainer::tryImplication(std::size_t implication_node, Handle antece
   const TruthValue itv = tree_.nodes[implication_node].tv;
   const bool crisp = itv.strength() >= 1.0 && itv.confidence() >= options_.rules.crisp_confidence;
   if (crisp) {
-    consider(best, rewriting(a.tv), "RewritingRule", {implication_node, a.node});
+    consider(best, rewriting(a.tv), Rule::kRewriting, {implication_node, a.node});
   } else {
-    consider(best, modusPonens(itv, a.tv, options_.rules.modus_ponens_default), "ModusPonensRule",
+    consider(best, modusPonens(itv, a.tv, options_.rules.modus_ponens_default), Rule::kModusPonens,
              {implication_node, a.node});
   }
 }
@@ -172,14 +173,14 @@ std::optional<std::size_t> BackwardChainer::applicableNode(Handle l) {
     }
     // (Not what an action leaves as it was: those cases are not among the first's.)
     if (i != parts.size() || !extra || extra == consequent) continue;
-    const TruthValue& holds = space_.truthValue(extra);
+    const TruthValue& holds = tvOf(extra);
     if (!holds.isUnknown() && holds.strength() >= 0.5) continue;
     const std::size_t specific = axiomNode(s);
     const TruthValue tv = remainder(tree_.nodes[general].tv, tree_.nodes[specific].tv);
     // All its evidence had the condition: none speaks for the present case.
     if (tv.isUnknown()) return std::nullopt;
     if (tv.strength() >= tree_.nodes[best].tv.strength()) continue;
-    best = addNode(l, tv, "ExceptionRule", {general, specific});
+    best = addNode(l, tv, Rule::kException, {general, specific});
   }
   return best;
 }
@@ -187,19 +188,18 @@ std::optional<std::size_t> BackwardChainer::applicableNode(Handle l) {
 void BackwardChainer::tryDeduction(Handle goal, Candidate& best) {
   const AtomType type = space_.type(goal);
   const Handle a = space_.outgoing(goal, 0), c = space_.outgoing(goal, 1);
-  const TruthValue& ta = space_.truthValue(a);
-  const TruthValue& tc = space_.truthValue(c);
+  const TruthValue& ta = tvOf(a);
+  const TruthValue& tc = tvOf(c);
   if (ta.isUnknown() || tc.isUnknown()) return;  // deduction needs the node probabilities
   for (Handle ab : space_.incoming(a)) {
     if (space_.type(ab) != type || space_.outgoing(ab, 0) != a) continue;
     const Handle b = space_.outgoing(ab, 1);
-    if (b == c || space_.truthValue(ab).isUnknown() || space_.truthValue(b).isUnknown()) continue;
+    if (b == c || tvOf(ab).isUnknown() || tvOf(b).isUnknown()) continue;
     const Handle bc = space_.findLink(type, {b, c});
-    if (!bc || space_.truthValue(bc).isUnknown()) continue;
-    const auto tv = deduction(space_.truthValue(ab), space_.truthValue(bc), ta.strength(),
-                              space_.truthValue(b).strength(), tc.strength(),
+    if (!bc || tvOf(bc).isUnknown()) continue;
+    const auto tv = deduction(tvOf(ab), tvOf(bc), ta.strength(), tvOf(b).strength(), tc.strength(),
                               options_.rules.deduction_confidence_factor);
-    if (tv) consider(best, *tv, "DeductionRule", {axiomNode(ab), axiomNode(bc)});
+    if (tv) consider(best, *tv, Rule::kDeduction, {axiomNode(ab), axiomNode(bc)});
   }
 }
 
@@ -216,7 +216,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     cuts_.push_back(goal);
     return {};
   }
-  if (overBudget() || options_.unavailable.count(goal)) return {};
+  if (overBudget() || options_.context.unavailable.count(goal)) return {};
   ++stats_.steps;
   path_.insert(goal);
   std::vector<Handle> outer_cuts = std::exchange(cuts_, {});
@@ -225,16 +225,14 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
   const AtomType type = space_.type(goal);
 
   // A stored fact (the target itself must be derived, or nothing would be planned).
-  if (!is_target && !after_action && !space_.hasVariables(goal) &&
-      !space_.truthValue(goal).isUnknown()) {
-    consider(best, space_.truthValue(goal), "axiom", {});
+  if (!is_target && !after_action && !space_.hasVariables(goal) && !tvOf(goal).isUnknown()) {
+    consider(best, tvOf(goal), Rule::kAxiom, {});
   }
   // CrispUnification with a quantified fact, e.g. (EvaluationLink try $X).
   for (Handle q : quantified_facts_) {
     Bindings b;
     if (space_.type(q) == type && unify(space_, q, goal, b)) {
-      consider(best, crispUnification(space_.truthValue(q)), "CrispUnificationRule",
-               {axiomNode(q)});
+      consider(best, crispUnification(tvOf(q)), Rule::kCrispUnification, {axiomNode(q)});
     }
   }
   // SimpleAND over the conjuncts.
@@ -269,7 +267,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
           const Handle keeps =
               seq ? space_.findLink(AtomType::kPredictiveImplicationLink, {seq, children[j]})
                   : Handle();
-          if (!keeps || space_.truthValue(keeps).isUnknown()) continue;
+          if (!keeps || tvOf(keeps).isUnknown()) continue;
           const std::size_t node = axiomNode(keeps);
           tvs[j] = TruthValue(tvs[j].strength() * tree_.nodes[node].tv.strength(),
                               std::min(tvs[j].confidence(), tree_.nodes[node].tv.confidence()));
@@ -278,7 +276,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
       }
     }
     if (all) {
-      const char* rule = lasting.empty() ? "SimpleANDRule" : "SequentialANDRule";
+      const Rule rule = lasting.empty() ? Rule::kSimpleAnd : Rule::kSequentialAnd;
       premises.insert(premises.end(), lasting.begin(), lasting.end());
       consider(best, simpleAnd(tvs), rule, std::move(premises));
     }
@@ -286,7 +284,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
   // Modus ponens (or rewriting) through ground implications with this consequent...
   for (Handle l : std::vector<Handle>(space_.incoming(goal))) {
     if (!isImplication(space_.type(l)) || space_.outgoing(l, 1) != goal) continue;
-    if (space_.truthValue(l).isUnknown()) continue;
+    if (tvOf(l).isUnknown()) continue;
     // What needs the goal already (what an action leaves as it was) brings nothing about.
     const Handle antecedent = space_.outgoing(l, 0);
     const auto& parts = space_.outgoing(antecedent);
@@ -301,8 +299,8 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     Bindings b;
     if (!unify(space_, space_.outgoing(l, 1), goal, b)) continue;
     const Handle instance = substitute(space_, l, b);
-    const std::size_t node = addNode(instance, crispUnification(space_.truthValue(l)),
-                                     "CrispUnificationRule", {axiomNode(l)});
+    const std::size_t node =
+        addNode(instance, crispUnification(tvOf(l)), Rule::kCrispUnification, {axiomNode(l)});
     tryImplication(node, space_.outgoing(instance, 0), best);
   }
   if (isImplication(type) && !space_.hasVariables(goal)) tryDeduction(goal, best);
@@ -313,8 +311,7 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
   cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   Result result;
   if (best.ok) {
-    result = {true, addNode(goal, best.tv, std::move(best.rule), std::move(best.premises)),
-              best.tv};
+    result = {true, addNode(goal, best.tv, best.rule, std::move(best.premises)), best.tv};
     ++stats_.proved;
   }
   ++stats_.goals;

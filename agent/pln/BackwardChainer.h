@@ -35,6 +35,7 @@
 
 #include "agent/atoms/AtomSpace.h"
 #include "agent/pln/Formulas.h"
+#include "agent/pln/Overlay.h"
 #include "agent/pln/ProofTree.h"
 
 namespace fetchworld::agent::pln {
@@ -47,11 +48,8 @@ struct ChainerOptions {
   // paper's "try"); a filled PredictiveImplication($X, C) target puts the
   // tried actions of C's proof into $X.
   std::string action_predicate = "try";
-  // Tried actions, (EvaluationLink try X), that no proof may use (they failed just now).
-  std::unordered_set<Handle> unavailable;
-  // Plans followed through an implication that did not bring its consequent:
-  // failed observations revised into the implication's truth value.
-  std::unordered_map<Handle, double> disappointments;
+  // What holds now, what failed just now and what disappointed lately.
+  Overlay context;
   // Imagined failures added to each proof's evidence when proofs are compared.
   double evidence_prior = 4.0;
   // Count only proofs of the target that try some action: for planning, where
@@ -92,17 +90,19 @@ class BackwardChainer {
     bool require_action = false;  // only proofs that try some action count (the target's)
     bool ok = false;
     TruthValue tv;
-    std::string rule;
+    Rule rule = Rule::kAxiom;
     std::vector<std::size_t> premises;
   };
 
   // `after_action`: the goal comes after a tried action in a SequentialAnd.
   Result solve(Handle goal, bool is_target, bool after_action = false);
-  void consider(Candidate& best, const TruthValue& tv, const char* rule,
+  void consider(Candidate& best, const TruthValue& tv, Rule rule,
                 std::vector<std::size_t> premises) const;
   std::size_t axiomNode(Handle atom);
-  std::size_t addNode(Handle atom, const TruthValue& tv, std::string rule,
+  std::size_t addNode(Handle atom, const TruthValue& tv, Rule rule,
                       std::vector<std::size_t> premises);
+  // An atom's truth value in this search's context.
+  const TruthValue& tvOf(Handle h) const { return options_.context.truthValue(space_, h); }
   // Modus ponens, or rewriting when the implication is crisp.
   void tryImplication(std::size_t implication_node, Handle antecedent, Candidate& best);
   void tryDeduction(Handle goal, Candidate& best);

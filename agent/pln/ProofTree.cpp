@@ -4,6 +4,30 @@
 
 namespace fetchworld::agent::pln {
 
+const char* ruleName(Rule rule) {
+  switch (rule) {
+    case Rule::kAxiom:
+      return "axiom";
+    case Rule::kCrispUnification:
+      return "CrispUnificationRule";
+    case Rule::kSimpleAnd:
+      return "SimpleANDRule";
+    case Rule::kSequentialAnd:
+      return "SequentialANDRule";
+    case Rule::kModusPonens:
+      return "ModusPonensRule";
+    case Rule::kRewriting:
+      return "RewritingRule";
+    case Rule::kDeduction:
+      return "DeductionRule";
+    case Rule::kException:
+      return "ExceptionRule";
+    case Rule::kActionSequenceFill:
+      return "ActionSequenceFill";
+  }
+  return "?";
+}
+
 std::vector<std::size_t> ProofTree::reachable() const {
   std::vector<std::size_t> order;
   if (!found) return order;

@@ -1,20 +1,38 @@
 #pragma once
 // What a backward-chaining search returns: each node is an atom with the
-// truth value the rule gave it, the rule's name and the nodes of its premises.
-// Nodes may be shared (a sub-goal proved once and used twice).
+// truth value the rule gave it, the rule that gave it and the nodes of its
+// premises. Nodes may be shared (a sub-goal proved once and used twice).
 
 #include <cstddef>
-#include <string>
+#include <cstdint>
 #include <vector>
 
 #include "agent/atoms/AtomSpace.h"
 
 namespace fetchworld::agent::pln {
 
+// The rules a proof node can come from. A new chainer rule adds a value here
+// and its name in ProofTree.cpp.
+enum class Rule : std::uint8_t {
+  kAxiom,               // a stored fact, or a fact of the chainer's Overlay
+  kCrispUnification,    // a quantified atom with its variables bound
+  kSimpleAnd,           // a conjunction from its conjuncts taken as independent
+  kSequentialAnd,       // the same, earlier states discounted by what the later tries keep
+  kModusPonens,         // Implication A B, A |- B
+  kRewriting,           // modus ponens through a crisp implication
+  kDeduction,           // Implication A B, Implication B C |- Implication A C
+  kException,           // an implication as it applies when a known extra condition is false
+  kActionSequenceFill,  // PredictiveImplication($X, C) with $X the tried actions of C's proof
+};
+
+// "ModusPonensRule", "SimpleANDRule", ... ("axiom" for kAxiom): the names the
+// trajectory printer writes, as the paper's inference trails do.
+const char* ruleName(Rule rule);
+
 struct ProofNode {
   Handle atom;
   TruthValue tv;
-  std::string rule;  // "ModusPonensRule", "SimpleANDRule", ... or "axiom" for a stored fact
+  Rule rule = Rule::kAxiom;
   std::vector<std::size_t> premises;
   bool acts = false;  // an action is tried somewhere in this sub-proof
 };

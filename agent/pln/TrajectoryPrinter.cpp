@@ -84,12 +84,12 @@ void writeTrajectory(const AtomSpace& space, const ProofTree& proof, std::ostrea
       return;
     }
     if (n.premises.empty()) {
-      out << " (" << n.rule << ")\n";
+      out << " (" << ruleName(n.rule) << ")\n";
       return;
     }
     const int ref = next_ref++;
     written[i] = ref;
-    out << " [" << ref << "] by " << n.rule << " from\n";
+    out << " [" << ref << "] by " << ruleName(n.rule) << " from\n";
     for (std::size_t p : n.premises) write(p, depth + 1);
   };
   write(proof.root, 0);
@@ -107,7 +107,7 @@ void writeTrajectoryDot(const AtomSpace& space, const ProofTree& proof, std::ost
     const ProofNode& n = proof.nodes[i];
     out << "  n" << i << " [label=\"" << escapeDot(shorthand(space, n.atom)) << "\\n"
         << escapeDot(n.tv.toString()) << "\\n"
-        << escapeDot(n.rule) << "\"];\n";
+        << escapeDot(ruleName(n.rule)) << "\"];\n";
     for (std::size_t p : n.premises) out << "  n" << p << " -> n" << i << ";\n";
   }
   out << "}\n";
