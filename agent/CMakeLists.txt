@@ -15,7 +15,8 @@ add_library(fetchworld_agent STATIC
   perception/ObjectRecognizer.cpp
   perception/PerceptualPredicates.cpp
   events/EventStore.cpp
-  mining/TemporalMiner.cpp
+  mining/MinerOptions.cpp
+  mining/SchematicMiner.cpp
   control/AgentConfig.cpp
   control/AgentMind.cpp
 )

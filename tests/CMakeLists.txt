@@ -27,7 +27,7 @@ add_executable(fetchworld_tests
   AtomSpaceTest.cpp
   BackwardChainerTest.cpp
   RecognitionTest.cpp
-  MinerTest.cpp
+  EventStoreTest.cpp
   SchematicMinerTest.cpp
   AgentConfigTest.cpp
   CurriculumTest.cpp

@@ -1,11 +1,14 @@
-// Tests the miner's Context & Action => Goal form (MinerOptions::actions) on
-// scripted timelines: what held as an action began, the action, and what
+// Tests agent/mining/SchematicMiner, the Context & Action => Goal miner, on
+// scripted timelines (what held as an action began, the action, and what
 // followed; a later action taking the credit; preconditions; what an action
-// leaves as it was; fading evidence.
+// leaves as it was; fading evidence), on a planted pattern among noise and on
+// pure noise; and MinerOptions on the data file and on bad files.
 #include <catch2/catch.hpp>
 
+#include <random>
+
 #include "agent/events/EventStore.h"
-#include "agent/mining/TemporalMiner.h"
+#include "agent/mining/SchematicMiner.h"
 #include "agent/pln/TrajectoryPrinter.h"
 
 using namespace fetchworld::agent;
@@ -15,7 +18,7 @@ namespace {
 struct Timeline {
   AtomSpace space;
   EventStore store;
-  TemporalMiner miner;
+  SchematicMiner miner;
 
   explicit Timeline(MinerOptions o) : miner(space, store, std::move(o)) {}
 
@@ -82,8 +85,7 @@ MinerOptions schematic() {
 
 }  // namespace
 
-TEST_CASE(
-    "schematic form: a drop near T is rewarded only while holding X; the state takes no credit") {
+TEST_CASE("a drop near T is rewarded only while holding X; the state takes no credit") {
   Timeline w(schematic());
   const Handle holding = w.state("holding", "X"), near = w.state("near", "T");
   const Handle drop = w.tryOf("drop", "X"), goto_t = w.tryOf("goto", "T");
@@ -124,7 +126,7 @@ TEST_CASE(
   CHECK(lasting->tv.strength() == Approx(0.0));
 }
 
-TEST_CASE("schematic form: a condition the action was never seen without is kept") {
+TEST_CASE("a condition the action was never seen without is kept") {
   Timeline w(schematic());
   const Handle holding = w.state("holding", "X"), near = w.state("near", "T");
   const Handle drop = w.tryOf("drop", "X");
@@ -150,7 +152,7 @@ TEST_CASE("schematic form: a condition the action was never seen without is kept
   CHECK(full->surviving);
 }
 
-TEST_CASE("schematic form: what an action leaves as it was is learned") {
+TEST_CASE("what an action leaves as it was is learned") {
   Timeline w(schematic());
   const Handle holding = w.state("holding", "X"), near = w.state("near", "T");
   const Handle goto_b = w.tryOf("goto", "B");
@@ -176,7 +178,7 @@ TEST_CASE("schematic form: what an action leaves as it was is learned") {
   CHECK(lasts(near).strength() == Approx(0.0));
 }
 
-TEST_CASE("schematic form: with a half-life, a reward that stopped coming stops being promised") {
+TEST_CASE("with a half-life, a reward that stopped coming stops being promised") {
   MinerOptions o = schematic();
   o.evidence_half_life = 60;
   Timeline faded(o);
@@ -202,4 +204,143 @@ TEST_CASE("schematic form: with a half-life, a reward that stopped coming stops 
   };
   CHECK(strength(kept) == Approx(0.5));
   CHECK(strength(faded) < 0.1);
+}
+
+TEST_CASE(
+    "a planted Context & Action pattern is mined at its planted rate with rising confidence") {
+  MinerOptions o = schematic();
+  o.targets = {"Reward"};
+  o.min_count = 10;
+  o.min_z = 3;
+  o.min_gain = 0.2;
+  o.min_lift = 2;
+  o.latency = 0;
+  Timeline w(o);
+  const Handle ctx = w.state("near", "T"), act = w.tryOf("drop", "X"), reward = w.reward();
+  const Handle noise[] = {w.tryOf("bark", "Y"), w.tryOf("sit", "Y"), w.state("near", "Z")};
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double planted = 0.7, dt = 0.1;
+  double confidence_early = 0;
+  double ctx_ends = -1;
+  for (int f = 0; f < 40000; ++f) {
+    const double t = f * dt;
+    if (ctx_ends < 0 && unit(rng) < 0.004) {  // near T for a second, the drop within it
+      w.store.begin(ctx, t);
+      ctx_ends = t + 1.0;
+    }
+    const bool in_context = ctx_ends > 0 && t >= ctx_ends - 0.55 && t < ctx_ends - 0.45;
+    if (in_context || unit(rng) < 0.004) {  // the drop also alone: the context matters
+      w.store.instant(act, t);
+      if (in_context && unit(rng) < planted) w.store.instant(reward, t);
+    }
+    if (ctx_ends > 0 && t >= ctx_ends - 1e-9) {
+      w.store.end(ctx, t);
+      ctx_ends = -1;
+    }
+    if (unit(rng) < 0.005) w.store.instant(noise[0], t);
+    if (unit(rng) < 0.005) w.store.instant(noise[1], t);
+    if (unit(rng) < 0.002) w.store.instant(noise[2], t);
+    if (unit(rng) < 0.0005) w.store.instant(reward, t);  // and a reward sometimes out of nowhere
+    w.miner.advance(t);
+    if (f == 10000) {
+      if (const auto* p = w.pattern({ctx, act}, reward)) confidence_early = p->tv.confidence();
+    }
+  }
+  const MinedPattern* p = w.pattern({ctx, act}, reward);
+  REQUIRE(p);
+  INFO("strength " << p->tv.strength() << " count " << p->resolved << " lift " << p->lift);
+  CHECK(p->surviving);
+  CHECK(p->tv.strength() == Approx(planted).margin(0.07));
+  CHECK(p->tv.confidence() > confidence_early);
+  CHECK(confidence_early > 0);
+  REQUIRE(p->implication);
+  CHECK(pln::shorthand(w.space, p->implication) == "PredImp(SeqAnd(near T, try drop X), Reward)");
+  CHECK(w.space.truthValue(p->implication) == p->tv);
+  // The drop alone predicts the reward much less well, and noise not at all.
+  const MinedPattern* alone = w.pattern({act}, reward);
+  REQUIRE(alone);
+  CHECK(alone->tv.strength() < p->tv.strength() - 0.2);
+  for (const MinedPattern* m : w.miner.surviving()) {
+    for (Handle e : m->elements) {
+      for (Handle n : noise) CHECK(e != n);
+    }
+  }
+}
+
+TEST_CASE("pure noise yields no implication above the surprisingness thresholds") {
+  MinerOptions o = schematic();
+  o.targets = {"Reward"};
+  o.min_count = 10;
+  o.min_z = 3;
+  o.min_gain = 0.2;
+  o.min_lift = 2;
+  Timeline w(o);
+  std::vector<Handle> atoms;
+  for (const char* a : {"goto", "lift", "drop", "bark"}) atoms.push_back(w.tryOf(a, "X"));
+  atoms.push_back(w.state("near", "T"));
+  const Handle reward = w.reward();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int f = 0; f < 40000; ++f) {
+    const double t = f * 0.1;
+    for (Handle a : atoms) {
+      if (unit(rng) < 0.01) w.store.instant(a, t);
+    }
+    if (unit(rng) < 0.01) w.store.instant(reward, t);
+    w.miner.advance(t);
+  }
+  CHECK(w.miner.stats().candidates > 5);  // it did look
+  for (const MinedPattern* m : w.miner.surviving()) {
+    UNSCOPED_INFO(pln::shorthand(w.space, m->implication)
+                  << " " << m->tv.toString() << " n=" << m->resolved << " lift=" << m->lift
+                  << " base=" << w.miner.baseStrength(reward));
+  }
+  CHECK(w.miner.surviving().empty());
+  CHECK(w.miner.stats().implications == 0);
+}
+
+TEST_CASE("an occurrence while the target already holds is not evidence about it") {
+  MinerOptions o = schematic();
+  o.targets = {"near"};
+  o.latency = 0;
+  o.k = 0.5;
+  Timeline w(o);
+  const Handle near = w.state("near", "Ball");
+  const Handle go = w.tryOf("goto", "Ball");
+  // Already near: five gotos that cannot bring nearness about.
+  w.begin(near, 0);
+  for (int i = 1; i <= 5; ++i) w.act(go, i, 0.1);
+  w.end(near, 6);
+  // Then four gotos from afar, each followed by coming near 0.5 s after it ended.
+  for (int k = 0; k < 4; ++k) {
+    const double start = 10 + 10 * k;
+    w.act(go, start, 0.1);
+    w.begin(near, start + 0.6);
+    w.end(near, start + 5);
+  }
+  w.miner.advance(80);
+  const MinedPattern* p = w.pattern({go}, near);
+  REQUIRE(p);
+  CHECK(p->occurrences == 4);
+  CHECK(p->tv.strength() == Approx(0.5));  // w = k / (diff + k), k = 0.5, diff 0.5
+}
+
+TEST_CASE("the miner's data file loads, and its mistakes name the file and field") {
+  const MinerOptions o = MinerOptions::load(FETCHWORLD_AGENT_DATA_DIR "/miner.json");
+  CHECK(o.targets == std::vector<std::string>{"Reward", "holding", "near"});
+  CHECK(o.actions == std::vector<std::string>{"try"});
+  CHECK(o.max_length == 4);
+  const std::string ok = R"("targets": ["R"], "actions": ["try"])";
+  CHECK_THROWS_WITH(MinerOptions::parse(R"({"targets": [], "actions": ["try"]})", "m.json"),
+                    "m.json: targets: expected at least one target predicate");
+  CHECK_THROWS_WITH(
+      MinerOptions::parse(R"({"targets": ["R"]})", "m.json"),
+      Catch::StartsWith("m.json: actions: expected the predicate(s) of the agent's own actions"));
+  CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "max_length": 9})", "m.json"),
+                    "m.json: max_length: expected at most 4");
+  CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "k": -1})", "m.json"),
+                    "m.json: k: expected a positive number");
+  CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "latency": -1})", "m.json"),
+                    "m.json: latency: expected a number of at least 0");
 }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/mining/TemporalMiner.h"
+#include "agent/mining/MinerOptions.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "agent/perception/Prototypes.h"
 

@@ -407,8 +407,9 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
   for (const MinedPattern* m : candidates) {
     std::string text;
     for (Handle e : m->elements) text += (text.empty() ? "" : ", ") + pln::shorthand(space_, e);
-    out << "  " << (m->simultaneous ? "SimAnd(" : "SeqAnd(") << text << ") " << m->tv.toString()
-        << " seen " << m->occurrences << ", lift " << m->lift
+    out << "  "
+        << "SeqAnd(" << text << ") " << m->tv.toString() << " seen " << m->occurrences << ", lift "
+        << m->lift
         << (m->surviving   ? " (an implication)"
             : m->redundant ? " (redundant)"
                            : "")

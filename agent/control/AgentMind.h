@@ -17,7 +17,7 @@
 #include "agent/atoms/AtomSpace.h"
 #include "agent/control/AgentConfig.h"
 #include "agent/events/EventStore.h"
-#include "agent/mining/TemporalMiner.h"
+#include "agent/mining/SchematicMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "agent/pln/Overlay.h"
@@ -87,7 +87,7 @@ class AgentMind {
   EventStore events_;
   ObjectRecognizer objects_;
   PredicateEvaluator predicates_;
-  TemporalMiner miner_;
+  SchematicMiner miner_;
   Handle goal_;
   std::vector<Handle> current_facts_;  // of the last planning
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/events/EventStore.h"
-#include "agent/mining/TemporalMiner.h"
+#include "agent/mining/SchematicMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "simserver/PerceptBuilder.h"
@@ -74,7 +74,7 @@ int main() {
         agent::PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json"), space, events);
     agent::MinerOptions mo = agent::MinerOptions::load(FETCHWORLD_AGENT_DATA_DIR "/miner.json");
     mo.antecedents.push_back("moving");
-    agent::TemporalMiner miner(space, events, mo);
+    agent::SchematicMiner miner(space, events, mo);
     std::mt19937_64 rng(1);
     std::uniform_real_distribution<double> unit(-1, 1);
     const int frames = count >= 1000 ? 100 : 300;

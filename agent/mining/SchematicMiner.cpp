@@ -1,4 +1,4 @@
-#include "agent/mining/TemporalMiner.h"
+#include "agent/mining/SchematicMiner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,10 @@
 
 #include "agent/pln/Formulas.h"
 #include "agent/pln/TemporalFormulas.h"
-#include "common/ConfigReader.h"
 
 namespace fetchworld::agent {
 
-struct TemporalMiner::Instance {
+struct SchematicMiner::Instance {
   double activation = 0;  // when the antecedent became true (its last event started)
   std::uint64_t seq = 0;  // that last event
   double end = 0;
@@ -19,112 +18,33 @@ struct TemporalMiner::Instance {
   bool acts = false;  // the last event is one of the agent's actions
 };
 
-struct TemporalMiner::Pattern : MinedPattern {
-  // Sequential matcher: the next element awaited, and the previous match.
-  std::size_t next = 0;
-  double previous_start = 0;
-  std::uint64_t previous_seq = 0;
+struct SchematicMiner::Pattern : MinedPattern {
   std::vector<Instance> pending;
+  bool awaiting = false;  // listed in awaiting_
 };
 
-MinerOptions MinerOptions::parse(const std::string& json_text, const std::string& source) {
-  const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
-  const ConfigReader r(doc, source);
-  r.allowOnly({"comment",
-               "targets",
-               "antecedents",
-               "actions",
-               "context_gap",
-               "k",
-               "lookback",
-               "max_gap",
-               "max_length",
-               "max_recent",
-               "min_weight",
-               "min_count",
-               "min_gain",
-               "min_z",
-               "min_lift",
-               "simultaneity",
-               "base_sample_period",
-               "max_patterns",
-               "min_improvement",
-               "evidence_half_life",
-               "latency"});
-  MinerOptions o;
-  auto names = [&](const std::string& key) {
-    std::vector<std::string> out;
-    if (!r.has(key)) return out;
-    const auto& v = r.json().at(key);
-    if (!v.is_array()) r.fail(key, "expected an array of predicate names");
-    for (const auto& n : v) {
-      if (!n.is_string()) r.fail(key, "expected an array of predicate names");
-      out.push_back(n.get<std::string>());
-    }
-    return out;
-  };
-  o.targets = names("targets");
-  if (o.targets.empty()) r.fail("targets", "expected at least one target predicate");
-  o.antecedents = names("antecedents");
-  o.actions = names("actions");
-  auto positive = [&](const std::string& key, double fallback) {
-    const double v = r.number(key, fallback);
-    if (!(v > 0)) r.fail(key, "expected a positive number");
-    return v;
-  };
-  o.k = positive("k", o.k);
-  o.context_gap = positive("context_gap", o.context_gap);
-  o.lookback = positive("lookback", o.lookback);
-  o.max_gap = positive("max_gap", o.max_gap);
-  o.max_length = static_cast<int>(positive("max_length", o.max_length));
-  if (o.max_length > 4) r.fail("max_length", "expected at most 4");
-  o.max_recent = static_cast<int>(positive("max_recent", o.max_recent));
-  if (o.max_recent > 10) r.fail("max_recent", "expected at most 10");
-  o.min_weight = positive("min_weight", o.min_weight);
-  if (o.min_weight >= 1) r.fail("min_weight", "expected a number below 1");
-  o.min_count = static_cast<int>(positive("min_count", o.min_count));
-  o.min_gain = r.number("min_gain", o.min_gain);
-  o.min_z = r.number("min_z", o.min_z);
-  o.min_lift = r.number("min_lift", o.min_lift);
-  o.min_improvement = r.number("min_improvement", o.min_improvement);
-  o.evidence_half_life = r.number("evidence_half_life", o.evidence_half_life);
-  o.latency = r.number("latency", o.latency);
-  if (o.latency < 0) r.fail("latency", "expected a number of at least 0");
-  o.simultaneity = positive("simultaneity", o.simultaneity);
-  o.base_sample_period = positive("base_sample_period", o.base_sample_period);
-  o.max_patterns = static_cast<std::size_t>(positive("max_patterns", 20000));
-  return o;
-}
-
-MinerOptions MinerOptions::load(const std::string& path) {
-  return parse(ConfigReader::readFile(path), path);
-}
-
-TemporalMiner::TemporalMiner(AtomSpace& space, EventStore& events, MinerOptions options)
+SchematicMiner::SchematicMiner(AtomSpace& space, EventStore& events, MinerOptions options)
     : space_(space), events_(events), options_(std::move(options)) {
   events_.subscribe([this](const Event& e, EventStore::Change c) { onEvent(e, c); });
 }
 
-TemporalMiner::~TemporalMiner() = default;
+SchematicMiner::~SchematicMiner() = default;
 
-double TemporalMiner::horizon() const {
+double SchematicMiner::horizon() const {
   return options_.k * (1.0 / options_.min_weight - 1.0);
 }
 
-bool TemporalMiner::isAction(Handle atom) const {
+bool SchematicMiner::isAction(Handle atom) const {
   const std::string& p = predicateOf(atom);
   return std::find(options_.actions.begin(), options_.actions.end(), p) != options_.actions.end();
 }
 
-TemporalMiner::Key TemporalMiner::keyOf(Handle target, std::vector<Handle> elements,
-                                        bool simultaneous) const {
-  if (schematic() && !simultaneous && elements.size() > 2) {
-    std::sort(elements.begin(), elements.end() - 1);
-  }
-  return {target, std::move(elements), simultaneous};
+SchematicMiner::Key SchematicMiner::keyOf(Handle target, std::vector<Handle> elements) const {
+  if (elements.size() > 2) std::sort(elements.begin(), elements.end() - 1);
+  return {target, std::move(elements)};
 }
 
-bool TemporalMiner::inContext(const Event& e, double t) const {
+bool SchematicMiner::inContext(const Event& e, double t) const {
   const double sim = options_.simultaneity;
   if (e.start > t + sim) return false;
   // An instant counts for a while; a state only while it holds (one that ended
@@ -133,7 +53,7 @@ bool TemporalMiner::inContext(const Event& e, double t) const {
   return e.open || e.end > t + sim;
 }
 
-bool TemporalMiner::contextHolds(const Pattern& p, double t) const {
+bool SchematicMiner::contextHolds(const Pattern& p, double t) const {
   for (std::size_t i = 0; i + 1 < p.elements.size(); ++i) {
     const auto events =
         events_.of(p.elements[i], t - options_.context_gap, t + options_.simultaneity);
@@ -145,7 +65,7 @@ bool TemporalMiner::contextHolds(const Pattern& p, double t) const {
   return true;
 }
 
-const std::string& TemporalMiner::predicateOf(Handle atom) const {
+const std::string& SchematicMiner::predicateOf(Handle atom) const {
   static const std::string none;
   // (No atom: a base-rate moment.)
   if (!atom || space_.type(atom) != AtomType::kEvaluationLink) return none;
@@ -153,26 +73,26 @@ const std::string& TemporalMiner::predicateOf(Handle atom) const {
   return space_.isNode(p) ? space_.name(p) : none;
 }
 
-bool TemporalMiner::isTarget(Handle atom) const {
+bool SchematicMiner::isTarget(Handle atom) const {
   const std::string& p = predicateOf(atom);
   return std::find(options_.targets.begin(), options_.targets.end(), p) != options_.targets.end();
 }
 
-bool TemporalMiner::isAntecedent(Handle atom) const {
+bool SchematicMiner::isAntecedent(Handle atom) const {
   if (options_.antecedents.empty()) return true;
   const std::string& p = predicateOf(atom);
   return std::find(options_.antecedents.begin(), options_.antecedents.end(), p) !=
          options_.antecedents.end();
 }
 
-bool TemporalMiner::holdsAlready(Handle target, double t) const {
+bool SchematicMiner::holdsAlready(Handle target, double t) const {
   for (const Event* e : events_.of(target, t, t)) {
     if (e->start < t - options_.simultaneity && (e->open || e->end > t)) return true;
   }
   return false;
 }
 
-void TemporalMiner::addInstance(Pattern& p, const Event& last, double activation) {
+void SchematicMiner::addInstance(Pattern& p, const Event& last, double activation) {
   // A target that already holds cannot begin: the occurrence says nothing of
   // whether the antecedent brings it about.
   if (holdsAlready(p.target, activation)) return;
@@ -188,54 +108,18 @@ void TemporalMiner::addInstance(Pattern& p, const Event& last, double activation
     return;
   }
   p.pending.push_back(i);
-}
-
-void TemporalMiner::step(Pattern& p, const Event& e) {
-  if (schematic()) {
-    if (e.atom == p.elements.back() && contextHolds(p, e.start)) addInstance(p, e, e.start);
-    return;
-  }
-  if (p.simultaneous) {
-    // The other element holds at this event's start (or started with it).
-    const Handle other = e.atom == p.elements[0] ? p.elements[1] : p.elements[0];
-    const double sim = options_.simultaneity;
-    for (const Event* o : events_.of(other, e.start - sim, e.start + sim)) {
-      if (o->seq != e.seq && o->start <= e.start + sim) {
-        addInstance(p, e, e.start);
-        break;
-      }
-    }
-    return;
-  }
-  // A chain restarts when too much time passed since its previous event ended.
-  if (p.next > 0) {
-    const Event* prev = nullptr;
-    for (const Event* c : events_.of(p.elements[p.next - 1], p.previous_start, p.previous_start)) {
-      if (c->seq == p.previous_seq) prev = c;
-    }
-    const double prev_end = prev ? (prev->open ? e.start : prev->end) : p.previous_start;
-    if (e.start - prev_end > options_.max_gap) p.next = 0;
-  }
-  if (e.atom == p.elements[p.next] && (p.next == 0 || e.start > p.previous_start)) {
-    p.previous_start = e.start;
-    p.previous_seq = e.seq;
-    if (++p.next == p.elements.size()) {
-      addInstance(p, e, e.start);
-      p.next = 0;
-    }
-  } else if (p.next > 0 && e.atom == p.elements[0]) {
-    // A newer start of the chain replaces the older partial match.
-    p.previous_start = e.start;
-    p.previous_seq = e.seq;
-    p.next = 1;
-    if (p.elements.size() == 1) {
-      addInstance(p, e, e.start);
-      p.next = 0;
-    }
+  // (A base-rate pattern has no elements: no action cuts its moments off.)
+  if (!p.awaiting && !p.elements.empty()) {
+    p.awaiting = true;
+    awaiting_.push_back(&p);
   }
 }
 
-void TemporalMiner::resolveTarget(Pattern& p, double t) {
+void SchematicMiner::step(Pattern& p, const Event& e) {
+  if (e.atom == p.elements.back() && contextHolds(p, e.start)) addInstance(p, e, e.start);
+}
+
+void SchematicMiner::resolveTarget(Pattern& p, double t) {
   auto it = p.pending.begin();
   while (it != p.pending.end()) {
     if (it->activation > t + options_.simultaneity) {
@@ -255,7 +139,7 @@ void TemporalMiner::resolveTarget(Pattern& p, double t) {
   }
 }
 
-void TemporalMiner::expire(Pattern& p, double now) {
+void SchematicMiner::expire(Pattern& p, double now) {
   auto it = p.pending.begin();
   while (it != p.pending.end()) {
     if (!it->open && now - it->end > horizon()) {
@@ -268,7 +152,7 @@ void TemporalMiner::expire(Pattern& p, double now) {
   }
 }
 
-void TemporalMiner::cutOff(Pattern& p, double action_end) {
+void SchematicMiner::cutOff(Pattern& p, double action_end) {
   auto it = p.pending.begin();
   while (it != p.pending.end()) {
     // An action counts from when it ended; a state or an instant from when it began.
@@ -284,7 +168,16 @@ void TemporalMiner::cutOff(Pattern& p, double action_end) {
   }
 }
 
-void TemporalMiner::notePersistence(const Event& action) {
+void SchematicMiner::cutOffPending(double action_end) {
+  for (Pattern* p : awaiting_) cutOff(*p, action_end);
+  std::erase_if(awaiting_, [](Pattern* p) {
+    if (!p->pending.empty()) return false;
+    p->awaiting = false;
+    return true;
+  });
+}
+
+void SchematicMiner::notePersistence(const Event& action) {
   const double sim = options_.simultaneity;
   for (const Event* s : events_.between(action.start, action.start)) {
     if (s->atom == action.atom || isAction(s->atom) || !isAntecedent(s->atom)) continue;
@@ -304,13 +197,13 @@ void TemporalMiner::notePersistence(const Event& action) {
   }
 }
 
-void TemporalMiner::onEvent(const Event& e, EventStore::Change change) {
+void SchematicMiner::onEvent(const Event& e, EventStore::Change change) {
   now_ = std::max(now_, e.start);
   if (change == EventStore::Change::kEnded) {
-    if (schematic() && isAction(e.atom)) {
+    if (isAction(e.atom)) {
       // A frame's reward comes before its actions' ends: what this action
       // ended in time for is settled already.
-      for (auto& p : patterns_) cutOff(*p, e.end);
+      cutOffPending(e.end);
       notePersistence(e);
     }
     auto it = by_element_.find(e.atom);
@@ -328,9 +221,7 @@ void TemporalMiner::onEvent(const Event& e, EventStore::Change change) {
   ++stats_.events;
   // What follows a new action is that action's to claim (a frame's
   // percepts come before the agent's next command).
-  if (schematic() && isAction(e.atom)) {
-    for (auto& p : patterns_) cutOff(*p, e.start);
-  }
+  if (isAction(e.atom)) cutOffPending(e.start);
   if (isTarget(e.atom)) {
     last_target_start_[e.atom] = e.start;
     if (auto it = by_target_.find(e.atom); it != by_target_.end()) {
@@ -346,15 +237,14 @@ void TemporalMiner::onEvent(const Event& e, EventStore::Change change) {
   }
 }
 
-void TemporalMiner::create(bool simultaneous, std::vector<Handle> elements, Handle target) {
-  if (known_.count(keyOf(target, elements, simultaneous))) return;
-  if (patterns_.size() >= options_.max_patterns) return;
+SchematicMiner::Pattern* SchematicMiner::create(std::vector<Handle> elements, Handle target) {
+  if (known_.count(keyOf(target, elements))) return nullptr;
+  if (patterns_.size() >= options_.max_patterns) return nullptr;
   auto p = std::make_unique<Pattern>();
-  p->simultaneous = simultaneous;
   p->elements = std::move(elements);
   p->target = target;
   Pattern& ref = *p;
-  known_[keyOf(target, ref.elements, simultaneous)] = &ref;
+  known_[keyOf(target, ref.elements)] = &ref;
   patterns_.push_back(std::move(p));
   std::vector<Handle> distinct = ref.elements;
   std::sort(distinct.begin(), distinct.end());
@@ -362,45 +252,47 @@ void TemporalMiner::create(bool simultaneous, std::vector<Handle> elements, Hand
   for (Handle h : distinct) by_element_[h].push_back(&ref);
   by_target_[target].push_back(&ref);
   ++stats_.candidates;
-  replay(ref);
+  return &ref;
 }
 
-void TemporalMiner::replay(Pattern& p) {
-  // The stored past, as if the pattern had been followed from the start.
+void SchematicMiner::replay(const std::vector<Pattern*>& patterns, Handle target) {
+  if (patterns.empty()) return;
+  // The stored past, as if the patterns had been followed from the start.
   const auto saved = last_target_start_;
   last_target_start_.clear();
   // The ends of the actions started so far, earliest on top.
   std::priority_queue<double, std::vector<double>, std::greater<>> ends;
   double cut = -1e300;
   for (const Event& e : events_.events()) {
-    if (schematic()) {
-      // A target in the frame an action ended came before that end, as online.
-      bool later = false;
-      while (!ends.empty() && ends.top() < e.start - options_.simultaneity) {
-        cut = std::max(cut, ends.top());
-        ends.pop();
-        later = true;
-      }
-      if (later) cutOff(p, cut);
-      if (isAction(e.atom)) {
-        cutOff(p, e.start);
-        if (!e.open) ends.push(e.end);
-      }
+    // A target in the frame an action ended came before that end, as online.
+    bool later = false;
+    while (!ends.empty() && ends.top() < e.start - options_.simultaneity) {
+      cut = std::max(cut, ends.top());
+      ends.pop();
+      later = true;
     }
-    if (e.atom == p.target) {
-      resolveTarget(p, e.start);
-      last_target_start_[p.target] = e.start;
+    const bool action = isAction(e.atom);
+    for (Pattern* p : patterns) {
+      if (later) cutOff(*p, cut);
+      if (action) cutOff(*p, e.start);
     }
-    if (std::find(p.elements.begin(), p.elements.end(), e.atom) != p.elements.end()) {
+    if (action && !e.open) ends.push(e.end);
+    if (e.atom == target) {
+      for (Pattern* p : patterns) resolveTarget(*p, e.start);
+      last_target_start_[target] = e.start;
+    }
+    for (Pattern* p : patterns) {
       // The event as it was then: open only if it still is.
-      step(p, e);
+      if (std::find(p->elements.begin(), p->elements.end(), e.atom) != p->elements.end()) {
+        step(*p, e);
+      }
+      expire(*p, e.start);
     }
-    expire(p, e.start);
   }
   last_target_start_ = saved;
 }
 
-void TemporalMiner::propose(Handle target, double start) {
+void SchematicMiner::propose(Handle target, double start) {
   // The latest distinct antecedent events up to the target's start.
   std::vector<const Event*> recent;
   std::vector<Handle> seen;
@@ -415,40 +307,7 @@ void TemporalMiner::propose(Handle target, double start) {
     if (static_cast<int>(recent.size()) >= options_.max_recent) break;
   }
   std::reverse(recent.begin(), recent.end());  // in order of start
-  if (schematic()) {
-    proposeSchematic(target, recent);
-    return;
-  }
-  const int n = static_cast<int>(recent.size());
-  // Ordered subsets of up to max_length events: SequentialAnd chains.
-  for (int mask = 1; mask < (1 << n); ++mask) {
-    if (__builtin_popcount(static_cast<unsigned>(mask)) > options_.max_length) continue;
-    std::vector<Handle> chain;
-    double last = -1e300;
-    bool ordered = true;
-    for (int i = 0; i < n; ++i) {
-      if (!(mask & (1 << i))) continue;
-      if (recent[i]->start <= last && !chain.empty()) ordered = false;
-      last = recent[i]->start;
-      chain.push_back(recent[i]->atom);
-    }
-    if (ordered) create(false, std::move(chain), target);
-  }
-  // Co-occurring pairs: SimultaneousAnd.
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) {
-      const Event* a = recent[i];
-      const Event* b = recent[j];
-      const bool overlap = a->open || a->end >= b->start - options_.simultaneity;
-      if (!overlap) continue;
-      std::vector<Handle> pair = {a->atom, b->atom};
-      std::sort(pair.begin(), pair.end());
-      create(true, std::move(pair), target);
-    }
-  }
-}
-
-void TemporalMiner::proposeSchematic(Handle target, const std::vector<const Event*>& recent) {
+  std::vector<Pattern*> created;
   for (const Event* action : recent) {
     // The context: what held as the last event (an action, or a state's onset)
     // began, latest onset kept first.
@@ -483,12 +342,13 @@ void TemporalMiner::proposeSchematic(Handle target, const std::vector<const Even
         if (mask & (1 << i)) elements.push_back(context[i]->atom);
       }
       elements.push_back(action->atom);
-      create(false, std::move(elements), target);
+      if (Pattern* p = create(std::move(elements), target)) created.push_back(p);
     }
   }
+  replay(created, target);
 }
 
-void TemporalMiner::evaluate(Pattern& p) {
+void SchematicMiner::evaluate(Pattern& p) {
   if (p.resolved == 0 || p.rejected) return;
   const double strength = p.weight_sum / static_cast<double>(p.resolved);
   // The knowledge says what holds lately: older evidence fades (a teacher
@@ -506,19 +366,17 @@ void TemporalMiner::evaluate(Pattern& p) {
     // The chance that an element holds within max_gap of a given moment.
     auto chance = [&](Handle e) {
       const EventSummary& s = events_.summary(e);
-      const double gap = p.simultaneous ? 2 * options_.simultaneity : options_.max_gap;
-      return std::min(1.0, (s.duration + static_cast<double>(s.count) * gap) / span);
+      return std::min(1.0, (s.duration + static_cast<double>(s.count) * options_.max_gap) / span);
     };
     p.lift = 1e300;
     p.redundant = false;
-    // In the schematic form the action stays: only the context is split.
-    const std::size_t splittable = schematic() ? p.elements.size() - 1 : p.elements.size();
+    // The action stays: only the context is split.
+    const std::size_t splittable = p.elements.size() - 1;
     for (std::size_t i = 0; i < splittable; ++i) {
       std::vector<Handle> rest = p.elements;
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
       double rest_occurrences;
-      if (auto it = known_.find(keyOf(p.target, rest, p.simultaneous && rest.size() > 1));
-          it != known_.end()) {
+      if (auto it = known_.find(keyOf(p.target, rest)); it != known_.end()) {
         const Pattern& part = *it->second;
         rest_occurrences = static_cast<double>(part.occurrences);
         // Without this element it predicts as well: the element adds nothing;
@@ -567,13 +425,12 @@ void TemporalMiner::evaluate(Pattern& p) {
   }
 }
 
-Handle TemporalMiner::antecedentAtom(const MinedPattern& p) {
+Handle SchematicMiner::antecedentAtom(const MinedPattern& p) {
   if (p.elements.size() == 1) return p.elements[0];
-  return space_.addLink(
-      p.simultaneous ? AtomType::kSimultaneousAndLink : AtomType::kSequentialAndLink, p.elements);
+  return space_.addLink(AtomType::kSequentialAndLink, p.elements);
 }
 
-void TemporalMiner::advance(double now) {
+void SchematicMiner::advance(double now) {
   now_ = std::max(now_, now);
   // Random moments for the base rate of each target seen so far.
   while (next_base_sample_ <= now) {
@@ -612,13 +469,13 @@ void TemporalMiner::advance(double now) {
   }
 }
 
-double TemporalMiner::baseStrength(Handle target) const {
+double SchematicMiner::baseStrength(Handle target) const {
   auto it = base_.find(target);
   if (it == base_.end() || it->second->resolved == 0) return 0.0;
   return it->second->weight_sum / static_cast<double>(it->second->resolved);
 }
 
-std::vector<const MinedPattern*> TemporalMiner::surviving() const {
+std::vector<const MinedPattern*> SchematicMiner::surviving() const {
   std::vector<const MinedPattern*> out;
   for (const auto& p : patterns_) {
     if (p->surviving) out.push_back(p.get());
@@ -626,7 +483,7 @@ std::vector<const MinedPattern*> TemporalMiner::surviving() const {
   return out;
 }
 
-std::vector<const MinedPattern*> TemporalMiner::candidates(Handle target) const {
+std::vector<const MinedPattern*> SchematicMiner::candidates(Handle target) const {
   std::vector<const MinedPattern*> out;
   if (auto it = by_target_.find(target); it != by_target_.end()) {
     for (const Pattern* p : it->second) out.push_back(p);
@@ -634,10 +491,9 @@ std::vector<const MinedPattern*> TemporalMiner::candidates(Handle target) const 
   return out;
 }
 
-const MinedPattern* TemporalMiner::find(const std::vector<Handle>& elements, Handle target,
-                                        bool simultaneous) const {
+const MinedPattern* SchematicMiner::find(const std::vector<Handle>& elements, Handle target) const {
   for (const auto& p : patterns_) {
-    if (p->target == target && p->elements == elements && p->simultaneous == simultaneous) {
+    if (p->target == target && p->elements == elements) {
       return p.get();
     }
   }

@@ -1,0 +1,84 @@
+#include "agent/mining/MinerOptions.h"
+
+#include "common/ConfigReader.h"
+
+namespace fetchworld::agent {
+
+MinerOptions MinerOptions::parse(const std::string& json_text, const std::string& source) {
+  const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
+  const ConfigReader r(doc, source);
+  r.allowOnly({"comment",
+               "targets",
+               "antecedents",
+               "actions",
+               "context_gap",
+               "k",
+               "lookback",
+               "max_gap",
+               "max_length",
+               "max_recent",
+               "min_weight",
+               "min_count",
+               "min_gain",
+               "min_z",
+               "min_lift",
+               "simultaneity",
+               "base_sample_period",
+               "max_patterns",
+               "min_improvement",
+               "evidence_half_life",
+               "latency"});
+  MinerOptions o;
+  auto names = [&](const std::string& key) {
+    std::vector<std::string> out;
+    if (!r.has(key)) return out;
+    const auto& v = r.json().at(key);
+    if (!v.is_array()) r.fail(key, "expected an array of predicate names");
+    for (const auto& n : v) {
+      if (!n.is_string()) r.fail(key, "expected an array of predicate names");
+      out.push_back(n.get<std::string>());
+    }
+    return out;
+  };
+  o.targets = names("targets");
+  if (o.targets.empty()) r.fail("targets", "expected at least one target predicate");
+  o.antecedents = names("antecedents");
+  o.actions = names("actions");
+  if (o.actions.empty()) {
+    r.fail("actions", "expected the predicate(s) of the agent's own actions, e.g. [\"try\"]");
+  }
+  auto positive = [&](const std::string& key, double fallback) {
+    const double v = r.number(key, fallback);
+    if (!(v > 0)) r.fail(key, "expected a positive number");
+    return v;
+  };
+  o.k = positive("k", o.k);
+  o.context_gap = positive("context_gap", o.context_gap);
+  o.lookback = positive("lookback", o.lookback);
+  o.max_gap = positive("max_gap", o.max_gap);
+  o.max_length = static_cast<int>(positive("max_length", o.max_length));
+  if (o.max_length > 4) r.fail("max_length", "expected at most 4");
+  o.max_recent = static_cast<int>(positive("max_recent", o.max_recent));
+  if (o.max_recent > 10) r.fail("max_recent", "expected at most 10");
+  o.min_weight = positive("min_weight", o.min_weight);
+  if (o.min_weight >= 1) r.fail("min_weight", "expected a number below 1");
+  o.min_count = static_cast<int>(positive("min_count", o.min_count));
+  o.min_gain = r.number("min_gain", o.min_gain);
+  o.min_z = r.number("min_z", o.min_z);
+  o.min_lift = r.number("min_lift", o.min_lift);
+  o.min_improvement = r.number("min_improvement", o.min_improvement);
+  o.evidence_half_life = r.number("evidence_half_life", o.evidence_half_life);
+  o.latency = r.number("latency", o.latency);
+  if (o.latency < 0) r.fail("latency", "expected a number of at least 0");
+  o.simultaneity = positive("simultaneity", o.simultaneity);
+  o.base_sample_period = positive("base_sample_period", o.base_sample_period);
+  o.max_patterns =
+      static_cast<std::size_t>(positive("max_patterns", static_cast<double>(o.max_patterns)));
+  return o;
+}
+
+MinerOptions MinerOptions::load(const std::string& path) {
+  return parse(ConfigReader::readFile(path), path);
+}
+
+}  // namespace fetchworld::agent
