@@ -5,6 +5,7 @@ add_library(fetchworld_common STATIC
   ConfigReader.cpp
   CommandLine.cpp
   PolygonClusters.cpp
+  Commands.cpp
 )
 target_include_directories(fetchworld_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fetchworld_common PUBLIC

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "common/WireGeometry.h"
+
 namespace fetchworld {
 namespace {
 
@@ -83,11 +85,9 @@ std::vector<PolygonCluster> clusterPolygons(const wire::Percept& percept) {
     // Area of the (planar, convex) polygon as a fan of triangles.
     double area = 0;
     for (int k = 2; k < poly.corners_size(); ++k) {
-      const auto& a = poly.corners(0);
-      const auto& b = poly.corners(k - 1);
-      const auto& d = poly.corners(k);
-      const Eigen::Vector3d u(b.x() - a.x(), b.y() - a.y(), b.z() - a.z());
-      const Eigen::Vector3d v(d.x() - a.x(), d.y() - a.y(), d.z() - a.z());
+      const Eigen::Vector3d a = toEigen(poly.corners(0));
+      const Eigen::Vector3d u = toEigen(poly.corners(k - 1)) - a;
+      const Eigen::Vector3d v = toEigen(poly.corners(k)) - a;
       area += 0.5 * u.cross(v).norm();
     }
     c.area += area;

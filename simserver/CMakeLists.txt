@@ -7,6 +7,11 @@ add_library(fetchworld_simserver STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/DefaultWorld.cpp
   Mesh.cpp
   World.cpp
+  Contacts.cpp
+  AvatarControl.cpp
+  Commands.cpp
+  PerceptionQueries.cpp
+  WireConversion.cpp
   PerceptBuilder.cpp
   Connection.cpp
   Simulation.cpp

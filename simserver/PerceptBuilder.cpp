@@ -3,15 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/WireGeometry.h"
+
 namespace fetchworld::sim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-
-void set(wire::Vec3* out, const Eigen::Vector3d& v) {
-  out->set_x(v.x());
-  out->set_y(v.y());
-  out->set_z(v.z());
-}
 
 void set(wire::Colour* out, const Eigen::Vector3f& c) {
   out->set_r(c.x());
@@ -68,7 +64,7 @@ void PerceptBuilder::addBody(const Mesh& mesh, const BodyState& state,
     if (normal.dot(first - eye) >= 0) continue;  // faces away
     wire::Polygon* poly = out.add_polygons();
     set(poly->mutable_colour(), colour);
-    for (const auto& c : p.corners) set(poly->add_corners(), r * c + state.position);
+    for (const auto& c : p.corners) setVec3(poly->add_corners(), r * c + state.position);
   }
 }
 
@@ -88,7 +84,7 @@ void PerceptBuilder::addPolygonVision(int viewer, wire::Percept& out) const {
     wire::Polygon* poly = out.add_polygons();
     set(poly->mutable_colour(),
         p.normal.z() > 0.5 ? spec.room.floor_colour : spec.room.wall_colour);
-    for (const auto& c : p.corners) set(poly->add_corners(), c);
+    for (const auto& c : p.corners) setVec3(poly->add_corners(), c);
   }
   for (std::size_t i = 0; i < object_meshes_.size(); ++i) {
     const int o = static_cast<int>(i);
@@ -141,11 +137,11 @@ void PerceptBuilder::addObjectVision(int viewer, bool names, std::uint64_t id_sa
     wire::SeenObject* seen = out.add_objects();
     seen->set_id(names ? os.name : opaqueId(id_salt, o));
     seen->set_shape(shapeName(os.shape));
-    set(seen->mutable_size(), os.extents());
+    setVec3(seen->mutable_size(), os.extents());
     set(seen->mutable_colour(), os.colour);
-    set(seen->mutable_position(), s.position);
+    setVec3(seen->mutable_position(), s.position);
     seen->set_yaw(yawOf(s.orientation));
-    set(seen->mutable_velocity(), s.velocity);
+    setVec3(seen->mutable_velocity(), s.velocity);
     seen->set_held(world_.holder(o) >= 0);
   }
 }
@@ -158,7 +154,7 @@ void PerceptBuilder::addAvatars(wire::Percept& out) const {
     seen->set_name(spec.avatars[i].name);
     seen->set_role(spec.avatars[i].role == AvatarRole::kAgent ? wire::ROLE_AGENT
                                                               : wire::ROLE_TEACHER);
-    set(seen->mutable_position(), world_.avatarState(a).position);
+    setVec3(seen->mutable_position(), world_.avatarState(a).position);
     seen->set_yaw(world_.avatarYaw(a));
     const int held = world_.holding(a);
     if (held >= 0) seen->set_holding(spec.objects[held].name);
@@ -168,11 +164,11 @@ void PerceptBuilder::addAvatars(wire::Percept& out) const {
 void PerceptBuilder::addProprioception(int avatar, wire::Percept& out) const {
   const BodyState s = world_.avatarState(avatar);
   wire::Proprioception* self = out.mutable_self();
-  set(self->mutable_position(), s.position);
+  setVec3(self->mutable_position(), s.position);
   self->set_yaw(world_.avatarYaw(avatar));
-  set(self->mutable_velocity(), s.velocity);
+  setVec3(self->mutable_velocity(), s.velocity);
   self->set_holding(world_.holding(avatar) >= 0);
-  set(self->mutable_hand(), world_.handPosition(avatar));
+  setVec3(self->mutable_hand(), world_.handPosition(avatar));
   self->set_energy(world_.energy(avatar));
   self->set_sitting(world_.sitting(avatar));
 }

@@ -5,45 +5,18 @@
 #include <climits>
 #include <thread>
 
+#include "common/Commands.h"
 #include "common/Frame.h"
 #include "common/Log.h"
 #include "common/Version.h"
+#include "common/WireGeometry.h"
+#include "simserver/WireConversion.h"
 
 namespace fetchworld::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kLockstepSpin = std::chrono::microseconds(200);
-
-Eigen::Vector3d toEigen(const wire::Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
-// The actions each role may send, as named in the world summary.
-const std::vector<std::string>& agentActions() {
-  static const std::vector<std::string> names = {"goto", "turn", "step", "stop", "lift", "drop",
-                                                 "say",  "jump", "sit",  "bark", "wait"};
-  return names;
-}
-const std::vector<std::string>& teacherActions() {
-  static const std::vector<std::string> names = {
-      "goto", "turn", "step", "stop",  "lift",   "drop",  "say",          "jump",
-      "sit",  "bark", "wait", "throw", "reward", "place", "reset_object", "reset_episode"};
-  return names;
-}
-
-bool teacherOnly(wire::Command::ActionCase action) {
-  switch (action) {
-    case wire::Command::kThrow:
-    case wire::Command::kReward:
-    case wire::Command::kPlace:
-    case wire::Command::kResetObject:
-    case wire::Command::kResetEpisode:
-      return true;
-    default:
-      return false;
-  }
-}
 
 }  // namespace
 
@@ -135,7 +108,7 @@ void Simulation::reply(const Client& client, std::uint64_t request_id, const Com
   envelope.set_request_id(request_id);
   wire::CommandReply* reply = envelope.mutable_reply();
   reply->set_accepted(r.accepted());
-  reply->set_code(r.code);
+  reply->set_code(toWire(r.code));
   reply->set_reason(r.reason);
   outbox_.send(client.id, std::make_shared<const std::string>(encodeFrame(envelope)), false);
 }
@@ -294,10 +267,9 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
     s->set_name(a.name);
     s->set_role(a.role == AvatarRole::kAgent ? wire::ROLE_AGENT : wire::ROLE_TEACHER);
   }
-  const auto& actions = c.role == wire::ROLE_TEACHER ? teacherActions()
-                        : c.role == wire::ROLE_AGENT ? agentActions()
-                                                     : std::vector<std::string>{};
-  for (const auto& a : actions) ws->add_actions(a);
+  if (c.avatar >= 0) {
+    for (const auto& a : commandNames(c.role == wire::ROLE_TEACHER)) ws->add_actions(a);
+  }
   outbox_.send(c.id, std::make_shared<const std::string>(encodeFrame(out)), false);
   FW_LOG(kInfo, "sim") << "client " << c.id << " '" << c.name << "' joined as "
                        << wire::Role_Name(c.role)
@@ -312,10 +284,7 @@ void Simulation::handleCommand(Client& c, const wire::Envelope& e) {
   const wire::Command& command = e.command();
   const CommandResult result = apply(c, command, e.request_id());
   if (result.accepted() && c.avatar >= 0 && command.action_case() != wire::Command::kWait) {
-    std::string name =
-        wire::Command::descriptor()->FindFieldByNumber(command.action_case())->name();
-    if (name.back() == '_') name.pop_back();  // goto_, throw_: C++ keywords in the .proto
-    world_->noteAction(c.avatar, name);
+    world_->noteAction(c.avatar, findCommand(command.action_case())->name);
   }
   reply(c, e.request_id(), result);
   if (!command.more() && c.awaiting_answer) {
@@ -327,14 +296,16 @@ void Simulation::handleCommand(Client& c, const wire::Envelope& e) {
 CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64_t id) {
   using wire::Command;
   if (cmd.action_case() == Command::ACTION_NOT_SET) {
-    return CommandResult::reject(wire::REJECT_NO_ACTION, "the command carries no action");
+    return CommandResult::reject(Reject::kNoAction, "the command carries no action");
   }
   if (cmd.action_case() == Command::kWait) return CommandResult::ok();
   if (c.avatar < 0) {
-    return CommandResult::reject(wire::REJECT_NOT_ALLOWED, "observers may only wait");
+    return CommandResult::reject(Reject::kNotAllowed, "observers may only wait");
   }
-  if (teacherOnly(cmd.action_case()) && c.role != wire::ROLE_TEACHER) {
-    return CommandResult::reject(wire::REJECT_NOT_ALLOWED,
+  const CommandInfo* info = findCommand(cmd.action_case());
+  if (!info) return CommandResult::reject(Reject::kNoAction, "unknown action");
+  if (info->teacher_only && c.role != wire::ROLE_TEACHER) {
+    return CommandResult::reject(Reject::kNotAllowed,
                                  "only the teacher may throw, reward, place or reset");
   }
   World& w = *world_;
@@ -345,7 +316,7 @@ CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64
       if (g.object().empty()) return w.goTo(a, toEigen(g.target()), g.timeout(), id);
       const int object = resolveObject(c, g.object());
       if (object < 0) {
-        return CommandResult::reject(wire::REJECT_UNKNOWN_TARGET,
+        return CommandResult::reject(Reject::kUnknownTarget,
                                      "no object '" + g.object() + "' known to this client");
       }
       return w.goToObject(a, object, g.timeout(), id);
@@ -383,7 +354,7 @@ CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64
     default:
       break;
   }
-  return CommandResult::reject(wire::REJECT_NO_ACTION, "unknown action");
+  return CommandResult::reject(Reject::kNoAction, "unknown action");
 }
 
 int Simulation::resolveObject(const Client& c, const std::string& id) const {
@@ -414,10 +385,10 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
   if (c.avatar >= 0) {
     percepts_->addProprioception(c.avatar, p);
     AvatarInbox inbox = world_->takeInbox(c.avatar);
-    for (auto& s : inbox.statuses) *p.add_statuses() = std::move(s);
-    for (auto& h : inbox.heard) *p.add_heard() = std::move(h);
-    for (auto& r : inbox.rewards) *p.add_rewards() = std::move(r);
-    for (auto& t : inbox.touch) *p.add_touch() = std::move(t);
+    for (const auto& s : inbox.statuses) *p.add_statuses() = toWire(s);
+    for (const auto& h : inbox.heard) *p.add_heard() = toWire(h);
+    for (const auto& r : inbox.rewards) *p.add_rewards() = toWire(r);
+    for (const auto& t : inbox.touch) *p.add_touch() = toWire(t);
   }
   auto frame = std::make_shared<const std::string>(encodeFrame(envelope));
   live_.percept_bytes += frame->size();
@@ -452,7 +423,8 @@ void Simulation::advance() {
   }
   world_->advancePercept();
   ++frame_;
-  const std::vector<wire::WorldEvent> events = world_->takeEvents();
+  std::vector<wire::WorldEvent> events;
+  for (const auto& e : world_->takeEvents()) events.push_back(toWire(e));
   for (auto& [id, c] : clients_) {
     if (c->welcomed) sendPercept(*c, events);
   }

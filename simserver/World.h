@@ -1,52 +1,22 @@
 #pragma once
 // The live ODE world: bodies for the room, objects and avatars, the avatars'
 // motor actions, and what each avatar sensed since its last percept. Built
-// from a read-only WorldSpec. Not thread-safe: one thread owns a World and
-// makes every ODE call.
+// from a read-only WorldSpec; it speaks plain C++ (WorldTypes.h), not the
+// wire format. Not thread-safe: one thread owns a World and makes every ODE
+// call. Its implementation is split by concern: see WorldState.h.
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
-#include "fetchworld.pb.h"
 #include "simserver/WorldSpec.h"
+#include "simserver/WorldTypes.h"
 
 namespace fetchworld::sim {
-
-// The outcome of a command: accepted, or rejected with a reason.
-struct CommandResult {
-  wire::RejectCode code = wire::REJECT_UNSPECIFIED;
-  std::string reason;
-
-  bool accepted() const { return code == wire::REJECT_UNSPECIFIED; }
-  static CommandResult ok() { return {}; }
-  static CommandResult reject(wire::RejectCode c, std::string why) { return {c, std::move(why)}; }
-};
-
-struct BodyState {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
-};
-
-// What an avatar sensed since it was last drained.
-struct AvatarInbox {
-  std::vector<wire::ActionStatus> statuses;
-  std::vector<wire::Utterance> heard;
-  std::vector<wire::RewardNotice> rewards;
-  std::vector<wire::Touch> touch;
-};
-
-// Counted instead of fatal, as MuJoCo counts its warnings.
-struct WorldCounters {
-  std::uint64_t step_failures = 0;     // dWorldQuickStep reported an allocation failure
-  std::uint64_t nonfinite_resets = 0;  // a body blew up and was put back to its start pose
-};
 
 class World {
  public:
@@ -86,7 +56,10 @@ class World {
   bool sitting(int avatar) const;
   bool busy(int avatar) const;  // a persistent action is running
 
-  // Avatar commands. Bad arguments are rejected, never asserted on.
+  // Avatar commands. Bad arguments, an unknown avatar included, are
+  // rejected, never asserted on. Instantaneous actions report started and
+  // done at once; persistent ones (goto, turn, step, sit) started now, and
+  // done or failed later, in the avatar's inbox.
   CommandResult goTo(int avatar, const Eigen::Vector3d& target, double timeout,
                      std::uint64_t request_id);
   // Follows the object wherever it moves.
@@ -107,6 +80,7 @@ class World {
   CommandResult reward(int from_avatar, const std::string& agent, double value);
   CommandResult place(int by_avatar, const std::string& object, const Eigen::Vector3d& position);
   CommandResult resetObject(int by_avatar, const std::string& object);
+  // by_avatar -1: nobody (an event without an actor).
   void resetEpisode(int by_avatar);
 
   // Test and benchmark hooks: set an object's pose and velocity directly.
@@ -118,7 +92,7 @@ class World {
 
   // Drains what an avatar sensed, or the world events, since the last call.
   AvatarInbox takeInbox(int avatar);
-  std::vector<wire::WorldEvent> takeEvents();
+  std::vector<WorldEvent> takeEvents();
 
   // True when a straight line from `from` to the target's centre hits some
   // other geometry first. Target and viewer are not counted as obstacles.
@@ -129,6 +103,8 @@ class World {
   std::uint64_t stateHash() const;
 
  private:
+  // A rejection when `avatar` is no avatar's index (-1 passes if none_allowed).
+  std::optional<CommandResult> checkAvatar(int avatar, bool none_allowed = false) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

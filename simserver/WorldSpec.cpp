@@ -56,15 +56,37 @@ RoomSpec parseRoom(const ConfigReader& r) {
 }
 
 PhysicsSpec parsePhysics(const ConfigReader& r) {
-  r.allowOnly({"step", "gravity", "iterations", "rolling_friction", "angular_damping"});
+  r.allowOnly({"step", "gravity", "iterations", "rolling_friction", "angular_damping", "erp", "cfm",
+               "contact_surface_layer", "contact_max_correcting_velocity", "bounce_velocity",
+               "max_contacts", "avatar_friction"});
   PhysicsSpec p;
   p.step = positive(r, "step", p.step);
   if (p.step > 0.05) r.fail("step", "expected at most 0.05 s for a stable simulation");
   p.gravity = r.vec3("gravity", p.gravity);
-  p.iterations = static_cast<int>(positive(r, "iterations", p.iterations));
+  const double iterations = positive(r, "iterations", p.iterations);
+  if (iterations > 1000) r.fail("iterations", "expected at most 1000 solver iterations per step");
+  p.iterations = static_cast<int>(iterations);
   p.rolling_friction = r.number("rolling_friction", p.rolling_friction);
   if (p.rolling_friction < 0) r.fail("rolling_friction", "expected a non-negative number");
   p.angular_damping = unit(r, "angular_damping", p.angular_damping);
+  p.erp = unit(r, "erp", p.erp);
+  p.cfm = unit(r, "cfm", p.cfm);
+  p.contact_surface_layer = r.number("contact_surface_layer", p.contact_surface_layer);
+  if (!(p.contact_surface_layer >= 0 && p.contact_surface_layer <= 0.1)) {
+    r.fail("contact_surface_layer", "expected metres from 0 to 0.1");
+  }
+  p.contact_max_correcting_velocity =
+      positive(r, "contact_max_correcting_velocity", p.contact_max_correcting_velocity);
+  p.bounce_velocity = r.number("bounce_velocity", p.bounce_velocity);
+  if (!(p.bounce_velocity >= 0)) r.fail("bounce_velocity", "expected a non-negative number");
+  const double contacts = positive(r, "max_contacts", p.max_contacts);
+  if (contacts > kMaxContactsLimit || contacts != static_cast<int>(contacts)) {
+    r.fail("max_contacts",
+           "expected a whole number from 1 to " + std::to_string(kMaxContactsLimit));
+  }
+  p.max_contacts = static_cast<int>(contacts);
+  p.avatar_friction = r.number("avatar_friction", p.avatar_friction);
+  if (!(p.avatar_friction >= 0)) r.fail("avatar_friction", "expected a non-negative number");
   return p;
 }
 

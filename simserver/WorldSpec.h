@@ -63,7 +63,18 @@ struct PhysicsSpec {
   int iterations = 20;
   double rolling_friction = 0.01;  // ODE contact rho: a rolling ball comes to rest
   double angular_damping = 0.01;
+  // The solver and contact constants (ODE's names in brackets).
+  double erp = 0.2;                              // error reduction per step (ERP)
+  double cfm = 1e-5;                             // constraint force mixing (CFM)
+  double contact_surface_layer = 0.001;          // metres of allowed penetration
+  double contact_max_correcting_velocity = 5.0;  // m/s that contacts may push apart
+  double bounce_velocity = 0.2;                  // m/s below which nothing bounces (bounce_vel)
+  int max_contacts = 8;                          // contact points per pair of geoms
+  double avatar_friction = 0.5;                  // mu of an avatar against objects
 };
+
+// The most contact points per pair a world file may ask for.
+inline constexpr int kMaxContactsLimit = 64;
 
 struct PerceptionSpec {
   double percept_period = 0.1;

@@ -2,18 +2,9 @@
 
 #include "common/Log.h"
 #include "common/PolygonClusters.h"
+#include "common/WireGeometry.h"
 
 namespace fetchworld::teacher {
-namespace {
-wire::Vec3 vec(const Eigen::Vector3d& v) {
-  wire::Vec3 out;
-  out.set_x(v.x());
-  out.set_y(v.y());
-  out.set_z(v.z());
-  return out;
-}
-}  // namespace
-
 ScriptedFetcher::ScriptedFetcher(FetcherOptions options) : options_(std::move(options)) {}
 
 void ScriptedFetcher::search(Client& client) {
@@ -36,7 +27,7 @@ void ScriptedFetcher::approach(const Eigen::Vector3d& target, double now, Client
     return;
   }
   wire::Command go;
-  *go.mutable_goto_()->mutable_target() = vec(target);
+  setVec3(go.mutable_goto_()->mutable_target(), target);
   action_ = client.send(go);
   last_goto_ = now;
   goto_done_ = false;
@@ -82,7 +73,7 @@ void ScriptedFetcher::onPercept(const wire::Percept& p, Client& client) {
       const double distance = (object->centroid - me).head<2>().norm();
       if (distance <= options_.lift_distance || goto_done_) {
         wire::Command lift;
-        *lift.mutable_lift()->mutable_point() = vec(object->centroid);
+        setVec3(lift.mutable_lift()->mutable_point(), object->centroid);
         lift.set_more(true);
         const auto reply = client.awaitReply(client.send(lift));
         goto_done_ = false;

@@ -6,13 +6,10 @@
 #include <Eigen/Core>
 
 #include "common/Log.h"
+#include "common/WireGeometry.h"
 
 namespace fetchworld::teacher {
 namespace {
-Eigen::Vector3d vec(const wire::Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
 wire::Command waitCommand() {
   wire::Command w;
   w.mutable_wait();
@@ -44,10 +41,10 @@ bool TeacherBot::judge(const wire::Percept& p) {
   if (!agent) return false;
   auto positionOf = [&](const std::string& name, Eigen::Vector3d& out) {
     for (const auto& a : p.avatars()) {
-      if (a.name() == name) return out = vec(a.position()), true;
+      if (a.name() == name) return out = toEigen(a.position()), true;
     }
     for (const auto& o : p.objects()) {
-      if (o.id() == name) return out = vec(o.position()), true;
+      if (o.id() == name) return out = toEigen(o.position()), true;
     }
     return false;
   };
@@ -71,7 +68,7 @@ bool TeacherBot::judge(const wire::Percept& p) {
       case StageStep::Kind::kDoneGoto: {
         Eigen::Vector3d at;
         if (positionOf(step.target, at) &&
-            (vec(agent->position()) - at).head<2>().norm() <= curriculum_.near_radius) {
+            (toEigen(agent->position()) - at).head<2>().norm() <= curriculum_.near_radius) {
           done = true;
           last_goto_ = at;
         }
@@ -86,7 +83,7 @@ bool TeacherBot::judge(const wire::Percept& p) {
           // A drop counts near the place the sequence went to.
           const bool placed =
               step.kind == StageStep::Kind::kDoneLift || progress_ == 0 ||
-              (vec(e.position()) - last_goto_).head<2>().norm() <= curriculum_.near_radius;
+              (toEigen(e.position()) - last_goto_).head<2>().norm() <= curriculum_.near_radius;
           done = done || placed;
         }
         if (!done && step.kind == StageStep::Kind::kDoneDrop && agent->holding() != step.target) {

@@ -10,12 +10,12 @@ using Eigen::Vector3d;
 
 namespace {
 // Steps until the avatar's action reports done or failed; returns the final status.
-wire::ActionStatus runAction(sim::World& world, int avatar, std::uint64_t id, double max_seconds) {
+sim::ActionStatus runAction(sim::World& world, int avatar, std::uint64_t id, double max_seconds) {
   const int steps = static_cast<int>(max_seconds / world.spec().physics.step);
   for (int i = 0; i < steps; ++i) {
     world.step();
     for (const auto& s : world.takeInbox(avatar).statuses) {
-      if (s.request_id() == id && s.state() != wire::ACTION_STARTED) return s;
+      if (s.request_id == id && s.state != sim::ActionState::kStarted) return s;
     }
   }
   return {};
@@ -31,8 +31,8 @@ TEST_CASE("goto walks to its target and reports done") {
   const int dog = world.findAvatar("dog");
   REQUIRE(world.goTo(dog, Vector3d(3, 2, 0), 0, 11).accepted());
   const auto status = runAction(world, dog, 11, 20);
-  CHECK(status.state() == wire::ACTION_DONE);
-  CHECK(status.action() == "goto");
+  CHECK(status.state == sim::ActionState::kDone);
+  CHECK(status.action == "goto");
   const Vector3d at = world.avatarState(dog).position;
   CHECK((at - Vector3d(3, 2, 0)).head<2>().norm() < 0.8);
   CHECK(world.energy(dog) < 1.0);  // walking costs energy
@@ -43,8 +43,8 @@ TEST_CASE("goto fails as blocked when a wall is in the way") {
   const int dog = world.findAvatar("dog");
   REQUIRE(world.goTo(dog, Vector3d(8, 0, 0), 0, 5).accepted());  // beyond the +x wall
   const auto status = runAction(world, dog, 5, 30);
-  CHECK(status.state() == wire::ACTION_FAILED);
-  CHECK(status.reason() == wire::FAIL_BLOCKED);
+  CHECK(status.state == sim::ActionState::kFailed);
+  CHECK(status.reason == sim::FailReason::kBlocked);
   CHECK(world.avatarState(dog).position.x() < 5.0);
 }
 
@@ -53,8 +53,8 @@ TEST_CASE("goto fails with a timeout when it takes too long") {
   const int dog = world.findAvatar("dog");
   REQUIRE(world.goTo(dog, Vector3d(4, 4, 0), 1.0, 3).accepted());
   const auto status = runAction(world, dog, 3, 5);
-  CHECK(status.state() == wire::ACTION_FAILED);
-  CHECK(status.reason() == wire::FAIL_TIMEOUT);
+  CHECK(status.state == sim::ActionState::kFailed);
+  CHECK(status.reason == sim::FailReason::kTimeout);
 }
 
 TEST_CASE("a newer action cancels the running one") {
@@ -66,7 +66,7 @@ TEST_CASE("a newer action cancels the running one") {
   const auto statuses = world.takeInbox(dog).statuses;
   bool cancelled = false;
   for (const auto& s : statuses) {
-    cancelled = cancelled || (s.request_id() == 1 && s.reason() == wire::FAIL_CANCELLED);
+    cancelled = cancelled || (s.request_id == 1 && s.reason == sim::FailReason::kCancelled);
   }
   CHECK(cancelled);
 }
@@ -80,7 +80,7 @@ TEST_CASE("lift takes an object within reach and it follows the avatar; drop put
   CHECK(world.holding(dog) == block);
   CHECK(world.holder(block) == dog);
   REQUIRE(world.goTo(dog, Vector3d(-3, 3, 0), 0, 2).accepted());
-  REQUIRE(runAction(world, dog, 2, 20).state() == wire::ACTION_DONE);
+  REQUIRE(runAction(world, dog, 2, 20).state == sim::ActionState::kDone);
   const Vector3d hand = world.handPosition(dog);
   CHECK((world.objectState(block).position - hand).norm() < 0.05);
   CHECK((world.objectState(block).position - Vector3d(-3, 3, 0)).head<2>().norm() < 1.5);
@@ -97,9 +97,9 @@ TEST_CASE("lift takes an object within reach and it follows the avatar; drop put
 
   const auto events = world.takeEvents();
   REQUIRE(events.size() == 2);
-  CHECK(events[0].kind() == wire::WorldEvent::LIFTED);
-  CHECK(events[0].object() == "block");
-  CHECK(events[1].kind() == wire::WorldEvent::DROPPED);
+  CHECK(events[0].kind == sim::WorldEvent::Kind::kLifted);
+  CHECK(events[0].object == "block");
+  CHECK(events[1].kind == sim::WorldEvent::Kind::kDropped);
 }
 
 TEST_CASE("lift fails beyond reach, with full hands, and with nothing at the point") {
@@ -112,26 +112,26 @@ TEST_CASE("lift fails beyond reach, with full hands, and with nothing at the poi
   const int dog = world.findAvatar("dog");
   for (int i = 0; i < 20; ++i) world.step();
   auto far = world.lift(dog, Vector3d(3, 0, 0.1), 1);
-  CHECK(far.code == wire::REJECT_OUT_OF_REACH);
+  CHECK(far.code == sim::Reject::kOutOfReach);
   CHECK_THAT(far.reason, Catch::Contains("beyond reach"));
-  CHECK(world.lift(dog, Vector3d(0, -2, 0), 2).code == wire::REJECT_OUT_OF_REACH);
+  CHECK(world.lift(dog, Vector3d(0, -2, 0), 2).code == sim::Reject::kOutOfReach);
   CHECK(world.lift(dog, Vector3d(0, 0.7, 0.15), 3).code ==
-        wire::REJECT_OUT_OF_REACH);  // not liftable
-  CHECK(world.drop(dog, 4).code == wire::REJECT_NOT_HOLDING);
+        sim::Reject::kOutOfReach);  // not liftable
+  CHECK(world.drop(dog, 4).code == sim::Reject::kNotHolding);
   REQUIRE(world.lift(dog, Vector3d(0.7, 0, 0.1), 5).accepted());
-  CHECK(world.lift(dog, Vector3d(0.7, 0, 0.1), 6).code == wire::REJECT_HANDS_FULL);
+  CHECK(world.lift(dog, Vector3d(0.7, 0, 0.1), 6).code == sim::Reject::kHandsFull);
 }
 
 TEST_CASE("bad arguments are rejected, not asserted on") {
   sim::World world(test::roomWith(""), 1);
   const int dog = world.findAvatar("dog");
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  CHECK(world.goTo(dog, Vector3d(nan, 0, 0), 0, 1).code == wire::REJECT_BAD_ARGUMENT);
-  CHECK(world.turn(dog, nan, 2).code == wire::REJECT_BAD_ARGUMENT);
-  CHECK(world.say(dog, std::string(1000, 'a'), 3).code == wire::REJECT_BAD_ARGUMENT);
+  CHECK(world.goTo(dog, Vector3d(nan, 0, 0), 0, 1).code == sim::Reject::kBadArgument);
+  CHECK(world.turn(dog, nan, 2).code == sim::Reject::kBadArgument);
+  CHECK(world.say(dog, std::string(1000, 'a'), 3).code == sim::Reject::kBadArgument);
   CHECK(world.throwObject(dog, "nothing", Vector3d(1, 0, 0), 3, 4).code ==
-        wire::REJECT_UNKNOWN_TARGET);
-  CHECK(world.reward(dog, "nobody", 1).code == wire::REJECT_UNKNOWN_TARGET);
+        sim::Reject::kUnknownTarget);
+  CHECK(world.reward(dog, "nobody", 1).code == sim::Reject::kUnknownTarget);
 }
 
 TEST_CASE("speech reaches other avatars in range; rewards reach the named agent") {
@@ -142,10 +142,10 @@ TEST_CASE("speech reaches other avatars in range; rewards reach the named agent"
   REQUIRE(world.reward(teacher, "dog", 0.5).accepted());
   const auto inbox = world.takeInbox(dog);
   REQUIRE(inbox.heard.size() == 1);
-  CHECK(inbox.heard[0].text() == "fetch");
-  CHECK(inbox.heard[0].speaker_position().x() == Approx(-3));
+  CHECK(inbox.heard[0].text == "fetch");
+  CHECK(inbox.heard[0].speaker_position.x() == Approx(-3));
   REQUIRE(inbox.rewards.size() == 1);
-  CHECK(inbox.rewards[0].value() == 0.5);
+  CHECK(inbox.rewards[0].value == 0.5);
   CHECK(world.takeInbox(teacher).heard.empty());  // a speaker does not hear itself
 }
 
@@ -158,7 +158,7 @@ TEST_CASE("goto an object follows it as it moves, and fails when another avatar 
   for (int i = 0; i < 50; ++i) world.step();
   world.setObjectMotion(ball, Vector3d(0, 3, 0.1), Vector3d::Zero());  // it moves away
   const auto status = runAction(world, dog, 1, 20);
-  CHECK(status.state() == wire::ACTION_DONE);
+  CHECK(status.state == sim::ActionState::kDone);
   CHECK((world.avatarState(dog).position - Vector3d(0, 3, 0)).head<2>().norm() < 0.8);
 
   REQUIRE(world.goToObject(dog, ball, 0, 2).accepted());
@@ -167,7 +167,40 @@ TEST_CASE("goto an object follows it as it moves, and fails when another avatar 
   world.step();
   REQUIRE(world.lift(teacher, world.objectState(ball).position, 3).accepted());
   const auto lost = runAction(world, dog, 2, 5);
-  CHECK(lost.state() == wire::ACTION_FAILED);
-  CHECK(lost.reason() == wire::FAIL_TARGET_LOST);
-  CHECK(world.goToObject(dog, 99, 0, 4).code == wire::REJECT_UNKNOWN_TARGET);
+  CHECK(lost.state == sim::ActionState::kFailed);
+  CHECK(lost.reason == sim::FailReason::kTargetLost);
+  CHECK(world.goToObject(dog, 99, 0, 4).code == sim::Reject::kUnknownTarget);
+}
+
+TEST_CASE("a bark reports only itself, whatever the say limit, and leaves other statuses alone") {
+  // A say limit shorter than the bark's "woof" once made a rejected bark
+  // erase another action's statuses and report done.
+  sim::World world(test::roomWith("", true, R"("actions": {"max_say_length": 2},)"), 1);
+  const int dog = world.findAvatar("dog");
+  const int teacher = world.findAvatar("teacher");
+  REQUIRE(world.goTo(dog, Vector3d(3, 0, 0), 0, 7).accepted());
+  REQUIRE(world.bark(dog, 8).accepted());
+  const auto statuses = world.takeInbox(dog).statuses;
+  REQUIRE(statuses.size() == 3);
+  CHECK((statuses[0].request_id == 7 && statuses[0].state == sim::ActionState::kStarted));
+  CHECK((statuses[1].request_id == 8 && statuses[1].action == "bark" &&
+         statuses[1].state == sim::ActionState::kStarted));
+  CHECK((statuses[2].request_id == 8 && statuses[2].state == sim::ActionState::kDone));
+  const auto heard = world.takeInbox(teacher).heard;
+  REQUIRE(heard.size() == 1);
+  CHECK(heard[0].text == "woof");
+  CHECK(world.say(dog, "woof", 9).code == sim::Reject::kBadArgument);  // speech is limited
+}
+
+TEST_CASE("a command for an avatar index that does not exist is rejected") {
+  sim::World world(test::roomWith("", true), 1);
+  for (int bad : {-1, 2, 1000}) {
+    CHECK(world.goTo(bad, Vector3d(1, 0, 0), 0, 1).code == sim::Reject::kUnknownTarget);
+    CHECK(world.lift(bad, Vector3d(1, 0, 0), 2).code == sim::Reject::kUnknownTarget);
+    CHECK(world.bark(bad, 3).code == sim::Reject::kUnknownTarget);
+    CHECK(world.say(bad, "hi", 4).code == sim::Reject::kUnknownTarget);
+    CHECK(world.sit(bad, 5).code == sim::Reject::kUnknownTarget);
+  }
+  CHECK(world.reward(1000, "dog", 1).code == sim::Reject::kUnknownTarget);
+  CHECK(world.reward(-1, "dog", 1).accepted());  // nobody in particular
 }

@@ -17,6 +17,7 @@ add_dependencies(fetchworld_testsupport simserver agentd)
 add_executable(fetchworld_tests
   main.cpp
   FrameTest.cpp
+  CommandsTest.cpp
   ConfigReaderTest.cpp
   WorldSpecTest.cpp
   PhysicsTest.cpp

@@ -8,6 +8,7 @@
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "simserver/PerceptBuilder.h"
+#include "simserver/WireConversion.h"
 #include "simserver/World.h"
 
 using namespace fetchworld;
@@ -248,9 +249,9 @@ TEST_CASE("perceptual predicates turn frames into events on the timeline") {
     world.advancePercept();
     wire::Percept p = frame(world, builder, dog);
     const sim::AvatarInbox inbox = world.takeInbox(dog);
-    for (const auto& s : inbox.statuses) *p.add_statuses() = s;
-    for (const auto& r : inbox.rewards) *p.add_rewards() = r;
-    for (const auto& h : inbox.heard) *p.add_heard() = h;
+    for (const auto& s : inbox.statuses) *p.add_statuses() = sim::toWire(s);
+    for (const auto& r : inbox.rewards) *p.add_rewards() = sim::toWire(r);
+    for (const auto& h : inbox.heard) *p.add_heard() = sim::toWire(h);
     recognizer.update(p);
     predicates.update(p, recognizer);
   };

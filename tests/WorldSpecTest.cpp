@@ -97,3 +97,34 @@ TEST_CASE("a world file is read from disk with its path in errors") {
   const WorldSpec w = WorldSpec::load(FETCHWORLD_WORLDS_DIR "/fetch-room.json");
   CHECK(w.objects.size() == WorldSpec::defaultWorld().objects.size());
 }
+
+TEST_CASE("the solver and contact constants come from the world file, with defaults") {
+  const WorldSpec d = WorldSpec::defaultWorld();
+  CHECK(d.physics.erp == 0.2);
+  CHECK(d.physics.cfm == 1e-5);
+  CHECK(d.physics.max_contacts == 8);
+  const auto with = [](const std::string& physics) {
+    return R"({"room": {"size": [10, 10]}, "physics": )" + physics +
+           R"(, "avatars": [{"name": "a", "role": "agent", "position": [0, 0, 0.25]}]})";
+  };
+  const WorldSpec w =
+      WorldSpec::parse(with(R"({"erp": 0.5, "cfm": 0.001, "contact_surface_layer": 0.002,
+               "contact_max_correcting_velocity": 2, "bounce_velocity": 0.1, "max_contacts": 4,
+               "avatar_friction": 0.3})"),
+                       "w.json");
+  CHECK(w.physics.erp == 0.5);
+  CHECK(w.physics.cfm == 0.001);
+  CHECK(w.physics.contact_surface_layer == 0.002);
+  CHECK(w.physics.contact_max_correcting_velocity == 2);
+  CHECK(w.physics.bounce_velocity == 0.1);
+  CHECK(w.physics.max_contacts == 4);
+  CHECK(w.physics.avatar_friction == 0.3);
+  CHECK_THROWS_WITH(WorldSpec::parse(with(R"({"erp": 2})"), "w.json"),
+                    "w.json: physics.erp: expected a number in [0, 1], got 2.000000");
+  CHECK_THROWS_WITH(WorldSpec::parse(with(R"({"max_contacts": 100})"), "w.json"),
+                    "w.json: physics.max_contacts: expected a whole number from 1 to 64");
+  CHECK_THROWS_WITH(WorldSpec::parse(with(R"({"iterations": 1e30})"), "w.json"),
+                    "w.json: physics.iterations: expected at most 1000 solver iterations per step");
+  CHECK_THROWS_WITH(WorldSpec::parse(with(R"({"contact_surface_layer": -1})"), "w.json"),
+                    "w.json: physics.contact_surface_layer: expected metres from 0 to 0.1");
+}

@@ -1,8 +1,19 @@
 #include "agent/control/AgentConfig.h"
 
+#include "common/Commands.h"
 #include "common/ConfigReader.h"
 
 namespace fetchworld::agent {
+namespace {
+// The server's commands an agent can send from a perceived object or at random.
+std::vector<std::string> agentCommands() {
+  std::vector<std::string> out;
+  for (const auto& c : commandTable()) {
+    if (!c.teacher_only && makeCommand(c, Eigen::Vector3d::Zero(), 0)) out.emplace_back(c.name);
+  }
+  return out;
+}
+}  // namespace
 
 AgentConfig AgentConfig::load(const std::string& path) {
   const nlohmann::json doc = ConfigReader::parseObject(ConfigReader::readFile(path), path);
@@ -26,8 +37,7 @@ AgentConfig AgentConfig::load(const std::string& path) {
     a.allowOnly({"name", "command", "argument"});
     ActionDefinition d;
     d.name = a.string("name");
-    d.command =
-        a.choice("command", {"goto", "lift", "drop", "bark", "sit", "jump", "turn", "step"});
+    d.command = a.choice("command", agentCommands());
     const std::string arg = a.choice("argument", {"none", "object", "held"});
     d.argument = arg == "object" ? ActionDefinition::Argument::kObject
                  : arg == "held" ? ActionDefinition::Argument::kHeld

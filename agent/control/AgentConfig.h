@@ -14,8 +14,9 @@ namespace fetchworld::agent {
 
 struct ActionDefinition {
   enum class Argument { kNone, kObject, kHeld };
-  std::string name;     // as the agent reasons with it: (GroundedSchemaNode name)
-  std::string command;  // the server command: goto, lift, drop, bark, sit, jump, turn, step
+  std::string name;  // as the agent reasons with it: (GroundedSchemaNode name)
+  std::string
+      command;  // the server command (common/Commands.h) that takes at most a point or a number
   Argument argument = Argument::kNone;
 };
 

@@ -1,23 +1,18 @@
 #include "agent/control/AgentMind.h"
 
 #include <algorithm>
+#include <cassert>
 #include <ostream>
 
 #include "agent/atoms/Atomese.h"
 #include "agent/pln/BackwardChainer.h"
 #include "agent/pln/Formulas.h"
 #include "agent/pln/TrajectoryPrinter.h"
+#include "common/Commands.h"
 #include "common/Log.h"
+#include "common/WireGeometry.h"
 
 namespace fetchworld::agent {
-namespace {
-void setVec(wire::Vec3* out, const Eigen::Vector3d& v) {
-  out->set_x(v.x());
-  out->set_y(v.y());
-  out->set_z(v.z());
-}
-}  // namespace
-
 AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
     : config_(std::move(config)),
       rng_(seed),
@@ -72,25 +67,18 @@ std::optional<Intent> AgentMind::intentFor(const ActionDefinition& action,
     arguments.push_back(object->name);
   }
   intent.execution = executionLink(action.name, arguments);
-  wire::Command& c = intent.command;
-  const Eigen::Vector3d at = object ? object->position : Eigen::Vector3d::Zero();
-  if (action.command == "goto") {
-    setVec(c.mutable_goto_()->mutable_target(), at);
-  } else if (action.command == "lift") {
-    setVec(c.mutable_lift()->mutable_point(), at);
-  } else if (action.command == "drop") {
-    c.mutable_drop();
-  } else if (action.command == "bark") {
-    c.mutable_bark();
-  } else if (action.command == "sit") {
-    c.mutable_sit();
-  } else if (action.command == "jump") {
-    c.mutable_jump();
-  } else if (action.command == "turn") {
-    c.mutable_turn()->set_angle(std::uniform_real_distribution<double>(-3, 3)(rng_));
-  } else if (action.command == "step") {
-    c.mutable_step()->set_distance(std::uniform_real_distribution<double>(-1, 1)(rng_));
+  const CommandInfo* info = findCommand(action.command);
+  assert(info);  // AgentConfig admits only the table's commands
+  double number = 0;
+  // Turns and steps are exploratory: by a random amount.
+  if (info->argument == CommandInfo::Argument::kAngle) {
+    number = std::uniform_real_distribution<double>(-3, 3)(rng_);
+  } else if (info->argument == CommandInfo::Argument::kDistance) {
+    number = std::uniform_real_distribution<double>(-1, 1)(rng_);
   }
+  auto command = makeCommand(*info, object ? object->position : Eigen::Vector3d::Zero(), number);
+  if (!command) return std::nullopt;
+  intent.command = std::move(*command);
   return intent;
 }
 
@@ -232,8 +220,7 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
   }
   for (const auto& h : p.heard()) {
     // The sound's source: the remembered object nearest to where it came from.
-    const Eigen::Vector3d from(h.speaker_position().x(), h.speaker_position().y(),
-                               h.speaker_position().z());
+    const Eigen::Vector3d from = toEigen(h.speaker_position());
     const PerceivedObject* source = nullptr;
     double best = 1.5;
     for (const auto& o : objects_.objects()) {
@@ -371,8 +358,7 @@ void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time
   const auto& exec = space_.outgoing(intent.execution);
   if (intent.command.has_goto_() && exec.size() > 1) {
     r.object = space_.name(exec[1]);
-    const auto& t = intent.command.goto_().target();
-    r.sent_at = {t.x(), t.y(), t.z()};
+    r.sent_at = toEigen(intent.command.goto_().target());
   }
   last_action_time_ = time;
   running_ = r;

@@ -1,6 +1,7 @@
 #include "agent/perception/PerceptualPredicates.h"
 
 #include "common/ConfigReader.h"
+#include "common/WireGeometry.h"
 
 namespace fetchworld::agent {
 namespace {
@@ -19,10 +20,6 @@ constexpr SourceName kSources[] = {
     {"action_done", PredicateSource::kActionDone},
     {"action_running", PredicateSource::kActionRunning},
 };
-
-Eigen::Vector3d vec(const wire::Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
 
 }  // namespace
 
@@ -103,7 +100,7 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
     const Handle is = space_.addLink(AtomType::kInheritanceLink, {objectNode(o->name), kind});
     if (space_.truthValue(is).isUnknown()) space_.setTruthValue(is, {1.0, 0.9});
   }
-  const Eigen::Vector3d me = vec(p.self().position());
+  const Eigen::Vector3d me = toEigen(p.self().position());
   if (const auto* d = predicates_.bySource(PredicateSource::kNearSelf)) {
     std::unordered_set<Handle> now;
     for (const auto* o : objects.visible()) {
