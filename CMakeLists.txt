@@ -12,6 +12,7 @@ if(FETCHWORLD_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(Protobuf REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -26,6 +27,34 @@ add_library(fetchworld_warnings INTERFACE)
 # -Wrestrict is off: GCC 12 at -O3 reports false overlaps inside std::string's
 # operator+ (GCC bug 105651), which -Werror would turn into build failures.
 target_compile_options(fetchworld_warnings INTERFACE -Wall -Wextra -Werror -Wno-restrict)
+
+# Each library exposes only its own folder: its headers are reachable as
+# "DIR/Header.h" from it and from what links it, so that an include that
+# climbs up the layers (atoms -> pln, events -> perception, mining -> control)
+# is a build error, not a convention. The build tree holds a link per library.
+function(fetchworld_expose target dir)
+  set(root ${PROJECT_BINARY_DIR}/include/${target})
+  get_filename_component(parent ${root}/${dir} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${root}/${dir} SYMBOLIC)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}>)
+endfunction()
+
+# Installed, the data files are in DATADIR/fetchworld and the executables in
+# BINDIR; the executables find the data relative to themselves
+# (common/DataPaths.h). The build tree mirrors that: every executable is one
+# folder below the build root, and links there lead to the source's data.
+file(RELATIVE_PATH FETCHWORLD_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/fetchworld)
+get_filename_component(FETCHWORLD_BUILD_DATA_DIR
+                       ${PROJECT_BINARY_DIR}/agent/${FETCHWORLD_DATA_FROM_BIN} ABSOLUTE)
+file(MAKE_DIRECTORY ${FETCHWORLD_BUILD_DATA_DIR})
+foreach(pair "agent;agent/data" "curricula;teacher/curricula" "worlds;simserver/worlds")
+  list(GET pair 0 name)
+  list(GET pair 1 source)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${source} ${FETCHWORLD_BUILD_DATA_DIR}/${name} SYMBOLIC)
+  install(DIRECTORY ${source}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fetchworld/${name})
+endforeach()
 
 add_subdirectory(proto)
 add_subdirectory(common)

@@ -1,32 +1,42 @@
-# The agent's mind, in layers that depend only downward: atoms, then pln.
-add_library(fetchworld_agent STATIC
-  atoms/TruthValue.cpp
-  atoms/AtomType.cpp
-  atoms/AtomSpace.cpp
-  atoms/Atomese.cpp
-  pln/Formulas.cpp
-  pln/TemporalFormulas.cpp
-  pln/Unifier.cpp
-  pln/ProofTree.cpp
-  pln/BackwardChainer.cpp
-  pln/Schematizer.cpp
-  pln/TrajectoryPrinter.cpp
-  perception/Prototypes.cpp
-  perception/ObjectRecognizer.cpp
-  perception/PerceptualPredicates.cpp
-  events/EventStore.cpp
-  mining/MinerOptions.cpp
-  mining/SchematicMiner.cpp
-  control/AgentConfig.cpp
-  control/AgentMind.cpp
-)
-target_include_directories(fetchworld_agent PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(fetchworld_agent PUBLIC
-  FETCHWORLD_AGENT_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(fetchworld_agent PUBLIC fetchworld_common PRIVATE fetchworld_warnings)
+# The agent's mind, one library per layer, each depending only downward:
+# atoms; pln and events over atoms; perception over events; mining over
+# events and pln; control over all of them.
+function(fetchworld_agent_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 LAYER "" "" "SOURCES;DEPENDS")
+  add_library(fetchworld_agent_${name} STATIC ${LAYER_SOURCES})
+  fetchworld_expose(fetchworld_agent_${name} agent/${name})
+  target_link_libraries(fetchworld_agent_${name} PUBLIC ${LAYER_DEPENDS} PRIVATE fetchworld_warnings)
+endfunction()
+
+fetchworld_agent_layer(atoms
+  SOURCES atoms/TruthValue.cpp atoms/AtomType.cpp atoms/AtomSpace.cpp atoms/Atomese.cpp
+  DEPENDS fetchworld_common)
+fetchworld_agent_layer(pln
+  SOURCES pln/Formulas.cpp pln/TemporalFormulas.cpp pln/Unifier.cpp pln/ProofTree.cpp
+          pln/BackwardChainer.cpp pln/Schematizer.cpp pln/TrajectoryPrinter.cpp
+  DEPENDS fetchworld_agent_atoms)
+fetchworld_agent_layer(events
+  SOURCES events/EventStore.cpp
+  DEPENDS fetchworld_agent_atoms)
+fetchworld_agent_layer(perception
+  SOURCES perception/Prototypes.cpp perception/ObjectRecognizer.cpp
+          perception/PerceptualPredicates.cpp
+  DEPENDS fetchworld_agent_events)
+fetchworld_agent_layer(mining
+  SOURCES mining/MinerOptions.cpp mining/SchematicMiner.cpp
+  DEPENDS fetchworld_agent_events fetchworld_agent_pln)
+fetchworld_agent_layer(control
+  SOURCES control/AgentConfig.cpp control/AgentMind.cpp
+  DEPENDS fetchworld_agent_perception fetchworld_agent_mining)
+
+# The whole mind, for the executables and the tests.
+add_library(fetchworld_agent INTERFACE)
+target_link_libraries(fetchworld_agent INTERFACE fetchworld_agent_control)
 
 add_executable(pln-query pln_query_main.cpp)
-target_link_libraries(pln-query PRIVATE fetchworld_agent fetchworld_common fetchworld_warnings)
+target_link_libraries(pln-query PRIVATE fetchworld_agent fetchworld_warnings)
 
 add_executable(agentd agentd_main.cpp)
-target_link_libraries(agentd PRIVATE fetchworld_agent fetchworld_common fetchworld_warnings)
+target_link_libraries(agentd PRIVATE fetchworld_agent fetchworld_warnings)
+
+install(TARGETS agentd pln-query RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,6 +15,7 @@
 #include "agent/control/AgentMind.h"
 #include "common/Client.h"
 #include "common/CommandLine.h"
+#include "common/DataPaths.h"
 #include "common/ConfigReader.h"
 #include "common/Log.h"
 
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   po::options_description options("Options");
   addServerOptions(options);
   auto add = options.add_options();
-  add("config", po::value<std::string>()->default_value(FETCHWORLD_AGENT_DATA_DIR "/agent.json"),
+  add("config", po::value<std::string>()->default_value(dataFile("agent/agent.json")),
       "the agent's configuration (JSON)");
   add("seed", po::value<std::uint64_t>()->default_value(1), "seed of the exploration");
   add("load", po::value<std::string>(), "resume from this saved AtomSpace (Atomese)");

@@ -6,10 +6,13 @@ add_library(fetchworld_common STATIC
   CommandLine.cpp
   PolygonClusters.cpp
   Commands.cpp
+  DataPaths.cpp
 )
-target_include_directories(fetchworld_common PUBLIC ${PROJECT_SOURCE_DIR})
+fetchworld_expose(fetchworld_common common)
 target_compile_definitions(fetchworld_common PUBLIC
   FETCHWORLD_VERSION="${PROJECT_VERSION}" BOOST_ASIO_NO_DEPRECATED)
+target_compile_definitions(fetchworld_common PRIVATE
+  FETCHWORLD_DATA_FROM_BIN="${FETCHWORLD_DATA_FROM_BIN}")
 target_link_libraries(fetchworld_common
   PUBLIC fetchworld_proto Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
          Boost::headers Boost::program_options

@@ -17,9 +17,12 @@ add_library(fetchworld_simserver STATIC
   Simulation.cpp
   Server.cpp
 )
+fetchworld_expose(fetchworld_simserver simserver)
 target_link_libraries(fetchworld_simserver
   PUBLIC fetchworld_common PkgConfig::ODE
   PRIVATE fetchworld_warnings)
 
 add_executable(simserver main.cpp)
 target_link_libraries(simserver PRIVATE fetchworld_simserver fetchworld_warnings)
+
+install(TARGETS simserver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

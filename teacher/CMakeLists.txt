@@ -4,12 +4,13 @@ add_library(fetchworld_teacher STATIC
   TeacherBot.cpp
   ScriptedDemo.cpp
 )
+fetchworld_expose(fetchworld_teacher teacher)
 target_link_libraries(fetchworld_teacher PUBLIC fetchworld_common PRIVATE fetchworld_warnings)
-target_compile_definitions(fetchworld_teacher PUBLIC
-  FETCHWORLD_CURRICULA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/curricula")
 
 add_executable(scripted-demo scripted_demo_main.cpp)
 target_link_libraries(scripted-demo PRIVATE fetchworld_teacher fetchworld_warnings)
 
 add_executable(teacher-bot teacher_main.cpp)
 target_link_libraries(teacher-bot PRIVATE fetchworld_teacher fetchworld_warnings)
+
+install(TARGETS teacher-bot scripted-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,6 +4,7 @@
 
 #include "common/Client.h"
 #include "common/CommandLine.h"
+#include "common/DataPaths.h"
 #include "common/ConfigReader.h"
 #include "common/Log.h"
 #include "teacher/ScriptedDemo.h"
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
   po::options_description options("Options");
   addServerOptions(options);
   auto add = options.add_options();
-  add("curriculum", po::value<std::string>()->default_value(FETCHWORLD_CURRICULA_DIR "/fetch.json"),
+  add("curriculum", po::value<std::string>()->default_value(dataFile("curricula/fetch.json")),
       "the teacher's curriculum (JSON)");
   add("seed", po::value<std::uint64_t>(),
       "seed of the teacher's throws (default: the curriculum's)");

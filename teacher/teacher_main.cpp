@@ -11,6 +11,7 @@
 
 #include "common/Client.h"
 #include "common/CommandLine.h"
+#include "common/DataPaths.h"
 #include "common/ConfigReader.h"
 #include "common/Log.h"
 #include "teacher/TeacherBot.h"
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
   po::options_description options("Options");
   addServerOptions(options);
   auto add = options.add_options();
-  add("curriculum", po::value<std::string>()->default_value(FETCHWORLD_CURRICULA_DIR "/fetch.json"),
+  add("curriculum", po::value<std::string>()->default_value(dataFile("curricula/fetch.json")),
       "the curriculum (JSON): stages, throws, timeout, criterion");
   add("seed", po::value<std::uint64_t>(), "seed of the throws (default: the curriculum's)");
   add("log", po::value<std::string>(), "write a line of JSON per episode to this file");

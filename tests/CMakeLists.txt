@@ -6,6 +6,8 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 #define FETCHWORLD_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\"
 #define FETCHWORLD_WORLDS_DIR \"${PROJECT_SOURCE_DIR}/simserver/worlds\"
 #define FETCHWORLD_TEST_DATA_DIR \"${PROJECT_SOURCE_DIR}/tests/data\"
+#define FETCHWORLD_AGENT_DATA_DIR \"${PROJECT_SOURCE_DIR}/agent/data\"
+#define FETCHWORLD_CURRICULA_DIR \"${PROJECT_SOURCE_DIR}/teacher/curricula\"
 ")
 
 # Helpers shared by the integration tests and the benchmarks.
@@ -49,4 +51,9 @@ target_include_directories(bench-reasoning PRIVATE ${CMAKE_CURRENT_BINARY_DIR} s
 target_link_libraries(bench-reasoning PRIVATE fetchworld_agent fetchworld_warnings)
 
 add_executable(bench-perception bench/bench_perception.cpp)
+target_include_directories(bench-perception PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(bench-perception PRIVATE fetchworld_agent fetchworld_simserver fetchworld_warnings)
+
+# The installed tree works on its own (scripted: it runs cmake --install).
+add_test(NAME "install: the installed binaries play fetch on their installed data"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed-tree-test.sh ${PROJECT_BINARY_DIR})

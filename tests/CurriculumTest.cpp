@@ -1,6 +1,7 @@
 // Tests teacher/Curriculum: the fetch curriculum file and errors in curricula.
 #include <catch2/catch.hpp>
 
+#include "TestPaths.h"
 #include "common/ConfigReader.h"
 #include "teacher/Curriculum.h"
 

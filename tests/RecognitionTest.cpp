@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "TestPaths.h"
 #include "agent/events/EventStore.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"

@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "TestPaths.h"
 #include "agent/events/EventStore.h"
 #include "agent/mining/SchematicMiner.h"
 #include "agent/pln/TrajectoryPrinter.h"

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "TestPaths.h"
 #include "ServerProcess.h"
 #include "common/Client.h"
 #include "common/Frame.h"

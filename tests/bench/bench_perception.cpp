@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "TestPaths.h"
 #include "agent/events/EventStore.h"
 #include "agent/mining/SchematicMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
