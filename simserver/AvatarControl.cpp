@@ -78,6 +78,15 @@ void World::Impl::carry(int a) {
   dBodySetAngularVel(objects[o].body, 0, 0, 0);
 }
 
+bool World::Impl::blocked(Action& act, double distance_left) const {
+  if (distance_left < act.best_distance - kProgressEpsilon) {
+    act.best_distance = distance_left;
+    act.best_time = time;
+    return false;
+  }
+  return time - act.best_time > spec.actions.blocked_after;
+}
+
 void World::Impl::driveAvatars() {
   for (std::size_t i = 0; i < avatars.size(); ++i) driveAvatar(static_cast<int>(i));
 }
@@ -125,10 +134,7 @@ void World::Impl::driveAvatar(int a) {
         // Slow down near the goal so that the last step does not overshoot.
         speed = std::min(speed, (dist - arrive) / dt() * 0.5 + 0.05);
       }
-      if (dist < act.best_distance - kProgressEpsilon) {
-        act.best_distance = dist;
-        act.best_time = time;
-      } else if (time - act.best_time > spec.actions.blocked_after) {
+      if (blocked(act, dist)) {
         finish(a, ActionState::kFailed, FailReason::kBlocked);
         speed = 0;
         break;
@@ -148,11 +154,7 @@ void World::Impl::driveAvatar(int a) {
         break;
       }
       speed = std::clamp(left / dt() * 0.5, -s.speed, s.speed);
-      const double dist = std::abs(left);
-      if (dist < act.best_distance - kProgressEpsilon) {
-        act.best_distance = dist;
-        act.best_time = time;
-      } else if (time - act.best_time > spec.actions.blocked_after) {
+      if (blocked(act, std::abs(left))) {
         finish(a, ActionState::kFailed, FailReason::kBlocked);
         speed = 0;
       }

@@ -113,6 +113,9 @@ struct World::Impl {
   void finish(int a, ActionState state, FailReason reason = FailReason::kNone);
   // Starts a persistent action, cancelling the running one.
   void begin(int a, Action action);
+  // Whether a goto or step made no progress for blocked_after seconds;
+  // records progress (distance_left lower than the best by kProgressEpsilon).
+  bool blocked(Action& act, double distance_left) const;
   void driveAvatars();
   void driveAvatar(int a);
   // Energy and carried objects after a step.

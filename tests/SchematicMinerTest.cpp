@@ -84,6 +84,17 @@ MinerOptions schematic() {
   return o;
 }
 
+// Rewards only, with the thresholds that make a pattern surprising.
+MinerOptions surprising() {
+  MinerOptions o = schematic();
+  o.targets = {"Reward"};
+  o.min_count = 10;
+  o.min_z = 3;
+  o.min_gain = 0.2;
+  o.min_lift = 2;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("a drop near T is rewarded only while holding X; the state takes no credit") {
@@ -209,12 +220,7 @@ TEST_CASE("with a half-life, a reward that stopped coming stops being promised")
 
 TEST_CASE(
     "a planted Context & Action pattern is mined at its planted rate with rising confidence") {
-  MinerOptions o = schematic();
-  o.targets = {"Reward"};
-  o.min_count = 10;
-  o.min_z = 3;
-  o.min_gain = 0.2;
-  o.min_lift = 2;
+  MinerOptions o = surprising();
   o.latency = 0;
   Timeline w(o);
   const Handle ctx = w.state("near", "T"), act = w.tryOf("drop", "X"), reward = w.reward();
@@ -270,12 +276,7 @@ TEST_CASE(
 }
 
 TEST_CASE("pure noise yields no implication above the surprisingness thresholds") {
-  MinerOptions o = schematic();
-  o.targets = {"Reward"};
-  o.min_count = 10;
-  o.min_z = 3;
-  o.min_gain = 0.2;
-  o.min_lift = 2;
+  MinerOptions o = surprising();
   Timeline w(o);
   std::vector<Handle> atoms;
   for (const char* a : {"goto", "lift", "drop", "bark"}) atoms.push_back(w.tryOf(a, "X"));
