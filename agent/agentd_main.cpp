@@ -15,8 +15,8 @@
 #include "agent/control/AgentMind.h"
 #include "common/Client.h"
 #include "common/CommandLine.h"
-#include "common/DataPaths.h"
 #include "common/ConfigReader.h"
+#include "common/DataPaths.h"
 #include "common/Log.h"
 
 namespace po = boost::program_options;
@@ -68,7 +68,14 @@ int main(int argc, char** argv) {
     const double save_period =
         vm.count("save-period") ? vm["save-period"].as<double>() : config.save_period;
     agent::AgentMind mind(std::move(config), vm["seed"].as<std::uint64_t>());
-    if (vm.count("load")) mind.load(vm["load"].as<std::string>());
+    if (vm.count("load")) {
+      try {
+        mind.load(vm["load"].as<std::string>());
+      } catch (const std::runtime_error& e) {
+        FW_LOG(kError, "agentd") << "--load: " << e.what();
+        return kExitUsage;  // a bad input file, as the README promises
+      }
+    }
     Client client;
     client.connect(vm["host"].as<std::string>(), *port);
     const wire::Welcome welcome = client.hello(wire::ROLE_AGENT, "agentd");
@@ -83,7 +90,11 @@ int main(int argc, char** argv) {
       try {
         env = client.receive(std::chrono::milliseconds(500));
       } catch (const ClientError& e) {
-        FW_LOG(kInfo, "agentd") << "server gone: " << e.what();
+        // The world went away under the agent: not a success.
+        if (!g_stop) {
+          FW_LOG(kError, "agentd") << "server gone: " << e.what();
+          status = kExitFailure;
+        }
         break;
       }
       if (!env) continue;

@@ -107,6 +107,22 @@ double ConfigReader::number(const std::string& key, double fallback) const {
   return has(key) ? number(key) : fallback;
 }
 
+std::int64_t ConfigReader::whole(const std::string& key, std::int64_t low,
+                                 std::int64_t high) const {
+  const auto& v = at(key);
+  const double d = v.is_number() ? v.get<double>() : std::nan("");
+  if (!(d >= static_cast<double>(low) && d <= static_cast<double>(high)) || d != std::floor(d)) {
+    fail(key,
+         "expected a whole number from " + std::to_string(low) + " to " + std::to_string(high));
+  }
+  return static_cast<std::int64_t>(d);
+}
+
+std::int64_t ConfigReader::whole(const std::string& key, std::int64_t fallback, std::int64_t low,
+                                 std::int64_t high) const {
+  return has(key) ? whole(key, low, high) : fallback;
+}
+
 bool ConfigReader::boolean(const std::string& key, bool fallback) const {
   if (!has(key)) return fallback;
   const auto& v = at(key);

@@ -2,6 +2,7 @@
 // Reading JSON data files with errors that name the file, the field and what
 // was expected, e.g. "world.json: objects[2].mass: expected a positive number".
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,10 @@ class ConfigReader {
   std::string string(const std::string& key, const std::string& fallback) const;
   double number(const std::string& key) const;
   double number(const std::string& key, double fallback) const;
+  // A whole number in [low, high]: 2.5 or 1e30 where a count is meant is an error.
+  std::int64_t whole(const std::string& key, std::int64_t low, std::int64_t high) const;
+  std::int64_t whole(const std::string& key, std::int64_t fallback, std::int64_t low,
+                     std::int64_t high) const;
   bool boolean(const std::string& key, bool fallback) const;
   Eigen::Vector3d vec3(const std::string& key) const;
   Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& fallback) const;

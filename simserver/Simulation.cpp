@@ -32,7 +32,7 @@ struct Simulation::Client {
   std::uint64_t last_frame_sent = 0;
   std::uint64_t answered_frame = 0;
   bool awaiting_answer = false;
-  bool warned_slow = false;
+  bool absent = false;  // missed the lockstep timeout: not waited for until it answers
 };
 
 struct Simulation::Incoming {
@@ -175,11 +175,7 @@ bool Simulation::holdTurnEnd(Incoming& item) {
   }
   auto it = clients_.find(item.client);
   if (it == clients_.end() || !it->second->welcomed) return false;
-  Client& c = *it->second;
-  if (c.awaiting_answer) {
-    c.awaiting_answer = false;
-    c.answered_frame = c.last_frame_sent;
-  }
+  answered(*it->second);
   held_.push_back(std::move(item));
   return true;
 }
@@ -287,7 +283,16 @@ void Simulation::handleCommand(Client& c, const wire::Envelope& e) {
     world_->noteAction(c.avatar, findCommand(command.action_case())->name);
   }
   reply(c, e.request_id(), result);
-  if (!command.more() && c.awaiting_answer) {
+  if (!command.more()) answered(c);
+}
+
+void Simulation::answered(Client& c) {
+  if (c.absent) {
+    FW_LOG(kInfo, "sim") << "client " << c.id << " '" << c.name
+                         << "' answers again; lockstep waits for it";
+    c.absent = false;
+  }
+  if (c.awaiting_answer) {
     c.awaiting_answer = false;
     c.answered_frame = c.last_frame_sent;
   }
@@ -403,7 +408,7 @@ bool Simulation::gatesOpen(bool& timed_out) const {
   if (!options_.lockstep) return true;
   bool all = true;
   for (const auto& [id, c] : clients_) {
-    if (isController(*c) && c->awaiting_answer) all = false;
+    if (isController(*c) && c->awaiting_answer && !c->absent) all = false;
   }
   if (all) return true;
   if (options_.lockstep_timeout > 0 &&
@@ -499,11 +504,11 @@ void Simulation::run() {
     if (timed_out) {
       ++live_.lockstep_timeouts;
       for (auto& [id, c] : clients_) {
-        if (isController(*c) && c->awaiting_answer && !c->warned_slow) {
+        if (isController(*c) && c->awaiting_answer && !c->absent) {
           FW_LOG(kWarn, "sim") << "client " << id << " '" << c->name << "' did not answer frame "
                                << c->last_frame_sent << " within " << options_.lockstep_timeout
-                               << " s; the world moves on";
-          c->warned_slow = true;
+                               << " s: absent, the world no longer waits for it";
+          c->absent = true;
         }
       }
     }

@@ -22,10 +22,12 @@
 namespace fetchworld::sim {
 
 struct SimulationOptions {
-  double speed = 1.0;           // multiples of real time; 0 runs as fast as possible
-  bool lockstep = false;        // advance only when every agent and teacher answered
-  int wait_clients = 0;         // agents and teachers to wait for before the world starts
-  double lockstep_timeout = 0;  // wall seconds to wait for an answer; 0 waits forever
+  double speed = 1.0;     // multiples of real time; 0 runs as fast as possible
+  bool lockstep = false;  // advance only when every agent and teacher answered
+  int wait_clients = 0;   // agents and teachers to wait for before the world starts
+  // Wall seconds to wait for a lockstep answer; a client that takes longer is
+  // absent, and not waited for again until it answers. 0 waits forever.
+  double lockstep_timeout = 2.0;
   std::uint64_t seed = 1;
   double duration = 0;  // simulated seconds, then stop; 0 runs until stopped
 };
@@ -90,6 +92,8 @@ class Simulation {
   void advance();
   bool gatesOpen(bool& timed_out) const;
   bool isController(const Client& client) const;
+  // A controller ended its turn.
+  void answered(Client& client);
 
   const WorldSpec spec_;
   SimulationOptions options_;

@@ -215,7 +215,10 @@ void World::Impl::event(WorldEvent::Kind kind, int actor, int object, const Eige
   events.push_back(std::move(e));
 }
 
-void World::Impl::resetNonFinite() {
+void World::Impl::keepInWorld() {
+  // Beyond the walls' outer faces (with a margin), or below the floor.
+  const double bx = spec.room.size.x() / 2 + spec.room.wall_thickness + 0.5;
+  const double by = spec.room.size.y() / 2 + spec.room.wall_thickness + 0.5;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const dReal* p = dBodyGetPosition(objects[i].body);
     const dReal* v = dBodyGetLinearVel(objects[i].body);
@@ -231,6 +234,14 @@ void World::Impl::resetNonFinite() {
       FW_LOG(kWarn, "world") << "object '" << objects[i].spec->name
                              << "' became non-finite; reset to its start pose";
       resetObjectPose(static_cast<int>(i));
+    } else if (std::abs(p[0]) > bx || std::abs(p[1]) > by || p[2] < -1.0) {
+      // A throw cleared the wall: the object comes back, as a person would bring it.
+      ++counters.strays_returned;
+      FW_LOG(kInfo, "world") << "object '" << objects[i].spec->name
+                             << "' left the room; put back at its start pose";
+      resetObjectPose(static_cast<int>(i));
+      event(WorldEvent::Kind::kPlaced, -1, static_cast<int>(i),
+            objectPosition(static_cast<int>(i)));
     }
   }
   for (std::size_t i = 0; i < avatars.size(); ++i) {
@@ -291,7 +302,7 @@ void World::step() {
   ++m.steps;
   m.time = static_cast<double>(m.steps) * m.dt();
   m.afterStep();
-  m.resetNonFinite();
+  m.keepInWorld();
 }
 
 void World::advancePercept() {

@@ -95,8 +95,9 @@ struct World::Impl {
   Eigen::Vector3d avatarPosition(int a) const { return toEigen(dBodyGetPosition(avatars[a].body)); }
   Eigen::Vector3d objectPosition(int o) const { return toEigen(dBodyGetPosition(objects[o].body)); }
   Eigen::Vector3d forward(int a) const;
-  // A body that blew up numerically goes back to its start pose.
-  void resetNonFinite();
+  // A body that blew up numerically, or an object that left the room, goes
+  // back to its start pose.
+  void keepInWorld();
   void event(WorldEvent::Kind kind, int actor, int object, const Eigen::Vector3d& where,
              const std::string& text = "", double value = 0);
 

@@ -105,6 +105,7 @@ struct BodyState {
 struct WorldCounters {
   std::uint64_t step_failures = 0;     // dWorldQuickStep reported an allocation failure
   std::uint64_t nonfinite_resets = 0;  // a body blew up and was put back to its start pose
+  std::uint64_t strays_returned = 0;   // an object left the room and was put back
 };
 
 }  // namespace fetchworld::sim

@@ -20,8 +20,10 @@ int main(int argc, char** argv) {
       "lockstep", "advance one percept period only when every agent and teacher has answered")(
       "wait-clients", po::value<int>()->default_value(0),
       "keep the world paused until this many agents and teachers have joined")(
-      "lockstep-timeout", po::value<double>()->default_value(0),
-      "wall seconds to wait for a lockstep answer before moving on; 0 waits forever")(
+      "lockstep-timeout",
+      po::value<double>()->default_value(sim::SimulationOptions{}.lockstep_timeout),
+      "wall seconds to wait for a lockstep answer; a client that takes longer is absent and not "
+      "waited for until it answers again; 0 waits forever")(
       "seed", po::value<std::uint64_t>()->default_value(1), "seed for repeatable runs")(
       "duration", po::value<double>()->default_value(0),
       "simulated seconds to run, then exit; 0 runs until SIGINT or SIGTERM")(
@@ -96,7 +98,8 @@ int main(int argc, char** argv) {
                           {"lockstep_timeouts", s.lockstep_timeouts},
                           {"clients_seen", s.clients_seen},
                           {"step_failures", s.world.step_failures},
-                          {"nonfinite_resets", s.world.nonfinite_resets}};
+                          {"nonfinite_resets", s.world.nonfinite_resets},
+                          {"strays_returned", s.world.strays_returned}};
       std::cout << j.dump() << std::endl;
     }
     return kExitOk;

@@ -39,9 +39,8 @@ Curriculum Curriculum::parse(const std::string& json_text, const std::string& so
   Curriculum c;
   c.object = r.string("object", c.object);
   c.cue = r.string("cue", c.cue);
-  const double seed = r.number("seed", 1);
-  if (seed < 0) r.fail("seed", "expected a non-negative whole number");
-  c.seed = static_cast<std::uint64_t>(seed);
+  // Up to 2^53: every such seed is exact in JSON's doubles.
+  c.seed = static_cast<std::uint64_t>(r.whole("seed", 1, 0, std::int64_t{1} << 53));
   if (auto t = r.optionalChild("throw")) {
     t->allowOnly({"speed", "yaw_spread", "elevation"});
     if (t->has("speed")) {
@@ -65,8 +64,7 @@ Curriculum Curriculum::parse(const std::string& json_text, const std::string& so
     s.allowOnly({"name", "episodes", "reward", "implication", "sequence"});
     Stage stage;
     stage.name = s.string("name");
-    stage.episodes = static_cast<int>(s.number("episodes"));
-    if (stage.episodes < 1) s.fail("episodes", "expected at least 1");
+    stage.episodes = static_cast<int>(s.whole("episodes", 1, 1000000));
     stage.reward = s.number("reward", stage.reward);
     stage.implication = s.string("implication", "");
     if (!s.has("sequence") || !s.json().at("sequence").is_array() ||
@@ -84,8 +82,9 @@ Curriculum Curriculum::parse(const std::string& json_text, const std::string& so
   if (c.stages.empty()) r.fail("stages", "expected at least one stage");
   if (auto k = r.optionalChild("criterion")) {
     k->allowOnly({"successes", "of_last"});
-    c.criterion_successes = static_cast<int>(k->number("successes", c.criterion_successes));
-    c.criterion_window = static_cast<int>(k->number("of_last", c.criterion_window));
+    c.criterion_successes =
+        static_cast<int>(k->whole("successes", c.criterion_successes, 1, 1000000));
+    c.criterion_window = static_cast<int>(k->whole("of_last", c.criterion_window, 1, 1000000));
     if (c.criterion_window < 1 || c.criterion_successes < 1 ||
         c.criterion_successes > c.criterion_window) {
       k->fail("successes", "expected 1 <= successes <= of_last");

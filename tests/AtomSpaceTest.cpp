@@ -77,6 +77,16 @@ TEST_CASE("Atomese parse errors name the line and column") {
   CHECK_THROWS_WITH(readAtomese(s, "(ListLink)", "kb.scm"),
                     "kb.scm:1:2: a link needs at least one outgoing atom");
   CHECK_THROWS_WITH(loadAtomeseFile(s, "/no/such.scm"), Catch::StartsWith("/no/such.scm"));
+  CHECK_THROWS_WITH(readAtomese(s, "(ConceptNode \"a\" (stv nan nan))", "kb.scm"),
+                    "kb.scm:1:23: stv strength and confidence must be in [0, 1]");
+  CHECK_THROWS_WITH(loadAtomeseFile(s, "/tmp"), "/tmp: is a directory, not an Atomese file");
+  // 50,000 nested links once overflowed the stack (SIGSEGV).
+  std::string deep;
+  for (int i = 0; i < 50000; ++i) deep += "(ListLink ";
+  deep += "(ConceptNode \"x\")";
+  deep += std::string(50000, ')');
+  CHECK_THROWS_WITH(readAtomese(s, deep, "deep.scm"),
+                    "deep.scm:1:10002: atoms nested deeper than 1000 levels");
 }
 
 TEST_CASE("dumping and reloading 10,000 atoms gives the same atoms and truth values") {

@@ -35,6 +35,7 @@ add_executable(fetchworld_tests
   AgentConfigTest.cpp
   CurriculumTest.cpp
   AgentLearningTest.cpp
+  AgentProcessTest.cpp
   FetchAcceptanceTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE

@@ -40,4 +40,14 @@ TEST_CASE("curriculum mistakes name the file and the field") {
           R"({"criterion": {"successes": 11, "of_last": 10}, "stages": [{"name": "s", "episodes": 1, "sequence": ["holding x"]}]})",
           "c.json"),
       "c.json: criterion.successes: expected 1 <= successes <= of_last");
+  // Counts and seeds are whole numbers a double represents exactly.
+  CHECK_THROWS_WITH(
+      Curriculum::parse(
+          R"({"stages": [{"name": "s", "episodes": 2.5, "sequence": ["holding x"]}]})", "c.json"),
+      "c.json: stages[0].episodes: expected a whole number from 1 to 1000000");
+  CHECK_THROWS_WITH(
+      Curriculum::parse(
+          R"({"seed": 1e30, "stages": [{"name": "s", "episodes": 1, "sequence": ["holding x"]}]})",
+          "c.json"),
+      "c.json: seed: expected a whole number from 0 to 9007199254740992");
 }

@@ -81,3 +81,25 @@ TEST_CASE("the same seed gives the same trajectory") {
   moved.step();
   CHECK(moved.stateHash() != reference);
 }
+
+TEST_CASE("a throw that clears the wall brings the object back into the room") {
+  // 12 of 16 legal throws at 10 or 30 m/s, 45 degrees up, once left the world for good.
+  sim::World world(test::roomWith(test::kBallAt(2, 0, 0.1), true), 1);
+  const int teacher = world.findAvatar("teacher");
+  const int ball = world.findObject("ball");
+  for (double speed : {10.0, 30.0}) {
+    REQUIRE(world.throwObject(teacher, "ball", Vector3d(1, 0, 1), speed, 1).accepted());
+    world.takeEvents();
+    for (int i = 0; i < 1000; ++i) world.step();  // 10 s
+    const Vector3d p = world.objectState(ball).position;
+    INFO("speed " << speed << ": ball at " << p.transpose());
+    CHECK(std::abs(p.x()) < 5);
+    CHECK(std::abs(p.y()) < 5);
+    CHECK(p.z() > 0);
+    const auto events = world.takeEvents();
+    REQUIRE_FALSE(events.empty());
+    CHECK(events.back().kind == sim::WorldEvent::Kind::kPlaced);
+    CHECK(events.back().object == "ball");
+  }
+  CHECK(world.counters().strays_returned == 2);
+}

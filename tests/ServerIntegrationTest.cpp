@@ -5,8 +5,8 @@
 #include <chrono>
 #include <thread>
 
-#include "TestPaths.h"
 #include "ServerProcess.h"
+#include "TestPaths.h"
 #include "common/Client.h"
 #include "common/Frame.h"
 #include "teacher/ScriptedDemo.h"
@@ -308,6 +308,44 @@ TEST_CASE("lockstep: the world waits for every agent's answer", "[integration]")
   const wire::Percept second = nextPercept(agent);
   CHECK(second.frame() == first.frame() + 1);
   CHECK(second.time() == Approx(first.time() + 0.1));
+}
+
+TEST_CASE("lockstep: a silent teacher is absent after the timeout and stalls nobody",
+          "[integration]") {
+  // The default --lockstep-timeout (2 s): a teacher that says Hello and then
+  // never answers once stopped the world for good.
+  ServerProcess server({"--lockstep", "--speed", "max", "--lockstep-timeout", "0.5"});
+  Client teacher, agent;
+  join(teacher, server, wire::ROLE_TEACHER, "silent");
+  join(agent, server, wire::ROLE_AGENT, "agent");
+  std::uint64_t frame = nextPercept(agent).frame();
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < 20; ++i) {
+    agent.send(waitCommand());
+    const std::uint64_t next = nextPercept(agent).frame();
+    CHECK(next == frame + 1);
+    frame = next;
+  }
+  // Only the first frame waited for the teacher; the other 19 went at the agent's pace.
+  CHECK(std::chrono::steady_clock::now() - start < 3s);
+  // Once it answers, it is waited for again: the agent's answer alone is not enough.
+  teacher.send(waitCommand());
+  agent.send(waitCommand());
+  frame = nextPercept(agent).frame();
+  agent.send(waitCommand());
+  auto e = agent.receive(200ms);
+  CHECK_FALSE((e && e->has_percept()));
+  CHECK(nextPercept(agent).frame() == frame + 1);  // until it is absent again
+}
+
+TEST_CASE("simserver's default lockstep timeout is a safe one", "[integration]") {
+  ServerProcess server({"--lockstep", "--speed", "max"});
+  Client teacher, agent;
+  join(teacher, server, wire::ROLE_TEACHER, "silent");
+  join(agent, server, wire::ROLE_AGENT, "agent");
+  const std::uint64_t first = nextPercept(agent).frame();
+  agent.send(waitCommand());
+  CHECK(nextPercept(agent, 10000ms).frame() == first + 1);  // after at most the timeout
 }
 
 TEST_CASE("lockstep: a frame's commands apply in avatar order, whoever sends first",

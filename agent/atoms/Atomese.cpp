@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -171,7 +172,7 @@ class Parser {
     const int line = line_, column = column_;
     const double s = numberValue();
     const double c = numberValue();
-    if (s < 0 || s > 1 || c < 0 || c > 1) {
+    if (!(s >= 0 && s <= 1 && c >= 0 && c <= 1)) {  // NaN fails too
       throw AtomeseError(source_, line, column, "stv strength and confidence must be in [0, 1]");
     }
     expect(')');
@@ -181,6 +182,18 @@ class Parser {
   Handle parseAtom() {
     expect('(');
     const int line = line_, column = column_;
+    // Deep nesting would exhaust the stack: no knowledge base needs it.
+    if (depth_ >= kMaxDepth) {
+      throw AtomeseError(source_, line, column,
+                         "atoms nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
+    ++depth_;
+    const Handle h = parseAtomBody(line, column);
+    --depth_;
+    return h;
+  }
+
+  Handle parseAtomBody(int line, int column) {
     const std::string name = symbol();
     if (name == "stv") fail("a truth value must be inside an atom");
     const auto type = typeFromName(name);
@@ -231,7 +244,9 @@ class Parser {
   AtomSpace& space_;
   const std::string& text_;
   const std::string& source_;
+  static constexpr int kMaxDepth = 1000;
   std::size_t at_ = 0;
+  int depth_ = 0;
   int line_ = 1;
   int column_ = 1;
 };
@@ -261,6 +276,10 @@ std::vector<Handle> readAtomese(AtomSpace& space, const std::string& text,
 }
 
 std::vector<Handle> loadAtomeseFile(AtomSpace& space, const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw std::runtime_error(path + ": is a directory, not an Atomese file");
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the file");
   std::stringstream text;

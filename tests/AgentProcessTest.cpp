@@ -1,0 +1,46 @@
+// agentd as a process: how it ends on bad input files and when the world goes
+// away (the exit codes the README promises: 1 failure, 2 bad usage or input).
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "ChildProcess.h"
+#include "ServerProcess.h"
+#include "TestPaths.h"
+
+using namespace fetchworld;
+
+namespace {
+// The exit status of `child` once it has ended by itself, or -1000 after `seconds`.
+int exitWithin(test::ChildProcess& child, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (!child.running()) return child.stop();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return -1000;
+}
+}  // namespace
+
+TEST_CASE("agentd exits 2 for a bad --load file and 1 when the server dies under it",
+          "[integration]") {
+  test::ServerProcess server;
+  const std::string port = std::to_string(server.port());
+  const std::string bad = "/tmp/fetchworld-bad-" + std::to_string(getpid()) + ".scm";
+  std::ofstream(bad) << "(ConceptNode \"a\" (stv nan nan))\n";
+  for (const std::string& file : {bad, std::string("/tmp"), std::string("/no/such/file.scm")}) {
+    INFO(file);
+    test::ChildProcess agent({FETCHWORLD_AGENTD_EXE, "--port", port, "--load", file});
+    CHECK(exitWithin(agent, 20) == 2);
+  }
+  std::remove(bad.c_str());
+
+  test::ChildProcess agent({FETCHWORLD_AGENTD_EXE, "--port", port});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  REQUIRE(agent.running());
+  server.stop();
+  CHECK(exitWithin(agent, 20) == 1);
+}
