@@ -29,6 +29,9 @@ nlohmann::json ConfigReader::parseText(const std::string& text, const std::strin
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(source, "", std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. a number out of range (1e999)
+    throw ConfigError(source, "", std::string("not usable JSON: ") + e.what());
   }
 }
 

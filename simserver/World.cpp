@@ -131,15 +131,15 @@ void World::Impl::build() {
     dMass m;
     switch (o.shape) {
       case Shape::kSphere:
-        b.geom = dCreateSphere(space, o.radius);
+        b.geom = dCreateSphere(nullptr, o.radius);
         dMassSetSphereTotal(&m, o.mass, o.radius);
         break;
       case Shape::kCylinder:
-        b.geom = dCreateCylinder(space, o.radius, o.length);
+        b.geom = dCreateCylinder(nullptr, o.radius, o.length);
         dMassSetCylinderTotal(&m, o.mass, 3, o.radius, o.length);
         break;
       case Shape::kBox:
-        b.geom = dCreateBox(space, o.box_size.x(), o.box_size.y(), o.box_size.z());
+        b.geom = dCreateBox(nullptr, o.box_size.x(), o.box_size.y(), o.box_size.z());
         dMassSetBoxTotal(&m, o.mass, o.box_size.x(), o.box_size.y(), o.box_size.z());
         break;
     }
@@ -150,6 +150,12 @@ void World::Impl::build() {
     // Bounds that no real throw reaches, so that a bad contact cannot spin a body to infinity.
     dBodySetMaxAngularSpeed(b.body, kMaxAngularSpeed);
     resetObjectPose(static_cast<int>(i));
+    // Into the quadtree where it stands: a geom added at the origin and moved
+    // later is found and removed by a linear search in the root block at the
+    // first collision pass, which made start-up quadratic in the object count.
+    dReal aabb[6];
+    dGeomGetAABB(b.geom, aabb);
+    dSpaceAdd(space, b.geom);
   }
 
   avatars.resize(spec.avatars.size());

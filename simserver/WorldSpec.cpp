@@ -1,7 +1,9 @@
 #include "simserver/WorldSpec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <unordered_map>
 
 #include "common/ConfigReader.h"
 
@@ -23,9 +25,15 @@ double positive(const ConfigReader& r, const std::string& key, double fallback) 
   return v;
 }
 
-double requiredPositive(const ConfigReader& r, const std::string& key) {
+// Sizes and masses ODE can integrate (a sphere of 1e-300 m fails ODE's mass
+// check); the error messages below spell these out.
+constexpr double kMinSize = 0.001, kMaxSize = 1000, kMinMass = 1e-6, kMaxMass = 1e6;
+
+double extent(const ConfigReader& r, const std::string& key) {
   const double v = r.number(key);
-  if (!(v > 0)) r.fail(key, "expected a positive number, got " + std::to_string(v));
+  if (!(v >= kMinSize && v <= kMaxSize)) {
+    r.fail(key, "expected metres from 0.001 to 1000, got " + std::to_string(v));
+  }
   return v;
 }
 
@@ -129,17 +137,22 @@ ObjectSpec parseObject(const ConfigReader& r) {
   const std::string shape = r.choice("shape", {"sphere", "box", "cylinder"});
   if (shape == "sphere") {
     o.shape = Shape::kSphere;
-    o.radius = requiredPositive(r, "radius");
+    o.radius = extent(r, "radius");
   } else if (shape == "cylinder") {
     o.shape = Shape::kCylinder;
-    o.radius = requiredPositive(r, "radius");
-    o.length = requiredPositive(r, "length");
+    o.radius = extent(r, "radius");
+    o.length = extent(r, "length");
   } else {
     o.shape = Shape::kBox;
     o.box_size = r.vec3("size");
-    if (!(o.box_size.minCoeff() > 0)) r.fail("size", "expected three positive extents");
+    if (!(o.box_size.minCoeff() >= kMinSize && o.box_size.maxCoeff() <= kMaxSize)) {
+      r.fail("size", "expected three extents from 0.001 to 1000 m");
+    }
   }
-  o.mass = positive(r, "mass", o.mass);
+  o.mass = r.number("mass", o.mass);
+  if (!(o.mass >= kMinMass && o.mass <= kMaxMass)) {
+    r.fail("mass", "expected kilograms from 1e-06 to 1e+06");
+  }
   o.colour = colour(r, "colour", o.colour);
   o.friction = r.number("friction", o.friction);
   if (o.friction < 0) r.fail("friction", "expected a non-negative number");
@@ -201,15 +214,58 @@ void checkOverlaps(const WorldSpec& w, const ConfigReader& r) {
     const AvatarSpec& a = w.avatars[i];
     all.push_back({"avatars[" + std::to_string(i) + "]", bounds(a.position, a.size, a.yaw)});
   }
+  if (all.empty()) return;
+  // A uniform grid over the floor plan, cells twice the median footprint:
+  // only what shares a cell is compared, so that start-up stays linear in
+  // the number of things. A thing that spans very many cells is compared
+  // with everything instead.
+  std::vector<double> footprints;
+  for (const auto& [name, b] : all) footprints.push_back((b.high - b.low).head<2>().maxCoeff());
+  std::nth_element(footprints.begin(), footprints.begin() + footprints.size() / 2,
+                   footprints.end());
+  const double cell = std::max(0.05, 2 * footprints[footprints.size() / 2]);
+  constexpr std::int64_t kMaxCells = 4096;
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
+  std::vector<std::size_t> large;
+  auto overlap = [&](const Bounds& a, const Bounds& b) {
+    return (a.low.array() < b.high.array() - kSlack).all() &&
+           (b.low.array() < a.high.array() - kSlack).all();
+  };
+  std::vector<std::size_t> candidates;
   for (std::size_t i = 0; i < all.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      const Bounds& a = all[i].second;
-      const Bounds& b = all[j].second;
-      if ((a.low.array() < b.high.array() - kSlack).all() &&
-          (b.low.array() < a.high.array() - kSlack).all()) {
+    const Bounds& a = all[i].second;
+    const auto x0 = static_cast<std::int64_t>(std::floor(a.low.x() / cell));
+    const auto x1 = static_cast<std::int64_t>(std::floor(a.high.x() / cell));
+    const auto y0 = static_cast<std::int64_t>(std::floor(a.low.y() / cell));
+    const auto y1 = static_cast<std::int64_t>(std::floor(a.high.y() / cell));
+    const bool is_large = (x1 - x0 + 1) * (y1 - y0 + 1) > kMaxCells;
+    candidates = large;
+    if (is_large) {
+      for (std::size_t j = 0; j < i; ++j) candidates.push_back(j);
+    } else {
+      for (std::int64_t x = x0; x <= x1; ++x) {
+        for (std::int64_t y = y0; y <= y1; ++y) {
+          if (auto it = grid.find(x * 4294967311LL + y); it != grid.end()) {
+            candidates.insert(candidates.end(), it->second.begin(), it->second.end());
+          }
+        }
+      }
+    }
+    // The earliest thing it overlaps, as a pairwise scan would report it.
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    for (std::size_t j : candidates) {
+      if (overlap(a, all[j].second)) {
         throw ConfigError(r.file(), all[i].first + ".position",
                           "overlaps " + all[j].first + " at the start");
       }
+    }
+    if (is_large) {
+      large.push_back(i);
+      continue;
+    }
+    for (std::int64_t x = x0; x <= x1; ++x) {
+      for (std::int64_t y = y0; y <= y1; ++y) grid[x * 4294967311LL + y].push_back(i);
     }
   }
 }

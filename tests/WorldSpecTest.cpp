@@ -39,7 +39,7 @@ TEST_CASE("world-file errors name the file, the field and what was expected") {
       WorldSpec::parse(
           world(R"([{"name": "b", "shape": "sphere", "radius": -1, "position": [0,0,0]}])"),
           "w.json"),
-      Contains("w.json: objects[0].radius: expected a positive number"));
+      Contains("w.json: objects[0].radius: expected metres from 0.001 to 1000, got -1.000000"));
   CHECK_THROWS_WITH(
       WorldSpec::parse(
           world(R"([{"name": "b", "shape": "box", "size": [1,1], "position": [0,0,0]}])"),
@@ -127,4 +127,64 @@ TEST_CASE("the solver and contact constants come from the world file, with defau
                     "w.json: physics.iterations: expected at most 1000 solver iterations per step");
   CHECK_THROWS_WITH(WorldSpec::parse(with(R"({"contact_surface_layer": -1})"), "w.json"),
                     "w.json: physics.contact_surface_layer: expected metres from 0 to 0.1");
+}
+
+TEST_CASE("world files ODE could not integrate, or JSON numbers out of range, are refused") {
+  const auto with = [](const std::string& object) {
+    return R"({"room": {"size": [10, 10]}, "objects": [)" + object +
+           R"(], "avatars": [{"name": "a", "role": "agent", "position": [0, 0, 0.25]}]})";
+  };
+  CHECK_THROWS_WITH(
+      WorldSpec::parse(
+          with(R"({"name": "b", "shape": "sphere", "radius": 1e-300, "position": [2, 2, 0.1]})"),
+          "w.json"),
+      Catch::StartsWith("w.json: objects[0].radius: expected metres from 0.001 to 1000"));
+  CHECK_THROWS_WITH(
+      WorldSpec::parse(
+          with(R"({"name": "b", "shape": "box", "size": [1, 1, 1e-9], "position": [2, 2, 0.5]})"),
+          "w.json"),
+      "w.json: objects[0].size: expected three extents from 0.001 to 1000 m");
+  CHECK_THROWS_WITH(
+      WorldSpec::parse(
+          with(
+              R"({"name": "b", "shape": "sphere", "radius": 0.1, "mass": 1e-300, "position": [2, 2, 0.1]})"),
+          "w.json"),
+      "w.json: objects[0].mass: expected kilograms from 1e-06 to 1e+06");
+  CHECK_THROWS_WITH(
+      WorldSpec::parse(
+          with(R"({"name": "b", "shape": "sphere", "radius": 1e999, "position": [2, 2, 0.1]})"),
+          "w.json"),
+      Catch::StartsWith("w.json: not usable JSON:"));
+}
+
+TEST_CASE("overlap checks find the first overlap among many things") {
+  // Start-up grew quadratically with the object count (80,000 objects took
+  // 3.7 s); the grid check gives the pairwise scan's first overlap.
+  std::string objects;
+  for (int i = 0; i < 400; ++i) {
+    if (i) objects += ",";
+    objects += R"({"name": "o)" + std::to_string(i) +
+               R"(", "shape": "box", "size": [0.1, 0.1, 0.1], "position": [)" +
+               std::to_string(-4.5 + 0.2 * (i % 40)) + "," + std::to_string(-4.5 + 0.2 * (i / 40)) +
+               ",0.05]}";
+  }
+  const auto with = [&](const std::string& extra) {
+    return R"({"room": {"size": [10, 10]}, "objects": [)" + objects + extra +
+           R"(], "avatars": [{"name": "a", "role": "agent", "position": [3, 3, 0.25]}]})";
+  };
+  CHECK(WorldSpec::parse(with(""), "w.json").objects.size() == 400);
+  // Overlaps o41 (x -4.3, y -4.3) and o42: the earlier is named.
+  CHECK_THROWS_WITH(
+      WorldSpec::parse(
+          with(
+              R"(, {"name": "x", "shape": "box", "size": [0.3, 0.1, 0.1], "position": [-4.2, -4.3, 0.05]})"),
+          "w.json"),
+      "w.json: objects[400].position: overlaps objects[41] at the start");
+  // A large thing overlapping everything below it.
+  CHECK_THROWS_WITH(
+      WorldSpec::parse(
+          with(
+              R"(, {"name": "slab", "shape": "box", "size": [9, 9, 0.1], "position": [0, 0, 0.05]})"),
+          "w.json"),
+      "w.json: objects[400].position: overlaps objects[0] at the start");
 }
