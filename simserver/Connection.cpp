@@ -1,5 +1,11 @@
 #include "simserver/Connection.h"
 
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <sys/socket.h>
+
+#include <algorithm>
+
 #include "common/Log.h"
 #include "common/Version.h"
 
@@ -7,19 +13,95 @@ namespace asio = boost::asio;
 
 namespace fetchworld::sim {
 
+namespace {
+using Clock = std::chrono::steady_clock;
+
+// Half-open connections (a peer that vanished without a FIN) end through TCP
+// keepalive: probes after 30 s idle, every 10 s, 3 unanswered ones close it.
+void keepAlive(asio::ip::tcp::socket& socket) {
+  boost::system::error_code ec;
+  socket.set_option(asio::socket_base::keep_alive(true), ec);
+  const int fd = socket.native_handle();
+  const int idle = 30, interval = 10, count = 3;
+  ::setsockopt(fd, IPPROTO_TCP, TCP_KEEPIDLE, &idle, sizeof idle);
+  ::setsockopt(fd, IPPROTO_TCP, TCP_KEEPINTVL, &interval, sizeof interval);
+  ::setsockopt(fd, IPPROTO_TCP, TCP_KEEPCNT, &count, sizeof count);
+}
+
+wire::Error limitError(wire::ErrorCode code, const std::string& message) {
+  wire::Error e;
+  e.set_code(code);
+  e.set_message(message);
+  return e;
+}
+}  // namespace
+
 Connection::Connection(asio::ip::tcp::socket socket, std::uint64_t id, ConnectionLimits limits,
-                       EnvelopeHandler on_envelope, ClosedHandler on_closed)
+                       std::shared_ptr<FrameBudget> budget, EnvelopeHandler on_envelope,
+                       ClosedHandler on_closed)
     : socket_(std::move(socket)),
       id_(id),
       limits_(limits),
       on_envelope_(std::move(on_envelope)),
       on_closed_(std::move(on_closed)),
-      decoder_(limits.max_frame_bytes) {}
+      decoder_(limits.max_frame_bytes),
+      budget_(std::move(budget)),
+      pause_(socket_.get_executor()),
+      watchdog_(socket_.get_executor()) {}
 
 void Connection::start() {
   boost::system::error_code ec;
   socket_.set_option(asio::ip::tcp::no_delay(true), ec);
+  keepAlive(socket_);
+  started_ = refilled_ = Clock::now();
+  tokens_ = limits_.max_envelopes_per_second;
+  watch();
   readMore();
+}
+
+void Connection::watch() {
+  watchdog_.expires_after(std::chrono::seconds(1));
+  watchdog_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
+    if (ec || self->closed_) return;
+    const auto now = Clock::now();
+    const auto seconds = [&](Clock::time_point since) {
+      return std::chrono::duration<double>(now - since).count();
+    };
+    if (self->closing_) {
+      // A client that does not read even its Error is not waited for long.
+      if (seconds(self->closing_since_) > 5.0) {
+        self->close();
+      } else {
+        self->watch();
+      }
+      return;
+    }
+    if (!self->greeted_ && seconds(self->started_) > self->limits_.hello_timeout) {
+      self->sendFatal(limitError(
+          wire::ERROR_TIMEOUT,
+          "no Hello within " + std::to_string(self->limits_.hello_timeout) + " s of connecting"));
+      return;
+    }
+    if (self->decoder_.buffered() > 0 &&
+        seconds(self->partial_since_) > self->limits_.frame_timeout) {
+      self->sendFatal(limitError(wire::ERROR_TIMEOUT,
+                                 "a frame begun " + std::to_string(self->limits_.frame_timeout) +
+                                     " s ago is still not whole"));
+      return;
+    }
+    self->watch();
+  });
+}
+
+void Connection::account() {
+  const std::size_t now = decoder_.buffered();
+  if (now > 0 && accounted_ == 0) partial_since_ = Clock::now();
+  if (now >= accounted_) {
+    budget_->held.fetch_add(now - accounted_, std::memory_order_relaxed);
+  } else {
+    budget_->held.fetch_sub(accounted_ - now, std::memory_order_relaxed);
+  }
+  accounted_ = now;
 }
 
 void Connection::readMore() {
@@ -36,25 +118,59 @@ void Connection::readMore() {
           return;
         }
         self->decoder_.feed({self->buffer_.data(), n});
-        wire::Envelope envelope;
-        while (true) {
-          const auto status = self->decoder_.next(envelope);
-          if (status == FrameDecoder::Status::kNeedMore) break;
-          if (status != FrameDecoder::Status::kFrame) {
-            wire::Error error;
-            error.set_code(status == FrameDecoder::Status::kTooLarge ? wire::ERROR_FRAME_TOO_LARGE
-                                                                     : wire::ERROR_BAD_FRAME);
-            error.set_message(self->decoder_.error());
-            FW_LOG(kWarn, "connection")
-                << "client " << self->id_ << ": " << error.message() << "; closing its connection";
-            self->sendFatal(error);
-            return;
-          }
-          self->on_envelope_(self->id_, std::move(envelope));
-          envelope = wire::Envelope();
+        self->account();
+        if (self->budget_->held.load(std::memory_order_relaxed) > self->budget_->limit) {
+          FW_LOG(kWarn, "connection")
+              << "client " << self->id_ << ": the budget for unfinished frames is spent; closing";
+          self->sendFatal(
+              limitError(wire::ERROR_OVER_BUDGET,
+                         "the server holds " + std::to_string(self->budget_->limit) +
+                             " bytes of unfinished frames at most, from all clients together"));
+          return;
         }
-        self->readMore();
+        self->drain();
       });
+}
+
+void Connection::drain() {
+  paused_ = false;
+  wire::Envelope envelope;
+  while (!closed_ && !closing_) {
+    // Within limits? Otherwise look again in a moment: the bytes wait in the decoder.
+    const auto now = Clock::now();
+    tokens_ = std::min(limits_.max_envelopes_per_second,
+                       tokens_ + std::chrono::duration<double>(now - refilled_).count() *
+                                     limits_.max_envelopes_per_second);
+    refilled_ = now;
+    if (tokens_ < 1 || counters_->pending.load(std::memory_order_acquire) >= limits_.max_pending) {
+      paused_ = true;
+      pause_.expires_after(std::chrono::milliseconds(2));
+      pause_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
+        if (!ec && !self->closed_ && !self->closing_) self->drain();
+      });
+      return;
+    }
+    const auto status = decoder_.next(envelope);
+    if (status == FrameDecoder::Status::kNeedMore) break;
+    if (status != FrameDecoder::Status::kFrame) {
+      const wire::Error error =
+          limitError(status == FrameDecoder::Status::kTooLarge ? wire::ERROR_FRAME_TOO_LARGE
+                                                               : wire::ERROR_BAD_FRAME,
+                     decoder_.error());
+      FW_LOG(kWarn, "connection") << "client " << id_ << ": " << error.message()
+                                  << "; closing its connection";
+      sendFatal(error);
+      return;
+    }
+    greeted_ = true;
+    tokens_ -= 1;
+    account();
+    counters_->pending.fetch_add(1, std::memory_order_acq_rel);
+    on_envelope_(id_, std::move(envelope));
+    envelope = wire::Envelope();
+  }
+  account();
+  readMore();
 }
 
 void Connection::send(std::shared_ptr<const std::string> frame, bool is_percept) {
@@ -100,6 +216,10 @@ void Connection::sendFatal(const wire::Error& error) {
   queued_bytes_ = 0;
   for (const auto& item : queue_) queued_bytes_ += item.frame->size();
   closing_ = true;
+  closing_since_ = Clock::now();
+  // Nothing more is read: what it held of unfinished frames is free at once.
+  budget_->held.fetch_sub(accounted_, std::memory_order_relaxed);
+  accounted_ = 0;
   boost::system::error_code ec;
   socket_.shutdown(asio::ip::tcp::socket::shutdown_receive, ec);
   if (in_flight_ == 0) writeNext();
@@ -142,6 +262,10 @@ void Connection::writeNext() {
 void Connection::close() {
   if (closed_) return;
   closed_ = true;
+  pause_.cancel();
+  watchdog_.cancel();
+  budget_->held.fetch_sub(accounted_, std::memory_order_relaxed);
+  accounted_ = 0;
   boost::system::error_code ec;
   socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ec);
   socket_.close(ec);

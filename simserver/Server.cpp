@@ -21,6 +21,7 @@ struct Server::Impl {
   std::map<std::uint64_t, std::shared_ptr<Connection>> connections;
   std::uint64_t next_id = 1;
   std::unique_ptr<Simulation> simulation;
+  std::shared_ptr<FrameBudget> frame_budget = std::make_shared<FrameBudget>();
   struct Unsent {
     std::uint64_t client;
     std::shared_ptr<const std::string> frame;
@@ -30,6 +31,7 @@ struct Server::Impl {
   std::function<void()> unsentFlush;
 
   Impl(const WorldSpec& spec, ServerOptions opts) : options(std::move(opts)) {
+    frame_budget->limit = options.frame_budget;
     Outbox outbox;
     // Called on the simulation thread; the frames cross to the I/O thread in batches.
     outbox.send = [this](std::uint64_t id, std::shared_ptr<const std::string> frame,
@@ -87,7 +89,7 @@ struct Server::Impl {
       }
       const std::uint64_t id = next_id++;
       auto connection = std::make_shared<Connection>(
-          std::move(socket), id, options.limits,
+          std::move(socket), id, options.limits, frame_budget,
           [this](std::uint64_t cid, wire::Envelope&& e) {
             simulation->received(cid, std::move(e));
           },

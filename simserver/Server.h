@@ -17,7 +17,8 @@ struct ServerOptions {
   std::string bind = "127.0.0.1";
   std::uint16_t port = 0;  // 0 picks a free port; port() tells which
   std::size_t max_clients = 64;
-  bool handle_signals = false;  // SIGINT and SIGTERM stop the server cleanly
+  std::size_t frame_budget = 32u << 20;  // bytes of unfinished client frames, all clients together
+  bool handle_signals = false;           // SIGINT and SIGTERM stop the server cleanly
   ConnectionLimits limits;
   SimulationOptions simulation;
 };

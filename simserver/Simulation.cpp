@@ -141,6 +141,8 @@ void Simulation::handle(Incoming& item) {
       auto it = clients_.find(item.client);
       if (it == clients_.end()) return;  // already gone
       Client& c = *it->second;
+      // Handled: the connection may read more (ConnectionLimits::max_pending).
+      if (c.counters) c.counters->pending.fetch_sub(1, std::memory_order_acq_rel);
       const wire::Envelope& e = item.envelope;
       switch (e.body_case()) {
         case wire::Envelope::kHello:

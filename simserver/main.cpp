@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
       "seed", po::value<std::uint64_t>()->default_value(1), "seed for repeatable runs")(
       "duration", po::value<double>()->default_value(0),
       "simulated seconds to run, then exit; 0 runs until SIGINT or SIGTERM")(
+      "max-clients", po::value<unsigned>()->default_value(sim::ServerOptions{}.max_clients),
+      "connections served at once; more are refused with 'server is full'")(
+      "hello-timeout", po::value<double>()->default_value(sim::ConnectionLimits{}.hello_timeout),
+      "seconds a new connection has to send its Hello")(
       "print-world", "print the world file in use (JSON) and exit")(
       "stats", "print run statistics as JSON on stdout at exit");
   po::variables_map vm;
@@ -74,6 +78,14 @@ int main(int argc, char** argv) {
     o.simulation.duration = vm["duration"].as<double>();
     if (o.simulation.duration < 0 || o.simulation.lockstep_timeout < 0) {
       throw po::error("--duration and --lockstep-timeout must not be negative");
+    }
+    o.max_clients = vm["max-clients"].as<unsigned>();
+    if (o.max_clients < 1 || o.max_clients > 10000) {
+      throw po::error("--max-clients must be from 1 to 10000");
+    }
+    o.limits.hello_timeout = vm["hello-timeout"].as<double>();
+    if (!(o.limits.hello_timeout > 0 && o.limits.hello_timeout <= 3600)) {
+      throw po::error("--hello-timeout must be more than 0 and at most 3600 seconds");
     }
 
     o.handle_signals = true;

@@ -26,6 +26,7 @@ add_executable(fetchworld_tests
   ActionsTest.cpp
   PerceptionTest.cpp
   ServerIntegrationTest.cpp
+  ServerLimitsTest.cpp
   TruthFormulasTest.cpp
   AtomSpaceTest.cpp
   BackwardChainerTest.cpp
