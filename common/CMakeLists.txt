@@ -7,6 +7,7 @@ add_library(fetchworld_common STATIC
   PolygonClusters.cpp
   Commands.cpp
   DataPaths.cpp
+  TokenFile.cpp
 )
 fetchworld_expose(fetchworld_common common)
 target_compile_definitions(fetchworld_common PUBLIC

@@ -1,5 +1,7 @@
 #include "common/CommandLine.h"
 
+#include "common/TokenFile.h"
+
 #include <iostream>
 
 #include "common/Log.h"
@@ -41,6 +43,16 @@ void addServerOptions(po::options_description& options) {
   auto add = options.add_options();
   add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
   add("port", po::value<unsigned>(), "simserver port (required)");
+}
+
+void addTeacherTokenOption(po::options_description& options) {
+  options.add_options()("token-file", po::value<std::string>(),
+                        "the teacher's secret, when simserver requires one "
+                        "(its --teacher-token-file)");
+}
+
+std::string teacherToken(const po::variables_map& values) {
+  return values.count("token-file") ? readTokenFile(values["token-file"].as<std::string>()) : "";
 }
 
 std::optional<std::uint16_t> serverPort(const po::variables_map& values,

@@ -24,6 +24,11 @@ std::optional<int> parseCommandLine(int argc, char** argv, const std::string& pr
 
 // Adds --host (127.0.0.1 by default) and --port, for the clients of simserver.
 void addServerOptions(boost::program_options::options_description& options);
+// Adds --token-file, the server's teacher secret, for the teacher's clients.
+void addTeacherTokenOption(boost::program_options::options_description& options);
+// The token of --token-file, or "" when none was given; throws ConfigError
+// when the file cannot be read.
+std::string teacherToken(const boost::program_options::variables_map& values);
 // The --port given; nothing (after a message on stderr) when it is missing or out of range.
 std::optional<std::uint16_t> serverPort(const boost::program_options::variables_map& values,
                                         const std::string& program);

@@ -273,8 +273,11 @@ CommandResult World::reward(int from_avatar, const std::string& agent, double va
   if (a < 0 || m.avatars[a].spec->role != AvatarRole::kAgent) {
     return CommandResult::reject(Reject::kUnknownTarget, "no agent avatar '" + agent + "'");
   }
-  if (!std::isfinite(value))
-    return CommandResult::reject(Reject::kBadArgument, "value is not finite");
+  if (!(std::abs(value) <= m.spec.actions.max_reward)) {  // NaN and infinities fail too
+    return CommandResult::reject(Reject::kBadArgument,
+                                 "a reward's value must be finite and within +-" +
+                                     std::to_string(m.spec.actions.max_reward));
+  }
   m.avatars[a].inbox.rewards.push_back({value, m.time});
   m.event(WorldEvent::Kind::kRewarded, from_avatar, -1, m.avatarPosition(a), agent, value);
   return CommandResult::ok();

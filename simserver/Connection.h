@@ -23,13 +23,13 @@ namespace fetchworld::sim {
 // three is closed with an Error; one that sends faster than the last two is
 // read more slowly (TCP then slows the sender), never cut off for it.
 struct ConnectionLimits {
-  std::size_t max_frame_bytes = 1u << 20;    // a client frame (commands are small)
-  std::size_t max_queued_bytes = 8u << 20;   // unsent frames to the client
-  std::size_t max_queued_percepts = 2;       // older unsent percepts are dropped
-  double hello_timeout = 5.0;                // seconds to the first whole frame (the Hello)
-  double frame_timeout = 10.0;               // seconds a begun frame may take to arrive whole
-  std::size_t max_pending = 256;             // envelopes the simulation has not handled yet
-  double max_envelopes_per_second = 5000;    // sustained rate, with a burst of as many
+  std::size_t max_frame_bytes = 1u << 20;   // a client frame (commands are small)
+  std::size_t max_queued_bytes = 8u << 20;  // unsent frames to the client
+  std::size_t max_queued_percepts = 2;      // older unsent percepts are dropped
+  double hello_timeout = 5.0;               // seconds to the first whole frame (the Hello)
+  double frame_timeout = 10.0;              // seconds a begun frame may take to arrive whole
+  std::size_t max_pending = 256;            // envelopes the simulation has not handled yet
+  double max_envelopes_per_second = 5000;   // sustained rate, with a burst of as many
 };
 
 // Bytes of unfinished client frames held by every connection together, and

@@ -8,6 +8,7 @@
 #include "common/Commands.h"
 #include "common/Frame.h"
 #include "common/Log.h"
+#include "common/TokenFile.h"
 #include "common/Version.h"
 #include "common/WireGeometry.h"
 #include "simserver/WireConversion.h"
@@ -213,6 +214,15 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
       hello.role() != wire::ROLE_OBSERVER) {
     sendError(c, e.request_id(), wire::ERROR_BAD_HELLO,
               "Hello needs a role: agent, teacher or observer", true);
+    return;
+  }
+  if (hello.role() == wire::ROLE_TEACHER && !options_.teacher_token.empty() &&
+      !constantTimeEqual(hello.options().token(), options_.teacher_token)) {
+    ++live_.auth_refusals;
+    FW_LOG(kWarn, "sim") << "client " << c.id << " '" << hello.name()
+                         << "' asked for the teacher role without the token; refused";
+    sendError(c, e.request_id(), wire::ERROR_UNAUTHORIZED,
+              "the teacher role needs the server's token (HelloOptions.token)", true);
     return;
   }
   if (hello.name().size() > 128) {

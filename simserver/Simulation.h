@@ -30,6 +30,8 @@ struct SimulationOptions {
   double lockstep_timeout = 2.0;
   std::uint64_t seed = 1;
   double duration = 0;  // simulated seconds, then stop; 0 runs until stopped
+  // When set, a teacher's Hello must carry it (HelloOptions.token).
+  std::string teacher_token;
 };
 
 struct SimulationStats {
@@ -41,6 +43,7 @@ struct SimulationStats {
   std::uint64_t percept_bytes = 0;
   std::uint64_t lockstep_timeouts = 0;
   std::uint64_t clients_seen = 0;
+  std::uint64_t auth_refusals = 0;  // teacher Hellos without the token
   WorldCounters world;
 };
 

@@ -117,14 +117,16 @@ PerceptionSpec parsePerception(const ConfigReader& r) {
 
 ActionSpec parseActions(const ConfigReader& r) {
   r.allowOnly({"goto_timeout", "blocked_after", "lift_tolerance", "sit_duration", "jump_speed",
-               "max_say_length"});
+               "max_say_length", "max_reward"});
   ActionSpec a;
   a.goto_timeout = positive(r, "goto_timeout", a.goto_timeout);
   a.blocked_after = positive(r, "blocked_after", a.blocked_after);
   a.lift_tolerance = positive(r, "lift_tolerance", a.lift_tolerance);
   a.sit_duration = positive(r, "sit_duration", a.sit_duration);
   a.jump_speed = positive(r, "jump_speed", a.jump_speed);
-  a.max_say_length = static_cast<std::size_t>(positive(r, "max_say_length", 256));
+  a.max_say_length = static_cast<std::size_t>(
+      r.whole("max_say_length", static_cast<std::int64_t>(a.max_say_length), 1, 1 << 20));
+  a.max_reward = positive(r, "max_reward", a.max_reward);
   return a;
 }
 

@@ -92,6 +92,7 @@ struct ActionSpec {
   double sit_duration = 1.0;
   double jump_speed = 2.5;
   std::size_t max_say_length = 256;
+  double max_reward = 1000;  // a reward or punishment is at most this large
 };
 
 struct WorldSpec {

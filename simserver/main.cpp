@@ -4,6 +4,7 @@
 #include "common/CommandLine.h"
 #include "common/ConfigReader.h"
 #include "common/Log.h"
+#include "common/TokenFile.h"
 #include "simserver/Server.h"
 
 namespace po = boost::program_options;
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
       "connections served at once; more are refused with 'server is full'")(
       "hello-timeout", po::value<double>()->default_value(sim::ConnectionLimits{}.hello_timeout),
       "seconds a new connection has to send its Hello")(
+      "teacher-token-file", po::value<std::string>(),
+      "require the secret in this file of any client that asks for the teacher role")(
       "print-world", "print the world file in use (JSON) and exit")(
       "stats", "print run statistics as JSON on stdout at exit");
   po::variables_map vm;
@@ -88,6 +91,12 @@ int main(int argc, char** argv) {
       throw po::error("--hello-timeout must be more than 0 and at most 3600 seconds");
     }
 
+    if (vm.count("teacher-token-file")) {
+      o.simulation.teacher_token = readTokenFile(vm["teacher-token-file"].as<std::string>());
+    } else {
+      FW_LOG(kWarn, "simserver") << "the teacher role is open to any client: give "
+                                    "--teacher-token-file to require a secret";
+    }
     o.handle_signals = true;
     sim::Server server(spec, o);
     std::cout << "listening on " << server.address() << ":" << server.port() << std::endl;
@@ -109,6 +118,7 @@ int main(int argc, char** argv) {
                           {"percept_bytes", s.percept_bytes},
                           {"lockstep_timeouts", s.lockstep_timeouts},
                           {"clients_seen", s.clients_seen},
+                          {"auth_refusals", s.auth_refusals},
                           {"step_failures", s.world.step_failures},
                           {"nonfinite_resets", s.world.nonfinite_resets},
                           {"strays_returned", s.world.strays_returned}};

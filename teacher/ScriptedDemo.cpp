@@ -26,7 +26,10 @@ ScriptedDemoResult runScriptedDemo(const ScriptedDemoOptions& options, std::ostr
                                     std::chrono::duration<double>(options.max_wall_seconds));
   Client teacher_link, agent_link;
   teacher_link.connect(options.host, options.port);
-  const wire::Welcome teacher_welcome = teacher_link.hello(wire::ROLE_TEACHER, "scripted-teacher");
+  wire::HelloOptions hello;
+  hello.set_token(options.teacher_token);
+  const wire::Welcome teacher_welcome =
+      teacher_link.hello(wire::ROLE_TEACHER, "scripted-teacher", hello);
   agent_link.connect(options.host, options.port);
   const wire::Welcome welcome = agent_link.hello(wire::ROLE_AGENT, "scripted-fetcher");
   TeacherBot teacher(options.curriculum, teacher_welcome.avatar(), welcome.avatar());

@@ -11,6 +11,7 @@
 namespace fetchworld::teacher {
 
 struct ScriptedDemoOptions {
+  std::string teacher_token;  // the server's teacher secret, if it requires one
   std::string host = "127.0.0.1";
   std::uint16_t port = 0;
   Curriculum curriculum;

@@ -4,8 +4,8 @@
 
 #include "common/Client.h"
 #include "common/CommandLine.h"
-#include "common/DataPaths.h"
 #include "common/ConfigReader.h"
+#include "common/DataPaths.h"
 #include "common/Log.h"
 #include "teacher/ScriptedDemo.h"
 
@@ -15,6 +15,7 @@ using namespace fetchworld;
 int main(int argc, char** argv) {
   po::options_description options("Options");
   addServerOptions(options);
+  addTeacherTokenOption(options);
   auto add = options.add_options();
   add("curriculum", po::value<std::string>()->default_value(dataFile("curricula/fetch.json")),
       "the teacher's curriculum (JSON)");
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     teacher::ScriptedDemoOptions o;
     o.host = vm["host"].as<std::string>();
     o.port = *port;
+    o.teacher_token = teacherToken(vm);
     o.curriculum = teacher::Curriculum::load(vm["curriculum"].as<std::string>());
     if (vm.count("seed")) o.curriculum.seed = vm["seed"].as<std::uint64_t>();
     const teacher::ScriptedDemoResult r = teacher::runScriptedDemo(o, std::cout);

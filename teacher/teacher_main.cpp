@@ -11,8 +11,8 @@
 
 #include "common/Client.h"
 #include "common/CommandLine.h"
-#include "common/DataPaths.h"
 #include "common/ConfigReader.h"
+#include "common/DataPaths.h"
 #include "common/Log.h"
 #include "teacher/TeacherBot.h"
 
@@ -76,6 +76,7 @@ bool interactiveCommand(const std::string& line, const std::string& object,
 int main(int argc, char** argv) {
   po::options_description options("Options");
   addServerOptions(options);
+  addTeacherTokenOption(options);
   auto add = options.add_options();
   add("curriculum", po::value<std::string>()->default_value(dataFile("curricula/fetch.json")),
       "the curriculum (JSON): stages, throws, timeout, criterion");
@@ -96,7 +97,9 @@ int main(int argc, char** argv) {
     if (vm.count("seed")) curriculum.seed = vm["seed"].as<std::uint64_t>();
     Client client;
     client.connect(vm["host"].as<std::string>(), *port);
-    const wire::Welcome welcome = client.hello(wire::ROLE_TEACHER, "teacher-bot");
+    wire::HelloOptions hello;
+    hello.set_token(teacherToken(vm));
+    const wire::Welcome welcome = client.hello(wire::ROLE_TEACHER, "teacher-bot", hello);
     std::string agent;
     for (const auto& a : welcome.world().avatars()) {
       if (a.role() == wire::ROLE_AGENT && agent.empty()) agent = a.name();

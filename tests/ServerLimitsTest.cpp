@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <fstream>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "ServerProcess.h"
 #include "common/Client.h"
 #include "common/Frame.h"
+#include "common/TokenFile.h"
 
 using namespace fetchworld;
 using namespace std::chrono_literals;
@@ -125,4 +127,63 @@ TEST_CASE("a command flood is read more slowly and stalls nobody", "[integration
   CHECK(got >= 17);
   for (auto& t : senders) t.join();
   CHECK(server.running());
+}
+
+TEST_CASE("with a token file, only a client with the secret is the teacher", "[integration]") {
+  // Any local process could once take the teacher role and grant rewards,
+  // 1e300 among them; the agent's own process could reward itself.
+  const std::string token_file = "/tmp/fetchworld-token-" + std::to_string(getpid());
+  std::ofstream(token_file) << "s3cret-token\n";
+  ServerProcess server({"--teacher-token-file", token_file, "--stats", "--duration", "1000"});
+  auto tryTeacher = [&](const std::string& token) {
+    Client c;
+    c.connect("127.0.0.1", server.port());
+    wire::HelloOptions o;
+    o.set_token(token);
+    try {
+      c.hello(wire::ROLE_TEACHER, "who", o);
+      return std::string("welcomed");
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+  };
+  CHECK_THAT(tryTeacher(""), Catch::Contains("the teacher role needs the server's token"));
+  CHECK_THAT(tryTeacher("s3cret-tokeN"),
+             Catch::Contains("the teacher role needs the server's token"));
+  Client agent;
+  agent.connect("127.0.0.1", server.port());
+  agent.hello(wire::ROLE_AGENT, "agent");
+  wire::Command reward;
+  reward.mutable_reward()->set_agent("dog");
+  reward.mutable_reward()->set_value(1);
+  const auto self_reward = agent.awaitReply(agent.send(reward));
+  CHECK(self_reward.code() == wire::REJECT_NOT_ALLOWED);
+
+  Client teacher;
+  teacher.connect("127.0.0.1", server.port());
+  wire::HelloOptions o;
+  o.set_token("s3cret-token");
+  const wire::Welcome w = teacher.hello(wire::ROLE_TEACHER, "teacher", o);
+  std::string dog;
+  for (const auto& a : w.world().avatars()) {
+    if (a.role() == wire::ROLE_AGENT) dog = a.name();
+  }
+  reward.mutable_reward()->set_agent(dog);
+  reward.mutable_reward()->set_value(1e300);
+  const auto huge = teacher.awaitReply(teacher.send(reward));
+  CHECK(huge.code() == wire::REJECT_BAD_ARGUMENT);
+  reward.mutable_reward()->set_value(-1);  // a punishment is a reward too
+  CHECK(teacher.awaitReply(teacher.send(reward)).accepted());
+  CHECK(server.stop() == 0);
+  const std::string stats = server.readStdout();
+  CHECK_THAT(stats, Catch::Contains("\"auth_refusals\":2"));
+  std::remove(token_file.c_str());
+}
+
+TEST_CASE("secrets compare equal only when equal, whatever the lengths") {
+  CHECK(constantTimeEqual("abc", "abc"));
+  CHECK_FALSE(constantTimeEqual("abc", "abd"));
+  CHECK_FALSE(constantTimeEqual("abc", "ab"));
+  CHECK_FALSE(constantTimeEqual("", "a"));
+  CHECK(constantTimeEqual("", ""));
 }
