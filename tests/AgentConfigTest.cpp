@@ -27,21 +27,26 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
     std::filesystem::copy_file(f.path(), dir / f.path().filename(),
                                std::filesystem::copy_options::overwrite_existing);
   }
-  std::ifstream in(dir / "agent.json");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string good = "\"min_strength\": 0.2";
-  REQUIRE(text.find(good) != std::string::npos);
-  text.replace(text.find(good), good.size(), good + ", \"evidence_prior\": -1");
-  std::ofstream(dir / "agent.json") << text;
   const std::string path = (dir / "agent.json").string();
+  auto with = [&](const char* section, const char* key, double value) {
+    nlohmann::json doc =
+        fetchworld::ConfigReader::loadFile(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
+    doc[section][key] = value;
+    std::ofstream(path) << doc.dump(2);
+  };
+  with("planning", "evidence_prior", -1);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": planning.evidence_prior: expected a number of at least 0");
-  const std::string chance = "\"weak_plan_chance\": 0.3";
-  text.replace(text.find(", \"evidence_prior\": -1"), 22, "");
-  REQUIRE(text.find(chance) != std::string::npos);
-  text.replace(text.find(chance), chance.size(), "\"weak_plan_chance\": 2");
-  std::ofstream(dir / "agent.json") << text;
+  with("exploration", "weak_plan_chance", 2);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": exploration.weak_plan_chance: expected a probability, from 0 to 1");
+  with("planning", "max_steps", 2.5);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": planning.max_steps: expected a whole number from 1 to 100000000");
+  // What the file names overrides the default; the rest stays.
+  with("planning", "min_strength", 0.4);
+  const AgentConfig changed = AgentConfig::load(path);
+  CHECK(changed.min_strength == Approx(0.4));
+  CHECK(changed.weak_plan_chance == Approx(0.3));
   std::filesystem::remove_all(dir);
 }

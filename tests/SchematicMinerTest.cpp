@@ -81,6 +81,10 @@ MinerOptions schematic() {
   o.min_z = 0;
   o.min_lift = 0;
   o.latency = 0.1;
+  // The timelines below were written against these: evidence that never
+  // fades, and chance co-occurrence within 2 s.
+  o.evidence_half_life = 0;
+  o.max_gap = 2;
   return o;
 }
 

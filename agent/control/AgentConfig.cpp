@@ -52,7 +52,8 @@ AgentConfig AgentConfig::load(const std::string& path) {
     c.min_strength = p->number("min_strength", c.min_strength);
     c.evidence_prior = p->number("evidence_prior", c.evidence_prior);
     if (c.evidence_prior < 0) p->fail("evidence_prior", "expected a number of at least 0");
-    c.max_steps = static_cast<std::size_t>(p->number("max_steps", 20000));
+    c.max_steps = static_cast<std::size_t>(
+        p->whole("max_steps", static_cast<std::int64_t>(c.max_steps), 1, 100000000));
     c.failure_memory = p->number("failure_memory", c.failure_memory);
     c.disappointment_memory = p->number("disappointment_memory", c.disappointment_memory);
     c.goal_wait = p->number("goal_wait", c.goal_wait);

@@ -1,7 +1,9 @@
 #pragma once
 // The agent daemon's configuration (agent/data/agent.json): its data files,
 // the actions it may take and how they map onto the world server's commands,
-// and the planning and exploration settings.
+// and the planning and exploration settings. The defaults below are the
+// tuned values, and the only place they are written: a configuration file
+// names only what it changes.
 
 #include <string>
 #include <vector>
@@ -28,7 +30,7 @@ struct AgentConfig {
   std::string goal = "(EvaluationLink (PredicateNode \"Reward\"))";
   std::vector<ActionDefinition> actions;
   double plan_period = 0.5;       // simulated seconds between planning attempts
-  double min_strength = 0.5;      // a plan is followed when its goal strength reaches this
+  double min_strength = 0.2;      // a plan is followed when its goal strength reaches this
   double evidence_prior = 4.0;    // imagined failures when proofs are compared (ChainerOptions)
   std::size_t max_steps = 20000;  // chainer budget
   double failure_memory = 10.0;   // seconds an action that failed in a plan is left out of plans
@@ -36,7 +38,7 @@ struct AgentConfig {
   double goal_wait = 3.0;      // seconds after a plan's last step within which the goal must come
   double action_period = 1.0;  // seconds between exploratory actions
   double salience = 0.6;       // chance to aim at the object that moved last
-  double weak_plan_chance = 0.0;  // chance, per exploratory action, to follow a weak plan instead
+  double weak_plan_chance = 0.3;  // chance, per exploratory action, to follow a weak plan instead
   double save_period = 30.0;      // wall seconds between saves of the knowledge
 
   // Throws ConfigError naming the file and field.

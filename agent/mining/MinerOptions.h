@@ -1,5 +1,7 @@
 #pragma once
-// The settings of the SchematicMiner, read from agent/data/miner.json.
+// The settings of the SchematicMiner, read from agent/data/miner.json. The
+// defaults below are the tuned values, and the only place they are written:
+// the data file names the predicates and what it changes.
 
 #include <cstddef>
 #include <string>
@@ -14,18 +16,18 @@ struct MinerOptions {
   double context_gap = 1.0;              // seconds before an action within which its context holds
   double k = 1.0;                        // seconds, of the time weight k / (diff + k)
   double lookback = 30.0;    // seconds before a target in which events propose candidates
-  double max_gap = 2.0;      // seconds around an element's events counted as chance co-occurrence
+  double max_gap = 3.0;      // seconds around an element's events counted as chance co-occurrence
   int max_length = 4;        // elements in an antecedent: context states and the action
   int max_recent = 6;        // latest distinct events before a target, and context states, proposed
   double min_weight = 0.05;  // an occurrence not followed while w is above this failed
-  int min_count = 10;
+  int min_count = 2;              // occurrences before a pattern can become an implication
   double min_gain = 0.2;          // strength above the base rate
   double min_z = 3.0;             // that gain in standard errors of the base rate at this count
-  double min_lift = 2.0;          // conjunction frequency over chance
+  double min_lift = 0.0;          // conjunction frequency over chance
   double min_improvement = 0.05;  // conjunction strength over each part without one element
-  double evidence_half_life = 0;  // seconds after which evidence counts half (0: it never fades)
+  double evidence_half_life = 300;  // seconds after which evidence counts half (0: it never fades)
   double simultaneity = 0.05;     // seconds within which two events count as at the same time
-  double latency = 0.0;  // seconds after an antecedent within which the target counts as at once
+  double latency = 0.1;  // seconds after an antecedent within which the target counts as at once
   double base_sample_period = 1.0;  // seconds between the random moments of the base rate
   std::size_t max_patterns = 20000;
 

@@ -49,8 +49,9 @@ PredicateSet PredicateSet::parse(const std::string& json_text, const std::string
     }
     if (set.bySource(d.source))
       p.fail("source", "'" + src + "' is already grounded by another predicate");
-    if (d.source == PredicateSource::kNearSelf) d.threshold = p.number("distance", 1.0);
-    if (d.source == PredicateSource::kMoving) d.threshold = p.number("speed", 0.3);
+    // A threshold is part of what the predicate means: each definition states its own.
+    if (d.source == PredicateSource::kNearSelf) d.threshold = p.number("distance");
+    if (d.source == PredicateSource::kMoving) d.threshold = p.number("speed");
     set.predicates.push_back(std::move(d));
   }
   return set;
