@@ -119,6 +119,8 @@ void World::Impl::driveAvatar(int a) {
           break;
         }
         act.target = objectPosition(act.object);
+      } else if (act.avatar >= 0) {
+        act.target = avatarPosition(act.avatar);
       }
       const Eigen::Vector2d to = (act.target - pos).head<2>();
       const double dist = to.norm();

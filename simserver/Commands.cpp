@@ -48,6 +48,17 @@ CommandResult World::goToObject(int avatar, int object, double timeout, std::uin
   return r;
 }
 
+CommandResult World::goToAvatar(int avatar, int target, double timeout, std::uint64_t request_id) {
+  if (auto bad = checkAvatar(avatar)) return *bad;
+  Impl& m = *impl_;
+  if (target < 0 || target >= static_cast<int>(m.avatars.size()) || target == avatar) {
+    return CommandResult::reject(Reject::kUnknownTarget, "no such other avatar");
+  }
+  const CommandResult r = goTo(avatar, m.avatarPosition(target), timeout, request_id);
+  if (r.accepted()) m.avatars[avatar].action.avatar = target;
+  return r;
+}
+
 CommandResult World::turn(int avatar, double angle, std::uint64_t request_id) {
   if (auto bad = checkAvatar(avatar)) return *bad;
   if (!std::isfinite(angle) || std::abs(angle) > 4 * kPi) {
@@ -92,18 +103,26 @@ CommandResult World::lift(int avatar, const Eigen::Vector3d& point, std::uint64_
   int best = -1;
   double best_distance = m.spec.actions.lift_tolerance;
   bool any_near_point = false;
+  bool unliftable_near_point = false;
   for (std::size_t i = 0; i < m.objects.size(); ++i) {
     const ObjectBody& o = m.objects[i];
-    if (!o.spec->liftable || o.holder >= 0) continue;
+    if (o.holder >= 0) continue;
     const Eigen::Vector3d p = m.objectPosition(static_cast<int>(i));
     const double from_point = (p - point).norm();
     if (from_point > m.spec.actions.lift_tolerance) continue;
+    if (!o.spec->liftable) {
+      unliftable_near_point = true;
+      continue;
+    }
     any_near_point = true;
     if ((p - me).head<2>().norm() > reach) continue;
     if (from_point <= best_distance) {
       best_distance = from_point;
       best = static_cast<int>(i);
     }
+  }
+  if (best < 0 && !any_near_point && unliftable_near_point) {
+    return CommandResult::reject(Reject::kNotLiftable, "the object at that point cannot be lifted");
   }
   if (best < 0) {
     return CommandResult::reject(

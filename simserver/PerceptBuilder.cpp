@@ -103,16 +103,27 @@ void PerceptBuilder::addPolygonVision(int viewer, wire::Percept& out) const {
   }
 }
 
-std::string PerceptBuilder::opaqueId(std::uint64_t salt, int object) {
-  // splitmix64: ids look random and differ between sessions, but stay stable within one.
-  std::uint64_t z = salt + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(object + 1);
+namespace {
+// splitmix64: ids look random and differ between sessions, but stay stable within one.
+std::string mixedId(char prefix, std::uint64_t salt, std::uint64_t index) {
+  std::uint64_t z = salt + 0x9e3779b97f4a7c15ull * (index + 1);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   z ^= z >> 31;
   char text[20];
-  std::snprintf(text, sizeof text, "o%012llx",
+  std::snprintf(text, sizeof text, "%c%012llx", prefix,
                 static_cast<unsigned long long>(z & 0xffffffffffffull));
   return text;
+}
+}  // namespace
+
+std::string PerceptBuilder::opaqueId(std::uint64_t salt, int object) {
+  return mixedId('o', salt, static_cast<std::uint64_t>(object));
+}
+
+std::string PerceptBuilder::opaqueAvatarId(std::uint64_t salt, int avatar) {
+  // Another stream of the same mix than objects': an avatar's id is no object's.
+  return mixedId('a', salt ^ 0x5bd1e9955bd1e995ull, static_cast<std::uint64_t>(avatar));
 }
 
 void PerceptBuilder::addObjectVision(int viewer, bool names, std::uint64_t id_salt,
@@ -142,32 +153,53 @@ void PerceptBuilder::addObjectVision(int viewer, bool names, std::uint64_t id_sa
     setVec3(seen->mutable_position(), s.position);
     seen->set_yaw(yawOf(s.orientation));
     setVec3(seen->mutable_velocity(), s.velocity);
-    seen->set_held(world_.holder(o) >= 0);
+    const int holder = world_.holder(o);
+    seen->set_held(holder >= 0);
+    if (holder >= 0) {
+      seen->set_held_by(names ? spec.avatars[holder].name : opaqueAvatarId(id_salt, holder));
+    }
   }
 }
 
-void PerceptBuilder::addAvatars(wire::Percept& out) const {
+void PerceptBuilder::addAvatars(int viewer, bool names, std::uint64_t id_salt,
+                                wire::Percept& out) const {
   const WorldSpec& spec = world_.spec();
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero(), forward = Eigen::Vector3d::UnitX();
+  if (viewer >= 0) {
+    eye = world_.eyePosition(viewer);
+    forward = world_.avatarForward(viewer);
+  }
   for (std::size_t i = 0; i < spec.avatars.size(); ++i) {
     const int a = static_cast<int>(i);
+    const BodyState s = world_.avatarState(a);
+    if (viewer >= 0) {
+      if (a == viewer || !inView(eye, forward, s.position, avatar_radii_[i])) continue;
+      if (spec.perception.occlusion && world_.occludedAvatar(eye, a, viewer)) continue;
+    }
     wire::SeenAvatar* seen = out.add_avatars();
-    seen->set_name(spec.avatars[i].name);
+    if (names) seen->set_name(spec.avatars[i].name);
+    seen->set_id(names ? spec.avatars[i].name : opaqueAvatarId(id_salt, a));
     seen->set_role(spec.avatars[i].role == AvatarRole::kAgent ? wire::ROLE_AGENT
                                                               : wire::ROLE_TEACHER);
-    setVec3(seen->mutable_position(), world_.avatarState(a).position);
+    setVec3(seen->mutable_position(), s.position);
     seen->set_yaw(world_.avatarYaw(a));
     const int held = world_.holding(a);
-    if (held >= 0) seen->set_holding(spec.objects[held].name);
+    if (held >= 0) seen->set_holding(names ? spec.objects[held].name : opaqueId(id_salt, held));
   }
 }
 
-void PerceptBuilder::addProprioception(int avatar, wire::Percept& out) const {
+void PerceptBuilder::addProprioception(int avatar, wire::Percept& out, bool ids, bool names,
+                                       std::uint64_t id_salt) const {
   const BodyState s = world_.avatarState(avatar);
   wire::Proprioception* self = out.mutable_self();
   setVec3(self->mutable_position(), s.position);
   self->set_yaw(world_.avatarYaw(avatar));
   setVec3(self->mutable_velocity(), s.velocity);
-  self->set_holding(world_.holding(avatar) >= 0);
+  const int held = world_.holding(avatar);
+  self->set_holding(held >= 0);
+  if (ids && held >= 0) {
+    self->set_holding_id(names ? world_.spec().objects[held].name : opaqueId(id_salt, held));
+  }
   setVec3(self->mutable_hand(), world_.handPosition(avatar));
   self->set_energy(world_.energy(avatar));
   self->set_sitting(world_.sitting(avatar));

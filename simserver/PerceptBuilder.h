@@ -21,11 +21,19 @@ class PerceptBuilder {
   // The objects `viewer` can see, under ids that are opaque unless
   // `names` is set; viewer -1 sees every object.
   void addObjectVision(int viewer, bool names, std::uint64_t id_salt, wire::Percept& out) const;
-  void addAvatars(wire::Percept& out) const;
-  void addProprioception(int avatar, wire::Percept& out) const;
+  // The avatars `viewer` can see (itself not included), under opaque ids
+  // unless `names` is set; viewer -1 sees every avatar.
+  void addAvatars(int viewer, bool names, std::uint64_t id_salt, wire::Percept& out) const;
+  // Every avatar by name, for teachers and observers.
+  void addAvatars(wire::Percept& out) const { addAvatars(-1, true, 0, out); }
+  // The avatar's own state; with `ids`, also the held object's id (its name
+  // when `names` is set).
+  void addProprioception(int avatar, wire::Percept& out, bool ids = false, bool names = false,
+                         std::uint64_t id_salt = 0) const;
 
-  // The id an agent session sees for an object under the given salt.
+  // The id an agent session sees for an object, or an avatar, under the given salt.
   static std::string opaqueId(std::uint64_t salt, int object);
+  static std::string opaqueAvatarId(std::uint64_t salt, int avatar);
 
  private:
   bool inView(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward,

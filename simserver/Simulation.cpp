@@ -331,12 +331,11 @@ CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64
     case Command::kGoto: {
       const wire::Goto& g = cmd.goto_();
       if (g.object().empty()) return w.goTo(a, toEigen(g.target()), g.timeout(), id);
-      const int object = resolveObject(c, g.object());
-      if (object < 0) {
-        return CommandResult::reject(Reject::kUnknownTarget,
-                                     "no object '" + g.object() + "' known to this client");
-      }
-      return w.goToObject(a, object, g.timeout(), id);
+      const Target t = resolveTarget(c, g.object());
+      if (t.object >= 0) return w.goToObject(a, t.object, g.timeout(), id);
+      if (t.avatar >= 0) return w.goToAvatar(a, t.avatar, g.timeout(), id);
+      return CommandResult::reject(Reject::kUnknownTarget,
+                                   "no object or avatar '" + g.object() + "' known to this client");
     }
     case Command::kTurn:
       return w.turn(a, cmd.turn().angle(), id);
@@ -374,13 +373,19 @@ CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64
   return CommandResult::reject(Reject::kNoAction, "unknown action");
 }
 
-int Simulation::resolveObject(const Client& c, const std::string& id) const {
-  if (c.role == wire::ROLE_TEACHER) return world_->findObject(id);
-  // Agents name objects only by the opaque ids their object vision showed them.
+Simulation::Target Simulation::resolveTarget(const Client& c, const std::string& id) const {
+  if (c.role == wire::ROLE_TEACHER) return {world_->findObject(id), world_->findAvatar(id)};
+  // Agents name things only by the opaque ids their object vision showed them.
   for (std::size_t i = 0; i < spec_.objects.size(); ++i) {
-    if (PerceptBuilder::opaqueId(c.salt, static_cast<int>(i)) == id) return static_cast<int>(i);
+    if (PerceptBuilder::opaqueId(c.salt, static_cast<int>(i)) == id)
+      return {static_cast<int>(i), -1};
   }
-  return -1;
+  for (std::size_t i = 0; i < spec_.avatars.size(); ++i) {
+    if (PerceptBuilder::opaqueAvatarId(c.salt, static_cast<int>(i)) == id) {
+      return {-1, static_cast<int>(i)};
+    }
+  }
+  return {};
 }
 
 void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& events) {
@@ -392,7 +397,14 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
   p.set_frames_dropped(c.counters ? c.counters->percepts_dropped.load() : 0);
   if (c.role == wire::ROLE_AGENT) {
     percepts_->addPolygonVision(c.avatar, p);
-    if (c.vision == wire::VISION_OBJECT) percepts_->addObjectVision(c.avatar, false, c.salt, p);
+    if (c.vision == wire::VISION_OBJECT) {
+      percepts_->addObjectVision(c.avatar, false, c.salt, p);
+      percepts_->addAvatars(c.avatar, false, c.salt, p);
+    }
+    // Agents see no world events, but may know where an episode begins.
+    for (const auto& e : events) {
+      if (e.kind() == wire::WorldEvent::EPISODE_RESET) p.set_episode_reset(true);
+    }
   } else {
     // Teachers and observers see every object by name, and every avatar.
     percepts_->addObjectVision(-1, true, 0, p);
@@ -400,7 +412,9 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
     for (const auto& e : events) *p.add_events() = e;
   }
   if (c.avatar >= 0) {
-    percepts_->addProprioception(c.avatar, p);
+    const bool names = c.role != wire::ROLE_AGENT;
+    percepts_->addProprioception(c.avatar, p, names || c.vision == wire::VISION_OBJECT, names,
+                                 c.salt);
     AvatarInbox inbox = world_->takeInbox(c.avatar);
     for (const auto& s : inbox.statuses) *p.add_statuses() = toWire(s);
     for (const auto& h : inbox.heard) *p.add_heard() = toWire(h);

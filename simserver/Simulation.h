@@ -86,8 +86,12 @@ class Simulation {
   void handleHello(Client& client, const wire::Envelope& envelope);
   void handleCommand(Client& client, const wire::Envelope& envelope);
   CommandResult apply(Client& client, const wire::Command& command, std::uint64_t request_id);
-  // The object a client means by `id`: a name for a teacher, an opaque id for an agent.
-  int resolveObject(const Client& client, const std::string& id) const;
+  // What a client means by `id`: a name for a teacher, an opaque id for an agent.
+  struct Target {
+    int object = -1;
+    int avatar = -1;
+  };
+  Target resolveTarget(const Client& client, const std::string& id) const;
   void reply(const Client& client, std::uint64_t request_id, const CommandResult& result);
   void sendError(const Client& client, std::uint64_t request_id, wire::ErrorCode code,
                  const std::string& message, bool fatal);

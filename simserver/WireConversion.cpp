@@ -24,6 +24,8 @@ wire::RejectCode toWire(Reject code) {
       return wire::REJECT_BAD_ARGUMENT;
     case Reject::kBusy:
       return wire::REJECT_BUSY;
+    case Reject::kNotLiftable:
+      return wire::REJECT_NOT_LIFTABLE;
   }
   return wire::REJECT_UNSPECIFIED;
 }

@@ -64,6 +64,8 @@ class World {
                      std::uint64_t request_id);
   // Follows the object wherever it moves.
   CommandResult goToObject(int avatar, int object, double timeout, std::uint64_t request_id);
+  // Follows another avatar wherever it goes.
+  CommandResult goToAvatar(int avatar, int target, double timeout, std::uint64_t request_id);
   CommandResult turn(int avatar, double angle, std::uint64_t request_id);
   CommandResult stepBy(int avatar, double distance, std::uint64_t request_id);
   CommandResult stop(int avatar, std::uint64_t request_id);

@@ -40,6 +40,7 @@ struct Action {
   std::string name;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   int object = -1;       // goto: the object followed, if any
+  int avatar = -1;       // goto: the avatar followed, if any
   double remaining = 0;  // turn: radians left; step: metres left (signed)
   double started = 0;
   double deadline = 0;

@@ -25,6 +25,7 @@ enum class Reject : std::uint8_t {
   kNotHolding,
   kBadArgument,  // not finite, out of range, too long
   kBusy,         // the avatar cannot do this now
+  kNotLiftable,  // the object at that point cannot be lifted
 };
 
 // The outcome of a command: accepted, or rejected with a reason.

@@ -115,8 +115,7 @@ TEST_CASE("lift fails beyond reach, with full hands, and with nothing at the poi
   CHECK(far.code == sim::Reject::kOutOfReach);
   CHECK_THAT(far.reason, Catch::Contains("beyond reach"));
   CHECK(world.lift(dog, Vector3d(0, -2, 0), 2).code == sim::Reject::kOutOfReach);
-  CHECK(world.lift(dog, Vector3d(0, 0.7, 0.15), 3).code ==
-        sim::Reject::kOutOfReach);  // not liftable
+  CHECK(world.lift(dog, Vector3d(0, 0.7, 0.15), 3).code == sim::Reject::kNotLiftable);
   CHECK(world.drop(dog, 4).code == sim::Reject::kNotHolding);
   REQUIRE(world.lift(dog, Vector3d(0.7, 0, 0.1), 5).accepted());
   CHECK(world.lift(dog, Vector3d(0.7, 0, 0.1), 6).code == sim::Reject::kHandsFull);

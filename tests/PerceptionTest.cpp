@@ -120,3 +120,42 @@ TEST_CASE("proprioception reports pose, hand and what is held") {
   builder.addPolygonVision(dog, p);
   CHECK(countColoured(p, 0.9f, 0.1f, 0.1f) > 0);
 }
+
+TEST_CASE("object vision shows agents the other avatars and who holds what, by opaque ids") {
+  // An outside agent once had to cluster polygons to find the teacher, and
+  // could not tell who held an object.
+  sim::World world(test::roomWith(test::kBallAt(0.7, 0, 0.1), true), 1);
+  sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  const int teacher = world.findAvatar("teacher");
+  REQUIRE(world.turn(dog, 3.14159, 1).accepted());
+  for (int i = 0; i < 200; ++i) world.step();  // now facing the teacher, behind it
+  wire::Percept agent_view;
+  builder.addAvatars(dog, false, 99, agent_view);
+  REQUIRE(agent_view.avatars_size() == 1);  // the teacher; itself it does not see
+  const auto& seen = agent_view.avatars(0);
+  CHECK(seen.name().empty());
+  CHECK(seen.id() == sim::PerceptBuilder::opaqueAvatarId(99, teacher));
+  CHECK(seen.id() != sim::PerceptBuilder::opaqueId(99, teacher));
+  CHECK(seen.role() == wire::ROLE_TEACHER);
+
+  REQUIRE(world.turn(dog, -3.14159, 2).accepted());
+  for (int i = 0; i < 200; ++i) world.step();
+  REQUIRE(world.lift(dog, world.objectState(0).position, 3).accepted());
+  world.step();
+  wire::Percept mine, theirs;
+  builder.addObjectVision(dog, false, 99, mine);
+  builder.addProprioception(dog, mine, true, false, 99);
+  REQUIRE(mine.objects_size() == 1);
+  CHECK(mine.objects(0).held_by() == sim::PerceptBuilder::opaqueAvatarId(99, dog));
+  CHECK(mine.self().holding_id() == sim::PerceptBuilder::opaqueId(99, 0));
+  builder.addObjectVision(-1, true, 0, theirs);
+  builder.addAvatars(theirs);
+  CHECK(theirs.objects(0).held_by() == "dog");
+  bool dog_holds_ball = false;
+  for (const auto& a : theirs.avatars()) {
+    dog_holds_ball =
+        dog_holds_ball || (a.name() == "dog" && a.id() == "dog" && a.holding() == "ball");
+  }
+  CHECK(dog_holds_ball);
+}

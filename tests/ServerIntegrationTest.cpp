@@ -108,6 +108,48 @@ TEST_CASE("object vision gives opaque ids that goto can follow", "[integration]"
   CHECK(reply.code() == wire::REJECT_UNKNOWN_TARGET);
 }
 
+TEST_CASE("an agent can go to an avatar by its id and sees where an episode begins",
+          "[integration]") {
+  ServerProcess server({"--speed", "20"});
+  Client agent, teacher;
+  wire::HelloOptions options;
+  options.set_vision(wire::VISION_OBJECT);
+  join(agent, server, wire::ROLE_AGENT, "object-viewer", options);
+  join(teacher, server, wire::ROLE_TEACHER, "teacher");
+  // Turn until the teacher is in view.
+  std::string teacher_id;
+  for (int i = 0; i < 40 && teacher_id.empty(); ++i) {
+    const wire::Percept p = nextPercept(agent);
+    for (const auto& a : p.avatars()) {
+      if (a.role() == wire::ROLE_TEACHER) teacher_id = a.id();
+    }
+    if (i % 10 == 0) {
+      wire::Command turn;
+      turn.mutable_turn()->set_angle(1.5);
+      agent.send(turn);
+    }
+  }
+  REQUIRE_FALSE(teacher_id.empty());
+  wire::Command go;
+  go.mutable_goto_()->set_object(teacher_id);
+  const std::uint64_t id = agent.send(go);
+  REQUIRE(agent.awaitReply(id).accepted());
+  bool arrived = false;
+  for (int i = 0; i < 300 && !arrived; ++i) {
+    const wire::Percept p = nextPercept(agent);
+    for (const auto& s : p.statuses()) {
+      arrived = arrived || (s.request_id() == id && s.state() == wire::ACTION_DONE);
+    }
+  }
+  CHECK(arrived);
+  wire::Command reset;
+  reset.mutable_reset_episode();
+  REQUIRE(teacher.awaitReply(teacher.send(reset)).accepted());
+  bool told = false;
+  for (int i = 0; i < 5 && !told; ++i) told = nextPercept(agent).episode_reset();
+  CHECK(told);
+}
+
 TEST_CASE("a protocol major mismatch is refused with a clear error", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client c;
