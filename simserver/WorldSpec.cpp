@@ -108,10 +108,7 @@ PerceptionSpec parsePerception(const ConfigReader& r) {
   p.range = positive(r, "range", p.range);
   p.hearing_range = positive(r, "hearing_range", p.hearing_range);
   p.occlusion = r.boolean("occlusion", p.occlusion);
-  p.sphere_segments = static_cast<int>(r.number("sphere_segments", p.sphere_segments));
-  if (p.sphere_segments < 4 || p.sphere_segments > 64) {
-    r.fail("sphere_segments", "expected a whole number from 4 to 64");
-  }
+  p.sphere_segments = static_cast<int>(r.whole("sphere_segments", p.sphere_segments, 4, 64));
   return p;
 }
 

@@ -344,7 +344,7 @@ TEST_CASE("the miner's data file loads, and its mistakes name the file and field
       MinerOptions::parse(R"({"targets": ["R"]})", "m.json"),
       Catch::StartsWith("m.json: actions: expected the predicate(s) of the agent's own actions"));
   CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "max_length": 9})", "m.json"),
-                    "m.json: max_length: expected at most 4");
+                    "m.json: max_length: expected a whole number from 1 to 4");
   CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "k": -1})", "m.json"),
                     "m.json: k: expected a positive number");
   CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "latency": -1})", "m.json"),

@@ -56,13 +56,11 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   o.context_gap = positive("context_gap", o.context_gap);
   o.lookback = positive("lookback", o.lookback);
   o.max_gap = positive("max_gap", o.max_gap);
-  o.max_length = static_cast<int>(positive("max_length", o.max_length));
-  if (o.max_length > 4) r.fail("max_length", "expected at most 4");
-  o.max_recent = static_cast<int>(positive("max_recent", o.max_recent));
-  if (o.max_recent > 10) r.fail("max_recent", "expected at most 10");
+  o.max_length = static_cast<int>(r.whole("max_length", o.max_length, 1, 4));
+  o.max_recent = static_cast<int>(r.whole("max_recent", o.max_recent, 1, 10));
   o.min_weight = positive("min_weight", o.min_weight);
   if (o.min_weight >= 1) r.fail("min_weight", "expected a number below 1");
-  o.min_count = static_cast<int>(positive("min_count", o.min_count));
+  o.min_count = static_cast<int>(r.whole("min_count", o.min_count, 1, 1000000));
   o.min_gain = r.number("min_gain", o.min_gain);
   o.min_z = r.number("min_z", o.min_z);
   o.min_lift = r.number("min_lift", o.min_lift);
@@ -72,8 +70,8 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   if (o.latency < 0) r.fail("latency", "expected a number of at least 0");
   o.simultaneity = positive("simultaneity", o.simultaneity);
   o.base_sample_period = positive("base_sample_period", o.base_sample_period);
-  o.max_patterns =
-      static_cast<std::size_t>(positive("max_patterns", static_cast<double>(o.max_patterns)));
+  o.max_patterns = static_cast<std::size_t>(
+      r.whole("max_patterns", static_cast<std::int64_t>(o.max_patterns), 1, 10000000));
   return o;
 }
 
