@@ -15,6 +15,13 @@ if(FETCHWORLD_SANITIZE)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
+option(FETCHWORLD_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(FETCHWORLD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+
 include(GNUInstallDirs)
 find_package(Protobuf REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -29,7 +36,8 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 add_library(fetchworld_warnings INTERFACE)
 # -Wrestrict is off: GCC 12 at -O3 reports false overlaps inside std::string's
 # operator+ (GCC bug 105651), which -Werror would turn into build failures.
-target_compile_options(fetchworld_warnings INTERFACE -Wall -Wextra -Werror -Wno-restrict)
+target_compile_options(fetchworld_warnings INTERFACE -Wall -Wextra -Werror
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # Each library exposes only its own folder: its headers are reachable as
 # "DIR/Header.h" from it and from what links it, so that an include that
@@ -65,5 +73,9 @@ add_subdirectory(simserver)
 add_subdirectory(agent)
 add_subdirectory(teacher)
 
-enable_testing()
-add_subdirectory(tests)
+if(FETCHWORLD_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  enable_testing()
+  add_subdirectory(tests)
+endif()
