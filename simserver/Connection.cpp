@@ -28,6 +28,12 @@ void keepAlive(asio::ip::tcp::socket& socket) {
   ::setsockopt(fd, IPPROTO_TCP, TCP_KEEPCNT, &count, sizeof count);
 }
 
+// What a queued frame holds of memory: its bytes and its bookkeeping (a
+// client that never reads its replies queues many small frames).
+std::size_t cost(const std::string& frame) {
+  return frame.size() + 128;
+}
+
 wire::Error limitError(wire::ErrorCode code, const std::string& message) {
   wire::Error e;
   e.set_code(code);
@@ -138,9 +144,11 @@ void Connection::drain() {
   while (!closed_ && !closing_) {
     // Within limits? Otherwise look again in a moment: the bytes wait in the decoder.
     const auto now = Clock::now();
-    tokens_ = std::min(limits_.max_envelopes_per_second,
-                       tokens_ + std::chrono::duration<double>(now - refilled_).count() *
-                                     limits_.max_envelopes_per_second);
+    const double rate = counters_->controller.load(std::memory_order_relaxed)
+                            ? limits_.max_controller_envelopes_per_second
+                            : limits_.max_envelopes_per_second;
+    tokens_ =
+        std::min(rate, tokens_ + std::chrono::duration<double>(now - refilled_).count() * rate);
     refilled_ = now;
     if (tokens_ < 1 || counters_->pending.load(std::memory_order_acquire) >= limits_.max_pending) {
       paused_ = true;
@@ -181,7 +189,7 @@ void Connection::send(std::shared_ptr<const std::string> frame, bool is_percept)
     for (std::size_t i = in_flight_; i < queue_.size(); ++i) waiting += queue_[i].is_percept;
     for (std::size_t i = in_flight_; waiting >= limits_.max_queued_percepts && i < queue_.size();) {
       if (queue_[i].is_percept) {
-        queued_bytes_ -= queue_[i].frame->size();
+        queued_bytes_ -= cost(*queue_[i].frame);
         queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
         --waiting;
         counters_->percepts_dropped.fetch_add(1, std::memory_order_relaxed);
@@ -190,7 +198,7 @@ void Connection::send(std::shared_ptr<const std::string> frame, bool is_percept)
       }
     }
   }
-  if (queued_bytes_ + frame->size() > limits_.max_queued_bytes) {
+  if (queued_bytes_ + cost(*frame) > limits_.max_queued_bytes) {
     wire::Error error;
     error.set_code(wire::ERROR_SEND_QUEUE_FULL);
     error.set_message("client reads too slowly: " + std::to_string(queued_bytes_) +
@@ -199,7 +207,7 @@ void Connection::send(std::shared_ptr<const std::string> frame, bool is_percept)
     sendFatal(error);
     return;
   }
-  queued_bytes_ += frame->size();
+  queued_bytes_ += cost(*frame);
   queue_.push_back({std::move(frame), is_percept});
   if (in_flight_ == 0) writeNext();
 }
@@ -214,7 +222,7 @@ void Connection::sendFatal(const wire::Error& error) {
   queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(in_flight_), queue_.end());
   queue_.push_back({std::make_shared<const std::string>(encodeFrame(envelope)), false});
   queued_bytes_ = 0;
-  for (const auto& item : queue_) queued_bytes_ += item.frame->size();
+  for (const auto& item : queue_) queued_bytes_ += cost(*item.frame);
   closing_ = true;
   closing_since_ = Clock::now();
   // Nothing more is read: what it held of unfinished frames is free at once.
@@ -247,7 +255,7 @@ void Connection::writeNext() {
                       if (self->closed_) return;
                       self->counters_->bytes_sent.fetch_add(n, std::memory_order_relaxed);
                       for (std::size_t i = 0; i < self->in_flight_; ++i) {
-                        self->queued_bytes_ -= self->queue_.front().frame->size();
+                        self->queued_bytes_ -= cost(*self->queue_.front().frame);
                         self->queue_.pop_front();
                       }
                       self->in_flight_ = 0;

@@ -29,7 +29,11 @@ struct ConnectionLimits {
   double hello_timeout = 5.0;               // seconds to the first whole frame (the Hello)
   double frame_timeout = 10.0;              // seconds a begun frame may take to arrive whole
   std::size_t max_pending = 256;            // envelopes the simulation has not handled yet
-  double max_envelopes_per_second = 5000;   // sustained rate, with a burst of as many
+  // Sustained rates, with a burst of as many: for observers and clients not
+  // yet welcomed (who can only wait), and for agents and the teacher (far
+  // above a lockstep agent at full speed, a command a frame).
+  double max_envelopes_per_second = 1000;
+  double max_controller_envelopes_per_second = 100000;
 };
 
 // Bytes of unfinished client frames held by every connection together, and
@@ -45,6 +49,8 @@ struct ConnectionCounters {
   std::atomic<std::uint64_t> bytes_sent{0};
   // Envelopes handed to the simulation that it has not handled yet.
   std::atomic<std::size_t> pending{0};
+  // Set by the simulation once the client is welcomed as an agent or the teacher.
+  std::atomic<bool> controller{false};
 };
 
 class Connection : public std::enable_shared_from_this<Connection> {

@@ -250,6 +250,7 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
   }
   c.welcomed = true;
   c.role = hello.role();
+  if (c.counters && isController(c)) c.counters->controller.store(true, std::memory_order_relaxed);
   c.name = hello.name();
   c.vision = hello.options().vision();
   wire::Envelope out;
@@ -508,8 +509,19 @@ void Simulation::run() {
       batch.swap(inbox_);
       has_input_.store(false, std::memory_order_relaxed);
     }
-    for (auto& item : batch) {
-      if (!holdTurnEnd(item)) handle(item);
+    // Agents and teachers first, and their replies out before the rest is
+    // handled: a crowd of observers (or a flood from one) does not delay them.
+    // Each client's items keep their order.
+    const auto others = std::stable_partition(batch.begin(), batch.end(), [&](const Incoming& i) {
+      auto it = clients_.find(i.client);
+      return it != clients_.end() && isController(*it->second);
+    });
+    for (auto it = batch.begin(); it != others; ++it) {
+      if (!holdTurnEnd(*it)) handle(*it);
+    }
+    if (others != batch.begin() && others != batch.end()) outbox_.flush();
+    for (auto it = others; it != batch.end(); ++it) {
+      if (!holdTurnEnd(*it)) handle(*it);
     }
     batch.clear();
 

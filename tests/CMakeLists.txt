@@ -59,3 +59,6 @@ target_link_libraries(bench-perception PRIVATE fetchworld_agent fetchworld_simse
 # The installed tree works on its own (scripted: it runs cmake --install).
 add_test(NAME "install: the installed binaries play fetch on their installed data"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed-tree-test.sh ${PROJECT_BINARY_DIR})
+
+add_executable(bench-load bench/bench_load.cpp)
+target_link_libraries(bench-load PRIVATE fetchworld_testsupport fetchworld_warnings)

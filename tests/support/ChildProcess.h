@@ -24,6 +24,7 @@ class ChildProcess {
   void kill9();
   int stdoutFd() const { return stdout_fd_; }
   const std::string& logPath() const { return log_path_; }
+  pid_t pid() const { return pid_; }
 
  private:
   pid_t pid_ = -1;

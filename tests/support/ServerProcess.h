@@ -25,6 +25,7 @@ class ServerProcess {
   // What the process printed on stdout after the "listening on" line.
   std::string readStdout();
   const std::string& logPath() const { return child_.logPath(); }
+  pid_t pid() const { return child_.pid(); }
 
  private:
   static std::vector<std::string> command(std::vector<std::string> args);
