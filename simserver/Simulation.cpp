@@ -512,16 +512,21 @@ void Simulation::run() {
     // Agents and teachers first, and their replies out before the rest is
     // handled: a crowd of observers (or a flood from one) does not delay them.
     // Each client's items keep their order.
-    const auto others = std::stable_partition(batch.begin(), batch.end(), [&](const Incoming& i) {
-      auto it = clients_.find(i.client);
-      return it != clients_.end() && isController(*it->second);
-    });
-    for (auto it = batch.begin(); it != others; ++it) {
-      if (!holdTurnEnd(*it)) handle(*it);
+    controller_items_.resize(batch.size());
+    bool any_other = false;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      auto it = clients_.find(batch[i].client);
+      controller_items_[i] = it != clients_.end() && isController(*it->second);
+      any_other = any_other || !controller_items_[i];
     }
-    if (others != batch.begin() && others != batch.end()) outbox_.flush();
-    for (auto it = others; it != batch.end(); ++it) {
-      if (!holdTurnEnd(*it)) handle(*it);
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      if (controller_items_[i] && !holdTurnEnd(batch[i])) handle(batch[i]);
+    }
+    if (any_other) {
+      outbox_.flush();
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        if (!controller_items_[i] && !holdTurnEnd(batch[i])) handle(batch[i]);
+      }
     }
     batch.clear();
 

@@ -116,6 +116,7 @@ class Simulation {
   std::condition_variable wake_;
   std::vector<Incoming> inbox_;
   std::vector<Incoming> held_;  // turn-ending commands of this frame (simulation thread only)
+  std::vector<char> controller_items_;  // per item of a batch: from an agent or the teacher
   bool stop_ = false;
   std::atomic<bool> has_input_{false};  // inbox_ is not empty; read without the mutex
   SimulationStats live_;                // the simulation thread's own counters
