@@ -15,6 +15,12 @@ if(FETCHWORLD_SANITIZE)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
+option(FETCHWORLD_TSAN "Build with ThreadSanitizer (the server's two threads, the tests' clients)" OFF)
+if(FETCHWORLD_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
 option(FETCHWORLD_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 if(FETCHWORLD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
