@@ -17,7 +17,8 @@ endif()
 
 option(FETCHWORLD_TSAN "Build with ThreadSanitizer (the server's two threads, the tests' clients)" OFF)
 if(FETCHWORLD_TSAN)
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # Boost.Asio uses atomic_thread_fence, which TSan does not model (GCC -Wtsan says so).
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   add_link_options(-fsanitize=thread)
 endif()
 
