@@ -88,7 +88,9 @@ void Connection::watch() {
           "no Hello within " + std::to_string(self->limits_.hello_timeout) + " s of connecting"));
       return;
     }
-    if (self->decoder_.buffered() > 0 &&
+    // Bytes that have made no whole frame for a while (and not because the
+    // connection waits for the simulation).
+    if (!self->paused_ && self->decoder_.buffered() > 0 &&
         seconds(self->partial_since_) > self->limits_.frame_timeout) {
       self->sendFatal(limitError(wire::ERROR_TIMEOUT,
                                  "a frame begun " + std::to_string(self->limits_.frame_timeout) +
@@ -171,6 +173,7 @@ void Connection::drain() {
       return;
     }
     greeted_ = true;
+    partial_since_ = now;  // progress: what is left is a new frame's beginning
     tokens_ -= 1;
     account();
     counters_->pending.fetch_add(1, std::memory_order_acq_rel);

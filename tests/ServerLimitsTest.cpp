@@ -187,3 +187,18 @@ TEST_CASE("secrets compare equal only when equal, whatever the lengths") {
   CHECK_FALSE(constantTimeEqual("", "a"));
   CHECK(constantTimeEqual("", ""));
 }
+
+TEST_CASE("a welcomed client whose frame never finishes is closed after the frame timeout",
+          "[integration]") {
+  ServerProcess server;
+  Client slow, agent;
+  slow.connect("127.0.0.1", server.port());
+  slow.hello(wire::ROLE_OBSERVER, "slow");
+  agent.connect("127.0.0.1", server.port());
+  agent.hello(wire::ROLE_AGENT, "agent");
+  slow.sendRaw(std::string("\0\0\0\x10\x08", 5));  // 5 of a 20-byte frame, then nothing
+  const wire::Error e = awaitError(slow, 14000ms);
+  CHECK(e.code() == wire::ERROR_TIMEOUT);
+  CHECK_THAT(e.message(), Catch::Contains("still not whole"));
+  CHECK(perceptsWithin(agent, 500ms) >= 3);  // the others are served all along
+}
