@@ -62,3 +62,8 @@ add_test(NAME "install: the installed binaries play fetch on their installed dat
 
 add_executable(bench-load bench/bench_load.cpp)
 target_link_libraries(bench-load PRIVATE fetchworld_testsupport fetchworld_warnings)
+
+# The Python client, with Debian's python3 and python3-protobuf.
+add_test(NAME "python: the Python client against the real server"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_client.py
+                 $<TARGET_FILE:simserver> ${FETCHWORLD_PYTHON_DIR})
