@@ -4,8 +4,17 @@
 #include <cstdint>
 #include <string_view>
 
+#include <google/protobuf/stubs/logging.h>
+
 #include "common/Commands.h"
 #include "common/Frame.h"
+
+// Protobuf logs every string field that is not UTF-8 before refusing the
+// frame: at millions of inputs that is most of the run's time.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  google::protobuf::SetLogHandler(nullptr);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fetchworld::FrameDecoder decoder(1u << 20);
