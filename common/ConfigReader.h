@@ -60,9 +60,10 @@ class ConfigReader {
   void allowOnly(const std::vector<std::string>& known) const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  // "stages[0].setup.key": how errors name the field.
+  std::string fieldName(const std::string& key) const;
 
  private:
-  std::string fieldName(const std::string& key) const;
   const nlohmann::json& at(const std::string& key) const;
 
   const nlohmann::json* value_;

@@ -303,11 +303,18 @@ CommandResult World::reward(int from_avatar, const std::string& agent, double va
 }
 
 CommandResult World::place(int by_avatar, const std::string& object,
-                           const Eigen::Vector3d& position) {
+                           const Eigen::Vector3d& position, std::optional<double> yaw) {
   if (auto bad = checkAvatar(by_avatar, true)) return *bad;
   Impl& m = *impl_;
   const int o = findObject(object);
-  if (o < 0) return CommandResult::reject(Reject::kUnknownTarget, "no object '" + object + "'");
+  if (o < 0) {
+    const int a = findAvatar(object);
+    if (a < 0) {
+      return CommandResult::reject(Reject::kUnknownTarget, "no object or avatar '" + object + "'");
+    }
+    return placeAvatar(a, position, yaw);
+  }
+  if (yaw) return CommandResult::reject(Reject::kBadArgument, "a yaw places avatars, not objects");
   if (!finite(position) || std::abs(position.x()) > m.spec.room.size.x() / 2 ||
       std::abs(position.y()) > m.spec.room.size.y() / 2 || position.z() < 0 || position.z() > 10) {
     return CommandResult::reject(Reject::kBadArgument, "position lies outside the room");
@@ -322,6 +329,33 @@ CommandResult World::place(int by_avatar, const std::string& object,
   dBodySetAngularVel(ob.body, 0, 0, 0);
   dBodyEnable(ob.body);
   m.event(WorldEvent::Kind::kPlaced, by_avatar, o, position);
+  return CommandResult::ok();
+}
+
+CommandResult World::placeAvatar(int a, const Eigen::Vector3d& position,
+                                 std::optional<double> yaw) {
+  Impl& m = *impl_;
+  AvatarBody& b = m.avatars[a];
+  const Eigen::Vector3d half = b.spec->size / 2;
+  // Standing on the floor: the height is the avatar's own.
+  const Eigen::Vector3d at(position.x(), position.y(), b.spec->position.z());
+  if (!finite(position) || (yaw && !std::isfinite(*yaw)) ||
+      std::abs(at.x()) > m.spec.room.size.x() / 2 - half.head<2>().maxCoeff() ||
+      std::abs(at.y()) > m.spec.room.size.y() / 2 - half.head<2>().maxCoeff()) {
+    return CommandResult::reject(Reject::kBadArgument, "position lies outside the room");
+  }
+  if (m.overlapsAt(b.geom, at)) {
+    return CommandResult::reject(Reject::kBadArgument, "that position is occupied");
+  }
+  m.finish(a, ActionState::kFailed, FailReason::kCancelled);
+  dBodySetPosition(b.body, at.x(), at.y(), at.z());
+  if (yaw) {
+    b.yaw = *yaw;
+    m.setYaw(b.body, *yaw);
+  }
+  dBodySetLinearVel(b.body, 0, 0, 0);
+  dBodySetAngularVel(b.body, 0, 0, 0);
+  b.last_position = at;
   return CommandResult::ok();
 }
 

@@ -362,7 +362,9 @@ CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64
     case Command::kReward:
       return w.reward(a, cmd.reward().agent(), cmd.reward().value());
     case Command::kPlace:
-      return w.place(a, cmd.place().object(), toEigen(cmd.place().position()));
+      return w.place(
+          a, cmd.place().object(), toEigen(cmd.place().position()),
+          cmd.place().has_yaw() ? std::optional<double>(cmd.place().yaw()) : std::nullopt);
     case Command::kResetObject:
       return w.resetObject(a, cmd.reset_object().object());
     case Command::kResetEpisode:

@@ -80,7 +80,9 @@ class World {
   CommandResult throwObject(int avatar, const std::string& object, const Eigen::Vector3d& direction,
                             double speed, std::uint64_t request_id);
   CommandResult reward(int from_avatar, const std::string& agent, double value);
-  CommandResult place(int by_avatar, const std::string& object, const Eigen::Vector3d& position);
+  // An object, or an avatar (standing, facing `yaw` when given) by its name.
+  CommandResult place(int by_avatar, const std::string& object, const Eigen::Vector3d& position,
+                      std::optional<double> yaw = std::nullopt);
   CommandResult resetObject(int by_avatar, const std::string& object);
   // by_avatar -1: nobody (an event without an actor).
   void resetEpisode(int by_avatar);
@@ -105,6 +107,7 @@ class World {
   std::uint64_t stateHash() const;
 
  private:
+  CommandResult placeAvatar(int avatar, const Eigen::Vector3d& position, std::optional<double> yaw);
   // A rejection when `avatar` is no avatar's index (-1 passes if none_allowed).
   std::optional<CommandResult> checkAvatar(int avatar, bool none_allowed = false) const;
   struct Impl;

@@ -1,6 +1,8 @@
 add_library(fetchworld_teacher STATIC
   ScriptedFetcher.cpp
+  Condition.cpp
   Curriculum.cpp
+  RewardJudge.cpp
   TeacherBot.cpp
   ScriptedDemo.cpp
 )

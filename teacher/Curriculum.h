@@ -1,42 +1,92 @@
 #pragma once
-// A teacher's curriculum, read from a JSON file: the object to throw and how,
-// the reward stages (each the antecedent of a PredictiveImplication to Reward,
-// as section 6.1 of the paper writes them), the episodes of each stage, the
-// episode timeout and the success criterion.
+// A teacher's curriculum, read from a JSON file: what each stage rewards or
+// punishes (each rule's steps the antecedent of a PredictiveImplication to
+// Reward, as section 6.1 of the paper writes them), how each episode is set
+// up (throws, placements, hiding, the teacher's place, spoken cues), when a
+// stage ends (after N episodes, or sooner when its own criterion is met), the
+// episode timeout and the success criterion. README "The teaching language"
+// documents the file.
 
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "teacher/Condition.h"
+
 namespace fetchworld::teacher {
 
-struct StageStep {
-  enum class Kind { kHolding, kDoneGoto, kDoneLift, kDoneDrop };
-  Kind kind;
-  std::string target;  // an object or avatar name
-  std::string text;    // as written: "done goto teacher"
+// What an object must look like to have an attribute: any(red,ball).
+struct Attribute {
+  std::string shape;                      // sphere | box | cylinder; empty: any
+  std::optional<Eigen::Vector3d> colour;  // RGB within colour_tolerance (Euclidean)
+  double colour_tolerance = 0.3;
+  double size_min = 0, size_max = 1e9;  // the largest extent, m
+};
+
+struct Region {  // on the floor
+  Eigen::Vector2d low = Eigen::Vector2d::Zero(), high = Eigen::Vector2d::Zero();
+};
+
+struct Placement {
+  std::vector<std::string> objects;  // one of them, at random
+  std::optional<Region> region;      // at a random free point of it...
+  std::string behind;                // ...or hidden behind this object, away from the agent
+  bool seen = true;                  // hidden while the agent can watch (shown first)
+};
+
+struct Cue {
+  std::string say;     // the words
+  std::string target;  // what "cued" names in this episode; may be empty
+};
+
+struct Setup {
+  std::vector<std::string> throw_objects;   // empty: nothing is thrown
+  bool throw_all = false;                   // all of them, else one at random
+  double speed_min = 2.5, speed_max = 4.0;  // m/s
+  double yaw_spread = 0.6;                  // radians either side of the aim
+  double elevation = 0.5;                   // upward component of the throw direction
+  bool aim_at_centre = false;               // aim at the room's centre, not where the teacher faces
+  std::vector<Placement> placements;
+  std::optional<Region> teacher_region;  // the teacher starts each episode somewhere in it
+  std::vector<Cue> cues;                 // one at random per episode; empty: none said
+  double show_seconds = 1.0;             // a hidden object is shown this long first
+};
+
+struct RewardRule {
+  std::vector<Condition> when;  // in sequence
+  double value = 1.0;           // negative: punishment
+  bool ends_episode = true;     // default: value > 0
+};
+
+struct Criterion {
+  int successes = 9;  // this many of...
+  int of_last = 10;   // ...this many consecutive episodes of the stage
 };
 
 struct Stage {
   std::string name;
-  int episodes = 1;
-  double reward = 1.0;
-  std::string implication;  // for people: "PredImp(holding ball, Reward)"
-  std::vector<StageStep> sequence;
+  int episodes = 1;                // at most
+  std::optional<Criterion> until;  // ends the stage early when met
+  std::string implication;         // for people: "PredImp(holding ball, Reward)"
+  std::vector<RewardRule> rewards;
+  Setup setup;
 };
 
 struct Curriculum {
-  std::string object = "ball";
-  std::string cue = "fetch";
   std::uint64_t seed = 1;
-  double speed_min = 2.5, speed_max = 4.0;  // m/s
-  double yaw_spread = 0.6;                  // radians either side of the teacher's facing
-  double elevation = 0.5;                   // upward component of the throw direction
-  double episode_timeout = 60.0;            // simulated seconds
+  double episode_timeout = 60.0;  // simulated seconds
   double near_radius = 1.2;
+  std::map<std::string, Eigen::Vector2d> places;
+  std::map<std::string, Attribute> attributes;
   std::vector<Stage> stages;
-  int criterion_successes = 9;  // in the last stage, this many of...
-  int criterion_window = 10;    // ...this many consecutive episodes
+  Criterion criterion;  // in the last stage
+
+  // The fewest episodes the schedule allows to meet the criterion.
+  int floor() const;
 
   // Throws ConfigError naming the file and field.
   static Curriculum load(const std::string& path);

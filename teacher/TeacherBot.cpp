@@ -21,6 +21,8 @@ nlohmann::json EpisodeRecord::toJson() const {
   return {{"episode", episode},
           {"stage", stage},
           {"reward", reward},
+          {"punishments", punishments},
+          {"cue", cue},
           {"success", success},
           {"sim_time_to_return", success ? nlohmann::json(seconds) : nlohmann::json(nullptr)},
           {"sim_seconds", seconds},
@@ -31,72 +33,173 @@ TeacherBot::TeacherBot(Curriculum curriculum, std::string self, std::string agen
     : curriculum_(std::move(curriculum)),
       self_(std::move(self)),
       agent_(std::move(agent)),
-      rng_(curriculum_.seed) {}
+      rng_(curriculum_.seed),
+      judge_(curriculum_, agent_, self_) {}
 
-bool TeacherBot::judge(const wire::Percept& p) {
+double TeacherBot::uniform(double low, double high) {
+  return std::uniform_real_distribution<double>(low, high)(rng_);
+}
+
+std::size_t TeacherBot::index(std::size_t n) {
+  return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_);
+}
+
+void TeacherBot::planSetup(const wire::Percept& p) {
+  const Setup& s = stage().setup;
+  script_.clear();
+  setup_at_ = p.time();
+  auto place = [](const std::string& what, const Eigen::Vector3d& at) {
+    wire::Command c;
+    c.mutable_place()->set_object(what);
+    setVec3(c.mutable_place()->mutable_position(), at);
+    return c;
+  };
+  auto pick = [&](const std::vector<std::string>& names) {
+    return names.size() == 1 ? names[0] : names[index(names.size())];
+  };
+  auto inRegion = [&](const Region& r, double z) {
+    return Eigen::Vector3d(uniform(r.low.x(), r.high.x()), uniform(r.low.y(), r.high.y()), z);
+  };
   const wire::SeenAvatar* agent = nullptr;
   for (const auto& a : p.avatars()) {
     if (a.name() == agent_) agent = &a;
   }
-  if (!agent) return false;
-  auto positionOf = [&](const std::string& name, Eigen::Vector3d& out) {
-    for (const auto& a : p.avatars()) {
-      if (a.name() == name) return out = toEigen(a.position()), true;
-    }
+  auto seen = [&](const std::string& name) -> const wire::SeenObject* {
     for (const auto& o : p.objects()) {
-      if (o.id() == name) return out = toEigen(o.position()), true;
+      if (o.id() == name) return &o;
     }
-    return false;
+    return nullptr;
   };
-  const auto& seq = stage().sequence;
-  // Holding steps already seen must still hold, unless the object was dropped
-  // as the sequence asks.
-  for (std::size_t i = 0; i < progress_; ++i) {
-    if (seq[i].kind != StageStep::Kind::kHolding || agent->holding() == seq[i].target) continue;
-    const bool dropping_it = progress_ < seq.size() &&
-                             seq[progress_].kind == StageStep::Kind::kDoneDrop &&
-                             seq[progress_].target == seq[i].target;
-    if (!dropping_it) progress_ = 0;
-  }
-  while (progress_ < seq.size()) {
-    const StageStep& step = seq[progress_];
-    bool done = false;
-    switch (step.kind) {
-      case StageStep::Kind::kHolding:
-        done = agent->holding() == step.target;
-        break;
-      case StageStep::Kind::kDoneGoto: {
-        Eigen::Vector3d at;
-        if (positionOf(step.target, at) &&
-            (toEigen(agent->position()) - at).head<2>().norm() <= curriculum_.near_radius) {
-          done = true;
-          last_goto_ = at;
-        }
-        break;
-      }
-      case StageStep::Kind::kDoneLift:
-      case StageStep::Kind::kDoneDrop: {
-        const auto kind = step.kind == StageStep::Kind::kDoneLift ? wire::WorldEvent::LIFTED
-                                                                  : wire::WorldEvent::DROPPED;
-        for (const auto& e : p.events()) {
-          if (e.kind() != kind || e.actor() != agent_ || e.object() != step.target) continue;
-          // A drop counts near the place the sequence went to.
-          const bool placed =
-              step.kind == StageStep::Kind::kDoneLift || progress_ == 0 ||
-              (toEigen(e.position()) - last_goto_).head<2>().norm() <= curriculum_.near_radius;
-          done = done || placed;
-        }
-        if (!done && step.kind == StageStep::Kind::kDoneDrop && agent->holding() != step.target) {
-          progress_ = 0;  // dropped somewhere else
-          return false;
-        }
-        break;
+  Eigen::Vector3d teacher_at = toEigen(p.self().position());
+  double teacher_yaw = p.self().yaw();
+  if (s.teacher_region) {
+    // Somewhere in the region, facing the room's centre; a few tries in case it is occupied.
+    Scripted step;
+    for (int i = 0; i < 8; ++i) {
+      Eigen::Vector3d at = inRegion(*s.teacher_region, teacher_at.z());
+      wire::Command c = place(self_, at);
+      c.mutable_place()->set_yaw(std::atan2(-at.y(), -at.x()));
+      if (i == 0) {
+        step.command = c;
+        teacher_at = at;
+        teacher_yaw = c.place().yaw();
+      } else {
+        step.alternatives.push_back(c);
       }
     }
-    if (!done) return false;
-    ++progress_;
+    script_.push_back(std::move(step));
   }
-  return true;
+  double hidden_at = 0;
+  for (const Placement& pl : s.placements) {
+    const std::string name = pick(pl.objects);
+    const wire::SeenObject* o = seen(name);
+    const double z = o ? toEigen(o->size()).z() / 2 + 0.005 : 0.15;
+    const double half = o ? toEigen(o->size()).head<2>().maxCoeff() / 2 : 0.1;
+    Scripted step;
+    if (pl.region) {
+      for (int i = 0; i < 12; ++i) {
+        wire::Command c = place(name, inRegion(*pl.region, z));
+        if (i == 0)
+          step.command = c;
+        else
+          step.alternatives.push_back(c);
+      }
+      script_.push_back(std::move(step));
+      continue;
+    }
+    const wire::SeenObject* hider = seen(pl.behind);
+    if (!hider || !agent) {
+      FW_LOG(kWarn, "teacher") << "cannot hide " << name << " behind '" << pl.behind
+                               << "': no such object in view";
+      continue;
+    }
+    const Eigen::Vector3d h = toEigen(hider->position());
+    Eigen::Vector3d away = h - toEigen(agent->position());
+    away.z() = 0;
+    away = away.norm() > 1e-6 ? away.normalized() : Eigen::Vector3d::UnitX();
+    const double hider_half = toEigen(hider->size()).head<2>().maxCoeff() / 2;
+    Eigen::Vector3d behind = h + away * (hider_half + half + 0.15);
+    behind.z() = z;
+    if (pl.seen) {
+      // First in view, between the agent and the hider; then behind it.
+      Eigen::Vector3d shown = h - away * (hider_half + half + 0.6);
+      shown.z() = z;
+      Scripted show;
+      show.command = place(name, shown);
+      script_.push_back(std::move(show));
+      step.at = s.show_seconds;
+      hidden_at = std::max(hidden_at, s.show_seconds);
+    }
+    step.command = place(name, behind);
+    script_.push_back(std::move(step));
+  }
+  // Throws a frame apart, after the teacher has moved.
+  std::vector<std::string> throws;
+  if (s.throw_all) {
+    throws = s.throw_objects;
+  } else if (!s.throw_objects.empty()) {
+    throws = {pick(s.throw_objects)};
+  }
+  thrown_ = throws.empty() ? "" : throws.front();
+  double at = s.teacher_region ? 0.1 : 0.0;
+  for (const std::string& name : throws) {
+    const double aim = s.aim_at_centre ? std::atan2(-teacher_at.y(), -teacher_at.x()) : teacher_yaw;
+    const double a = aim + uniform(-s.yaw_spread, s.yaw_spread);
+    Scripted step;
+    step.at = at;
+    step.command.mutable_throw_()->set_object(name);
+    setVec3(step.command.mutable_throw_()->mutable_direction(),
+            Eigen::Vector3d(std::cos(a), std::sin(a), s.elevation));
+    step.command.mutable_throw_()->set_speed(uniform(s.speed_min, s.speed_max));
+    script_.push_back(std::move(step));
+    at += 0.1;
+  }
+  cue_.clear();
+  cued_.clear();
+  if (!s.cues.empty()) {
+    const Cue& cue = s.cues.size() == 1 ? s.cues[0] : s.cues[index(s.cues.size())];
+    cue_ = cue.say;
+    cued_ = cue.target;
+    Scripted say;
+    say.at = std::max(hidden_at, at - 0.1);
+    say.command.mutable_say()->set_text(cue.say);
+    script_.push_back(std::move(say));
+  }
+  std::stable_sort(script_.begin(), script_.end(),
+                   [](const Scripted& a, const Scripted& b) { return a.at < b.at; });
+}
+
+void TeacherBot::runScript(const wire::Percept& p, Client& client) {
+  const double elapsed = p.time() - setup_at_ + 1e-9;
+  while (!script_.empty() && script_.front().at <= elapsed) {
+    Scripted step = std::move(script_.front());
+    script_.erase(script_.begin());
+    step.command.set_more(true);
+    auto reply = client.awaitReply(client.send(step.command));
+    for (auto& other : step.alternatives) {
+      if (reply.accepted()) break;
+      other.set_more(true);
+      reply = client.awaitReply(client.send(other));
+    }
+    if (!reply.accepted()) {
+      FW_LOG(kWarn, "teacher") << "set-up command refused: " << reply.reason();
+    }
+  }
+  if (!script_.empty()) return;
+  thrown_at_ = p.time();
+  episode_reward_ = 0;
+  agent_commands_ = 0;
+  punishments_ = 0;
+  judge_.start(stage().rewards, p.time(), cued_, thrown_);
+  state_ = State::kWatching;
+}
+
+bool TeacherBot::metOver(int successes, int window) const {
+  if (stage_episodes_ < window) return false;
+  int n = 0;
+  for (int i = 0; i < window; ++i)
+    n += episodes_[episodes_.size() - 1 - static_cast<std::size_t>(i)].success;
+  return n >= successes;
 }
 
 void TeacherBot::endEpisode(bool success, double now) {
@@ -104,26 +207,24 @@ void TeacherBot::endEpisode(bool success, double now) {
   r.episode = static_cast<int>(episodes_.size()) + 1;
   r.stage = stage().name;
   r.reward = episode_reward_;
+  r.punishments = punishments_;
+  r.cue = cue_;
   r.success = success;
   r.seconds = now - thrown_at_;
   r.agent_commands = agent_commands_;
   episodes_.push_back(r);
   ++stage_episodes_;
+  const bool last = stage_index_ + 1 == curriculum_.stages.size();
   // The criterion: in the last stage, enough successes among the latest episodes.
-  if (stage_index_ + 1 == curriculum_.stages.size() &&
-      stage_episodes_ >= curriculum_.criterion_window) {
-    int successes = 0;
-    for (int i = 0; i < curriculum_.criterion_window; ++i) {
-      successes += episodes_[episodes_.size() - 1 - static_cast<std::size_t>(i)].success;
-    }
-    if (successes >= curriculum_.criterion_successes) {
-      criterion_met_ = true;
-      episodes_to_criterion_ = r.episode;
-      finished_ = true;
-    }
+  if (last && metOver(curriculum_.criterion.successes, curriculum_.criterion.of_last)) {
+    criterion_met_ = true;
+    episodes_to_criterion_ = r.episode;
+    finished_ = true;
   }
-  if (stage_episodes_ >= stage().episodes) {
-    if (stage_index_ + 1 < curriculum_.stages.size()) {
+  const bool done = stage_episodes_ >= stage().episodes ||
+                    (stage().until && metOver(stage().until->successes, stage().until->of_last));
+  if (done) {
+    if (!last) {
       ++stage_index_;
       stage_episodes_ = 0;
       FW_LOG(kInfo, "teacher") << "now " << stage().name << ": " << stage().implication;
@@ -131,7 +232,7 @@ void TeacherBot::endEpisode(bool success, double now) {
       finished_ = true;
     }
   }
-  // The ball is taken back at once: an agent that repeats what was just
+  // The objects are taken back at once: an agent that repeats what was just
   // rewarded, with no throw, would learn that it is rewarded only sometimes.
   state_ = State::kPause;
   pause_until_ = now;
@@ -149,48 +250,39 @@ std::optional<EpisodeRecord> TeacherBot::onPercept(const wire::Percept& p, Clien
       wire::Command reset;
       reset.mutable_reset_episode();
       client.send(reset);
-      state_ = State::kThrow;
+      state_ = State::kSetup;
       return ended;
     }
-    case State::kThrow: {
-      std::uniform_real_distribution<double> yaw(-curriculum_.yaw_spread, curriculum_.yaw_spread);
-      std::uniform_real_distribution<double> speed(curriculum_.speed_min, curriculum_.speed_max);
-      const double a = p.self().yaw() + yaw(rng_);
-      wire::Command toss;
-      toss.mutable_throw_()->set_object(curriculum_.object);
-      toss.mutable_throw_()->mutable_direction()->set_x(std::cos(a));
-      toss.mutable_throw_()->mutable_direction()->set_y(std::sin(a));
-      toss.mutable_throw_()->mutable_direction()->set_z(curriculum_.elevation);
-      toss.mutable_throw_()->set_speed(speed(rng_));
-      toss.set_more(true);
-      const auto reply = client.awaitReply(client.send(toss));
-      if (!reply.accepted()) {
-        FW_LOG(kWarn, "teacher") << "throw refused: " << reply.reason();
-        state_ = State::kReset;
-        break;
-      }
-      wire::Command say;
-      say.mutable_say()->set_text(curriculum_.cue);
-      client.send(say);
-      thrown_at_ = now;
-      episode_reward_ = 0;
-      agent_commands_ = 0;
-      progress_ = 0;
-      state_ = State::kWatching;
-      return ended;
-    }
+    case State::kSetup:
+      planSetup(p);
+      state_ = State::kScript;
+      [[fallthrough]];
+    case State::kScript:
+      runScript(p, client);
+      break;
     case State::kWatching: {
       for (const auto& e : p.events()) {
         agent_commands_ += e.kind() == wire::WorldEvent::ACTED && e.actor() == agent_;
       }
-      if (judge(p)) {
-        wire::Command reward;
-        reward.mutable_reward()->set_agent(agent_);
-        reward.mutable_reward()->set_value(stage().reward);
-        reward.set_more(true);
-        client.send(reward);
-        episode_reward_ += stage().reward;
-        endEpisode(true, now);
+      bool ends = false, success = false;
+      for (std::size_t i : judge_.judge(p)) {
+        const RewardRule& rule = stage().rewards[i];
+        if (rule.value != 0) {
+          wire::Command reward;
+          reward.mutable_reward()->set_agent(agent_);
+          reward.mutable_reward()->set_value(rule.value);
+          reward.set_more(true);
+          client.send(reward);
+        }
+        episode_reward_ += rule.value;
+        punishments_ += rule.value < 0;
+        if (rule.ends_episode && !ends) {
+          ends = true;
+          success = rule.value > 0;
+        }
+      }
+      if (ends) {
+        endEpisode(success && punishments_ == 0, now);
         ended = episodes_.back();
       } else if (now - thrown_at_ > curriculum_.episode_timeout) {
         endEpisode(false, now);

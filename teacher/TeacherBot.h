@@ -1,8 +1,9 @@
 #pragma once
-// The teacher of the fetch experiment, run from a Curriculum: each episode it
-// resets the world, throws the object, says the cue, watches what the agent
-// does, rewards it when the current stage's sequence has happened, and ends
-// the episode on success or timeout. It judges only from what it observes.
+// A teacher run from a Curriculum: each episode it resets the world, sets it
+// up as the stage says (its own place, objects placed or hidden, throws, a
+// cue), watches what the agent does, rewards or punishes it as the stage's
+// rules fire, and ends the episode when a rule ends it or on timeout. It
+// judges only from what it observes (RewardJudge).
 
 #include <cstdint>
 #include <optional>
@@ -16,15 +17,18 @@
 #include "common/Client.h"
 #include "fetchworld.pb.h"
 #include "teacher/Curriculum.h"
+#include "teacher/RewardJudge.h"
 
 namespace fetchworld::teacher {
 
 struct EpisodeRecord {
   int episode = 0;  // from 1, over all stages
   std::string stage;
-  double reward = 0;
-  bool success = false;
-  double seconds = 0;  // simulated, from the throw to success or timeout
+  double reward = 0;  // the sum given, punishments included
+  int punishments = 0;
+  std::string cue;       // what was said
+  bool success = false;  // a rewarding rule ended it, with no punishment
+  double seconds = 0;    // simulated, from the throw to success or timeout
   int agent_commands = 0;
 
   nlohmann::json toJson() const;
@@ -49,10 +53,21 @@ class TeacherBot {
   std::string progressLine() const;
 
  private:
-  enum class State { kReset, kThrow, kWatching, kPause };
+  enum class State { kReset, kSetup, kScript, kWatching, kPause };
   const Stage& stage() const { return curriculum_.stages[stage_index_]; }
-  bool judge(const wire::Percept& p);
+  // The episode's set-up as commands at times from its start.
+  void planSetup(const wire::Percept& p);
+  void runScript(const wire::Percept& p, Client& client);
   void endEpisode(bool success, double now);
+  bool metOver(int successes, int window) const;  // over the stage's latest episodes
+  double uniform(double low, double high);
+  std::size_t index(std::size_t n);  // one of n at random
+
+  struct Scripted {
+    double at = 0;  // seconds after the set-up began
+    wire::Command command;
+    std::vector<wire::Command> alternatives;  // tried in turn when one is refused
+  };
 
   Curriculum curriculum_;
   std::string self_, agent_;
@@ -60,10 +75,12 @@ class TeacherBot {
   State state_ = State::kReset;
   std::size_t stage_index_ = 0;
   int stage_episodes_ = 0;
-  std::size_t progress_ = 0;  // steps of the stage's sequence seen so far
-  Eigen::Vector3d last_goto_ = Eigen::Vector3d::Zero();
+  RewardJudge judge_;
+  std::vector<Scripted> script_;
+  double setup_at_ = 0;
+  std::string cue_, cued_, thrown_;
   double thrown_at_ = 0, pause_until_ = 0, episode_reward_ = 0;
-  int agent_commands_ = 0;
+  int agent_commands_ = 0, punishments_ = 0;
   bool finished_ = false, criterion_met_ = false;
   int episodes_to_criterion_ = -1;
   std::vector<EpisodeRecord> episodes_;

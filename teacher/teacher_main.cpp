@@ -31,7 +31,7 @@ wire::Percept nextPercept(Client& client) {
   }
 }
 
-// One line typed by the person: throw [speed] | say WORDS | reward [VALUE] | reset | quit.
+// One line typed by the person: throw [OBJECT] [SPEED] | say WORDS | reward [VALUE] | reset | quit.
 bool interactiveCommand(const std::string& line, const std::string& object,
                         const std::string& agent, Client& client, const wire::Percept& p) {
   std::istringstream in(line);
@@ -40,8 +40,16 @@ bool interactiveCommand(const std::string& line, const std::string& object,
   wire::Command c;
   if (verb == "throw") {
     double speed = 3.5;
-    in >> speed;
-    c.mutable_throw_()->set_object(object);
+    std::string what = object, word;
+    if (in >> word) {
+      try {
+        speed = std::stod(word);
+      } catch (const std::exception&) {
+        what = word;
+        in >> speed;
+      }
+    }
+    c.mutable_throw_()->set_object(what);
     c.mutable_throw_()->mutable_direction()->set_x(std::cos(p.self().yaw()));
     c.mutable_throw_()->mutable_direction()->set_y(std::sin(p.self().yaw()));
     c.mutable_throw_()->mutable_direction()->set_z(0.5);
@@ -60,7 +68,7 @@ bool interactiveCommand(const std::string& line, const std::string& object,
   } else if (verb == "quit") {
     return false;
   } else if (!verb.empty()) {
-    std::cerr << "commands: throw [speed] | say WORDS | reward [value] | reset | quit\n";
+    std::cerr << "commands: throw [object] [speed] | say WORDS | reward [value] | reset | quit\n";
     return true;
   } else {
     return true;
@@ -105,15 +113,18 @@ int main(int argc, char** argv) {
       if (a.role() == wire::ROLE_AGENT && agent.empty()) agent = a.name();
     }
     if (vm.count("interactive")) {
+      // What "throw" alone throws: the first stage's first thrown object.
+      const auto& objects = curriculum.stages.front().setup.throw_objects;
+      const std::string thrown = objects.empty() ? "" : objects.front();
       std::cerr << "you are the teacher '" << welcome.avatar() << "' of '" << agent
-                << "': throw [speed] | say WORDS | reward [value] | reset | quit\n";
+                << "': throw [object] [speed] | say WORDS | reward [value] | reset | quit\n";
       std::string line;
       while (true) {
         const wire::Percept p = nextPercept(client);
         pollfd in{STDIN_FILENO, POLLIN, 0};
         if (::poll(&in, 1, 0) > 0) {
           if (!std::getline(std::cin, line)) break;
-          if (!interactiveCommand(line, curriculum.object, agent, client, p)) break;
+          if (!interactiveCommand(line, thrown, agent, client, p)) break;
         }
         wire::Command wait;
         wait.mutable_wait();

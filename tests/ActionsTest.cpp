@@ -203,3 +203,24 @@ TEST_CASE("a command for an avatar index that does not exist is rejected") {
   CHECK(world.reward(1000, "dog", 1).code == sim::Reject::kUnknownTarget);
   CHECK(world.reward(-1, "dog", 1).accepted());  // nobody in particular
 }
+
+TEST_CASE("the teacher places an avatar, itself included, standing and facing a yaw") {
+  sim::World world(test::roomWith(kBlock, true), 1);
+  const int teacher = world.findAvatar("teacher");
+  const int dog = world.findAvatar("dog");
+  REQUIRE(world.goTo(dog, Vector3d(3, 2, 0), 0, 7).accepted());
+  REQUIRE(world.place(teacher, "teacher", Vector3d(2, -3, 5), 1.0).accepted());
+  CHECK((world.avatarState(teacher).position.head<2>() - Eigen::Vector2d(2, -3)).norm() < 1e-9);
+  CHECK(world.avatarState(teacher).position.z() < 2);  // at its own height, not z = 5
+  CHECK(world.avatarYaw(teacher) == Approx(1.0));
+  // Another avatar too; its running goto is cancelled.
+  REQUIRE(world.place(teacher, "dog", Vector3d(-2, -2, 0)).accepted());
+  const auto inbox = world.takeInbox(dog);
+  REQUIRE_FALSE(inbox.statuses.empty());
+  CHECK(inbox.statuses.back().reason == sim::FailReason::kCancelled);
+  // Not outside the room, not on the block, no yaw for objects (roles are the Simulation's).
+  CHECK(world.place(teacher, "teacher", Vector3d(4.9, 0, 0)).code == sim::Reject::kBadArgument);
+  CHECK(world.place(teacher, "dog", Vector3d(0.7, 0, 0)).code == sim::Reject::kBadArgument);
+  CHECK(world.place(teacher, "block", Vector3d(1, 1, 0.1), 0.5).code == sim::Reject::kBadArgument);
+  CHECK(world.place(teacher, "nobody", Vector3d(1, 1, 0)).code == sim::Reject::kUnknownTarget);
+}

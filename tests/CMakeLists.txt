@@ -35,6 +35,7 @@ add_executable(fetchworld_tests
   SchematicMinerTest.cpp
   AgentConfigTest.cpp
   CurriculumTest.cpp
+  RewardJudgeTest.cpp
   AgentLearningTest.cpp
   AgentProcessTest.cpp
   FetchAcceptanceTest.cpp

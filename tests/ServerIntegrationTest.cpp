@@ -23,8 +23,7 @@ teacher::Curriculum shortCurriculum(std::uint64_t seed) {
   c.seed = seed;
   c.stages[0].episodes = 1;
   c.stages[1].episodes = 2;
-  c.criterion_successes = 2;
-  c.criterion_window = 2;
+  c.criterion = {2, 2};
   return c;
 }
 

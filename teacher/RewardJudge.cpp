@@ -1,0 +1,237 @@
+#include "teacher/RewardJudge.h"
+
+#include <sstream>
+
+#include "common/WireGeometry.h"
+
+namespace fetchworld::teacher {
+namespace {
+
+const wire::SeenAvatar* avatarNamed(const wire::Percept& p, const std::string& name) {
+  for (const auto& a : p.avatars()) {
+    if (a.name() == name) return &a;
+  }
+  return nullptr;
+}
+
+bool saysWord(const std::string& text, const std::string& word) {
+  std::istringstream in(text);
+  for (std::string w; in >> w;) {
+    if (w == word) return true;
+  }
+  return false;
+}
+
+double horizontal(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return (a - b).head<2>().norm();
+}
+
+}  // namespace
+
+RewardJudge::RewardJudge(const Curriculum& curriculum, std::string agent, std::string teacher)
+    : curriculum_(curriculum), agent_(std::move(agent)), teacher_(std::move(teacher)) {}
+
+void RewardJudge::start(const std::vector<RewardRule>& rules, double time, std::string cued,
+                        std::string thrown) {
+  rules_ = &rules;
+  start_ = time;
+  cued_ = std::move(cued);
+  thrown_ = std::move(thrown);
+  progress_.assign(rules.size(), Progress{});
+  for (auto& g : progress_) restart(g);
+}
+
+void RewardJudge::restart(Progress& g) const {
+  const bool armed = g.armed;
+  g = Progress{};
+  g.since = start_;
+  g.armed = armed;
+}
+
+bool RewardJudge::matches(const wire::SeenObject& o, const Target& t) const {
+  for (const std::string& name : t.attributes) {
+    const Attribute& a = curriculum_.attributes.at(name);  // checked when parsed
+    if (!a.shape.empty() && o.shape() != a.shape) return false;
+    if (a.colour) {
+      const Eigen::Vector3d c(o.colour().r(), o.colour().g(), o.colour().b());
+      if ((c - *a.colour).norm() > a.colour_tolerance) return false;
+    }
+    const double extent = toEigen(o.size()).maxCoeff();
+    if (extent < a.size_min || extent > a.size_max) return false;
+  }
+  return true;
+}
+
+std::vector<std::pair<std::string, Eigen::Vector3d>> RewardJudge::resolve(const Target& t,
+                                                                          const wire::Percept& p,
+                                                                          const Progress& g) const {
+  std::vector<std::pair<std::string, Eigen::Vector3d>> out;
+  auto named = [&](const std::string& name) {
+    if (name.empty()) return;
+    if (const auto* a = avatarNamed(p, name)) {
+      out.emplace_back(name, toEigen(a->position()));
+      return;
+    }
+    for (const auto& o : p.objects()) {
+      if (o.id() == name) {
+        out.emplace_back(name, toEigen(o.position()));
+        return;
+      }
+    }
+    if (auto it = curriculum_.places.find(name); it != curriculum_.places.end()) {
+      out.emplace_back(name, Eigen::Vector3d(it->second.x(), it->second.y(), 0));
+    }
+  };
+  switch (t.kind) {
+    case Target::Kind::kNamed:
+      named(t.name);
+      break;
+    case Target::Kind::kAgent:
+      named(agent_);
+      break;
+    case Target::Kind::kTeacher:
+      named(teacher_);
+      break;
+    case Target::Kind::kCued:
+      named(cued_);
+      break;
+    case Target::Kind::kThrown:
+      named(thrown_);
+      break;
+    case Target::Kind::kAny:
+      if (auto it = g.bound.find(t.text); it != g.bound.end()) {
+        named(it->second);
+        break;
+      }
+      for (const auto& o : p.objects()) {
+        if (matches(o, t)) out.emplace_back(o.id(), toEigen(o.position()));
+      }
+      break;
+  }
+  return out;
+}
+
+bool RewardJudge::holds(const Condition& c, const wire::Percept& p, Progress& g) const {
+  const wire::SeenAvatar* agent = avatarNamed(p, agent_);
+  if (!agent) return false;
+  Progress trial = g;
+  auto bind = [&](const Target& t, const std::string& name) {
+    if (t.kind == Target::Kind::kAny) trial.bound[t.text] = name;
+  };
+  auto isTarget = [&](const Target& t, const std::string& name) {
+    for (const auto& [n, at] : resolve(t, p, trial)) {
+      if (n == name) return bind(t, name), true;
+    }
+    return false;
+  };
+  bool found = false;
+  switch (c.kind) {
+    case Condition::Kind::kHolding:
+      found = !agent->holding().empty() && isTarget(c.targets[0], agent->holding());
+      break;
+    case Condition::Kind::kNear: {
+      for (const auto& [na, a] : resolve(c.targets[0], p, trial)) {
+        for (const auto& [nb, b] : resolve(c.targets[1], p, trial)) {
+          if (found || na == nb || horizontal(a, b) > curriculum_.near_radius) continue;
+          bind(c.targets[0], na);
+          bind(c.targets[1], nb);
+          trial.has_place = true;
+          trial.place = b;
+          found = true;
+        }
+      }
+      break;
+    }
+    case Condition::Kind::kDone:
+      if (c.action == "goto") {
+        // Having gone to T is being near it: the teacher judges what it sees.
+        for (const auto& [n, at] : resolve(c.targets[0], p, trial)) {
+          if (found || n == agent_ ||
+              horizontal(toEigen(agent->position()), at) > curriculum_.near_radius) {
+            continue;
+          }
+          bind(c.targets[0], n);
+          trial.has_place = true;
+          trial.place = at;
+          found = true;
+        }
+      } else if (c.action == "lift" || c.action == "drop") {
+        const auto kind = c.action == "lift" ? wire::WorldEvent::LIFTED : wire::WorldEvent::DROPPED;
+        for (const auto& e : p.events()) {
+          if (found || e.kind() != kind || e.actor() != agent_) continue;
+          // A drop counts near the place the rule went to.
+          if (c.action == "drop" && g.has_place &&
+              horizontal(toEigen(e.position()), g.place) > curriculum_.near_radius) {
+            continue;
+          }
+          found = isTarget(c.targets[0], e.object());
+        }
+      } else {
+        for (const auto& e : p.events()) {
+          found = found || (e.kind() == wire::WorldEvent::ACTED && e.actor() == agent_ &&
+                            e.text() == c.action);
+        }
+      }
+      break;
+    case Condition::Kind::kHeard:
+      for (const auto& e : p.events()) {
+        found = found || (e.kind() == wire::WorldEvent::SAID && saysWord(e.text(), c.word));
+      }
+      break;
+  }
+  if (c.negated) return !found;
+  if (found) g = std::move(trial);
+  return found;
+}
+
+std::vector<std::size_t> RewardJudge::judge(const wire::Percept& p) {
+  std::vector<std::size_t> fired;
+  if (!rules_) return fired;
+  const wire::SeenAvatar* agent = avatarNamed(p, agent_);
+  for (std::size_t r = 0; r < rules_->size(); ++r) {
+    const std::vector<Condition>& steps = (*rules_)[r].when;
+    Progress& g = progress_[r];
+    if (!g.armed) {
+      // A state must end before it fires again; an event fires each time.
+      const Condition& last = steps.back();
+      const bool event =
+          !last.negated && (last.kind == Condition::Kind::kHeard ||
+                            (last.kind == Condition::Kind::kDone && last.action != "goto"));
+      Progress scratch = g;
+      if (!event && holds(last, p, scratch)) continue;
+      g.armed = true;
+    }
+    // What a holding step found must still be held, unless this frame's drop is the next step.
+    for (std::size_t i = 0; i < g.step && agent; ++i) {
+      const Condition& s = steps[i];
+      if (s.kind != Condition::Kind::kHolding || s.negated) continue;
+      Progress scratch = g;
+      if (holds(s, p, scratch)) continue;
+      const Condition& next = steps[g.step];
+      bool dropped = false;
+      for (const auto& e : p.events()) {
+        dropped = dropped || (e.kind() == wire::WorldEvent::DROPPED && e.actor() == agent_);
+      }
+      if (!(next.kind == Condition::Kind::kDone && next.action == "drop" && dropped)) restart(g);
+      break;
+    }
+    while (g.step < steps.size()) {
+      const Condition& s = steps[g.step];
+      if (s.within > 0 && p.time() - g.since > s.within) {
+        restart(g);
+        if (s.within > 0 && &s == &steps.front()) break;  // too late in this episode
+        continue;
+      }
+      if (!holds(s, p, g)) break;
+      ++g.step;
+      g.since = p.time();
+    }
+    if (g.step < steps.size()) continue;
+    fired.push_back(r);
+    restart(g);
+    g.armed = false;
+  }
+  return fired;
+}
+
+}  // namespace fetchworld::teacher

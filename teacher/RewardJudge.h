@@ -1,0 +1,58 @@
+#pragma once
+// Judges a stage's reward rules from what the teacher observes, frame by
+// frame. Each rule's steps must happen in order (a step's 'within' counting
+// from the step before, or the episode's start); what a holding step found
+// must still hold until the rule ends, unless a later step drops it; a drop
+// after a near or goto step counts only near where that step went. A rule
+// fires when its last step happens, then starts over once that step no
+// longer holds, so that a state fires once per onset and an event each time.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fetchworld.pb.h"
+#include "teacher/Curriculum.h"
+
+namespace fetchworld::teacher {
+
+class RewardJudge {
+ public:
+  // `agent` is the avatar taught, `teacher` the teacher's own.
+  RewardJudge(const Curriculum& curriculum, std::string agent, std::string teacher);
+
+  // A new episode of `rules`, at `time`; `cued` and `thrown` name what the
+  // steps' "cued" and "thrown" stand for in it (empty: nothing).
+  void start(const std::vector<RewardRule>& rules, double time, std::string cued,
+             std::string thrown);
+  // The indexes of the rules that fired in this frame.
+  std::vector<std::size_t> judge(const wire::Percept& percept);
+
+ private:
+  struct Progress {
+    std::size_t step = 0;
+    double since = 0;                          // when the step before happened
+    std::map<std::string, std::string> bound;  // any(...) as written -> the object it found
+    bool has_place = false;
+    Eigen::Vector3d place = Eigen::Vector3d::Zero();  // where a near or goto step went
+    bool armed = true;
+  };
+  // Whether `c` holds in `p`; binds what it found into `g` when it does.
+  bool holds(const Condition& c, const wire::Percept& p, Progress& g) const;
+  // The names `t` can stand for, with their positions, in `p`.
+  std::vector<std::pair<std::string, Eigen::Vector3d>> resolve(const Target& t,
+                                                               const wire::Percept& p,
+                                                               const Progress& g) const;
+  bool matches(const wire::SeenObject& o, const Target& t) const;
+  void restart(Progress& g) const;
+
+  const Curriculum& curriculum_;
+  std::string agent_, teacher_, cued_, thrown_;
+  const std::vector<RewardRule>* rules_ = nullptr;
+  std::vector<Progress> progress_;
+  double start_ = 0;
+};
+
+}  // namespace fetchworld::teacher

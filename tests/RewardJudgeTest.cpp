@@ -1,0 +1,133 @@
+// Tests teacher/RewardJudge on hand-made percepts: what each step of the
+// teaching language observes, and when a rule fires.
+#include <catch2/catch.hpp>
+
+#include "common/WireGeometry.h"
+#include "teacher/Curriculum.h"
+#include "teacher/RewardJudge.h"
+
+using namespace fetchworld;
+using teacher::Curriculum;
+using teacher::RewardJudge;
+
+namespace {
+
+Curriculum curriculum(const std::string& rules, const std::string& setup = "{}") {
+  return Curriculum::parse(R"J({
+    "setup": )J" + setup + R"J(,
+    "attributes": {"red": {"colour": [0.9, 0.1, 0.1]}, "round": {"shape": "sphere"}},
+    "places": {"corner": [4, 4]},
+    "stages": [{"name": "s", "episodes": 1, "rewards": )J" +
+                               rules + "}]}",
+                           "test.json");
+}
+
+struct Scene {
+  wire::Percept p;
+  Scene(double time, Eigen::Vector3d dog, const std::string& holding = "") {
+    p.set_time(time);
+    auto* a = p.add_avatars();
+    a->set_name("dog");
+    setVec3(a->mutable_position(), dog);
+    a->set_holding(holding);
+    auto* t = p.add_avatars();
+    t->set_name("teacher");
+    setVec3(t->mutable_position(), Eigen::Vector3d(-3, 0, 0.9));
+    object("red_ball", "sphere", {0.9, 0.1, 0.1}, {1, 0, 0.1});
+    object("blue_ball", "sphere", {0.1, 0.1, 0.9}, {1, 1, 0.1});
+  }
+  void object(const std::string& id, const std::string& shape, Eigen::Vector3d rgb,
+              Eigen::Vector3d at) {
+    auto* o = p.add_objects();
+    o->set_id(id);
+    o->set_shape(shape);
+    o->mutable_colour()->set_r(static_cast<float>(rgb.x()));
+    o->mutable_colour()->set_g(static_cast<float>(rgb.y()));
+    o->mutable_colour()->set_b(static_cast<float>(rgb.z()));
+    setVec3(o->mutable_size(), Eigen::Vector3d(0.2, 0.2, 0.2));
+    setVec3(o->mutable_position(), at);
+  }
+  Scene& event(wire::WorldEvent::Kind kind, const std::string& actor, const std::string& object,
+               const std::string& text = "", Eigen::Vector3d at = Eigen::Vector3d::Zero()) {
+    auto* e = p.add_events();
+    e->set_kind(kind);
+    e->set_actor(actor);
+    e->set_object(object);
+    e->set_text(text);
+    setVec3(e->mutable_position(), at);
+    return *this;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a punishment fires at each event, a state once per onset") {
+  const Curriculum c = curriculum(
+      R"J([{"when": ["done bark"], "value": -1}, {"when": ["holding any(red)"], "value": -1}])J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  CHECK(judge.judge(Scene(0.1, {0, 0, 0}).p).empty());
+  CHECK(judge.judge(Scene(0.2, {0, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "bark").p) ==
+        std::vector<std::size_t>{0});
+  CHECK(judge.judge(Scene(0.3, {0, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "bark").p) ==
+        std::vector<std::size_t>{0});
+  // Another's bark, and another action, are not the agent's bark.
+  CHECK(judge.judge(Scene(0.4, {0, 0, 0}).event(wire::WorldEvent::ACTED, "teacher", "", "bark").p)
+            .empty());
+  CHECK(judge.judge(Scene(0.5, {0, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "sit").p)
+            .empty());
+  CHECK(judge.judge(Scene(0.6, {0, 0, 0}, "blue_ball").p).empty());
+  CHECK(judge.judge(Scene(0.7, {0, 0, 0}, "red_ball").p) == std::vector<std::size_t>{1});
+  CHECK(judge.judge(Scene(0.8, {0, 0, 0}, "red_ball").p).empty());  // still the same onset
+  CHECK(judge.judge(Scene(0.9, {0, 0, 0}).p).empty());
+  CHECK(judge.judge(Scene(1.0, {0, 0, 0}, "red_ball").p) == std::vector<std::size_t>{1});
+}
+
+TEST_CASE("a fetch of the red one: bound by attributes, dropped near where it went") {
+  const Curriculum c = curriculum(
+      R"J([{"when": ["holding any(red,round)", "near agent corner", "done drop any(red,round)"]}])J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  CHECK(judge.judge(Scene(0.1, {0, 0, 0}, "red_ball").p).empty());
+  CHECK(judge.judge(Scene(0.2, {3.5, 3.5, 0}, "red_ball").p).empty());
+  // Dropped far from the corner: the rule starts over.
+  CHECK(judge
+            .judge(Scene(0.3, {0, 0, 0})
+                       .event(wire::WorldEvent::DROPPED, "dog", "red_ball", "", {0, 0, 0})
+                       .p)
+            .empty());
+  CHECK(judge.judge(Scene(0.4, {0, 0, 0}).p).empty());
+  CHECK(judge.judge(Scene(0.5, {0, 0, 0}, "red_ball").p).empty());
+  CHECK(judge.judge(Scene(0.6, {3.5, 3.5, 0}, "red_ball").p).empty());
+  CHECK(judge.judge(Scene(0.7, {3.6, 3.5, 0})
+                        .event(wire::WorldEvent::DROPPED, "dog", "red_ball", "", {3.8, 3.5, 0})
+                        .p) == std::vector<std::size_t>{0});
+  // The blue one never counts.
+  judge.start(c.stages[0].rewards, 1, "", "");
+  CHECK(judge.judge(Scene(1.1, {3.5, 3.5, 0}, "blue_ball").p).empty());
+  CHECK(judge
+            .judge(Scene(1.2, {3.5, 3.5, 0})
+                       .event(wire::WorldEvent::DROPPED, "dog", "blue_ball", "", {3.5, 3.5, 0})
+                       .p)
+            .empty());
+}
+
+TEST_CASE("a heard word, then an action within a time; 'cued' is the episode's target") {
+  const Curriculum c = curriculum(
+      R"J([{"when": ["heard sit", "done sit within 2"]}, {"when": ["not holding cued", "near agent cued"]}])J",
+      R"J({"cues": [{"say": "blue", "target": "blue_ball"}]})J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "blue_ball", "");
+  CHECK(judge.judge(Scene(0.1, {0, 0, 0}).event(wire::WorldEvent::SAID, "teacher", "", "now sit").p)
+            .empty());
+  // Too late: the sit must come within 2 s of the word.
+  CHECK(judge.judge(Scene(2.5, {0, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "sit").p)
+            .empty());
+  CHECK(judge.judge(Scene(3.0, {0, 0, 0}).event(wire::WorldEvent::SAID, "teacher", "", "sit").p)
+            .empty());
+  CHECK(judge.judge(Scene(3.5, {0, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "sit").p) ==
+        std::vector<std::size_t>{0});
+  // Near the red ball is not near the cued (blue) one.
+  CHECK(judge.judge(Scene(3.6, {1, -1, 0}).p).empty());
+  CHECK(judge.judge(Scene(3.7, {1, 2, 0}).p) == std::vector<std::size_t>{1});
+}
