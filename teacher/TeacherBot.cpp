@@ -301,6 +301,7 @@ nlohmann::json TeacherBot::summary(double sim_seconds, double wall_seconds) cons
     last10 += it->success;
   }
   return {{"criterion_met", criterion_met_},
+          {"floor", curriculum_.floor()},
           {"episodes_to_criterion",
            criterion_met_ ? nlohmann::json(episodes_to_criterion_) : nlohmann::json(nullptr)},
           {"episodes", episodes_.size()},

@@ -6,6 +6,7 @@
 
 #include "TestPaths.h"
 #include "common/ConfigReader.h"
+#include "simserver/WorldSpec.h"
 #include "teacher/Curriculum.h"
 
 using namespace fetchworld;
@@ -45,7 +46,7 @@ TEST_CASE("the fetch curriculum has the paper's two stages") {
 TEST_CASE("every shipped curriculum parses") {
   int n = 0;
   for (const auto& f : std::filesystem::directory_iterator(FETCHWORLD_CURRICULA_DIR)) {
-    if (f.path().extension() != ".json") continue;
+    if (f.path().extension() != ".json" || f.path().filename() == "suite.json") continue;
     INFO(f.path());
     const Curriculum c = Curriculum::load(f.path().string());
     CHECK(c.floor() >= c.criterion.of_last);
@@ -158,4 +159,18 @@ TEST_CASE("curriculum mistakes name the file and the field") {
           R"J({"stages": [{"name": "s", "episodes": 1, "rewards": [{"when": ["done bark"], "value": 1e9}]}]})J",
           "c.json"),
       "c.json: stages[0].rewards[0].value: expected -1000 to 1000");
+}
+
+TEST_CASE("the task suite names at least ten tasks, each a world and a curriculum that load") {
+  const nlohmann::json suite = ConfigReader::loadFile(FETCHWORLD_CURRICULA_DIR "/suite.json");
+  REQUIRE(suite.at("tasks").size() >= 10);
+  for (const auto& t : suite.at("tasks")) {
+    INFO(t.dump());
+    const Curriculum c = Curriculum::load(std::string(FETCHWORLD_CURRICULA_DIR "/") +
+                                          t.at("curriculum").get<std::string>());
+    const sim::WorldSpec w = sim::WorldSpec::load(std::string(FETCHWORLD_WORLDS_DIR "/") +
+                                                  t.at("world").get<std::string>());
+    CHECK(c.floor() > 0);
+    CHECK_FALSE(w.objects.empty());
+  }
 }

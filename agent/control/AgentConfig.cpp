@@ -18,7 +18,7 @@ std::vector<std::string> agentCommands() {
 AgentConfig AgentConfig::load(const std::string& path) {
   const nlohmann::json doc = ConfigReader::parseObject(ConfigReader::readFile(path), path);
   const ConfigReader r(doc, path);
-  r.allowOnly({"comment", "prototypes", "predicates", "miner", "axioms", "goal", "actions",
+  r.allowOnly({"comment", "prototypes", "predicates", "miner", "axioms", "goal", "avoid", "actions",
                "planning", "exploration", "save_period"});
   const std::string dir = path.find('/') == std::string::npos
                               ? std::string(".")
@@ -33,6 +33,7 @@ AgentConfig AgentConfig::load(const std::string& path) {
   c.miner = MinerOptions::load(file("miner"));
   c.axioms_path = file("axioms");
   c.goal = r.string("goal", c.goal);
+  c.avoid = r.string("avoid", c.avoid);
   for (const ConfigReader& a : r.array("actions")) {
     a.allowOnly({"name", "command", "argument"});
     ActionDefinition d;
@@ -47,7 +48,7 @@ AgentConfig AgentConfig::load(const std::string& path) {
   if (c.actions.empty()) r.fail("actions", "expected at least one action");
   if (auto p = r.optionalChild("planning")) {
     p->allowOnly({"period", "min_strength", "evidence_prior", "max_steps", "failure_memory",
-                  "disappointment_memory", "goal_wait"});
+                  "disappointment_memory", "goal_wait", "avoid_paths"});
     c.plan_period = p->number("period", c.plan_period);
     c.min_strength = p->number("min_strength", c.min_strength);
     c.evidence_prior = p->number("evidence_prior", c.evidence_prior);
@@ -57,6 +58,8 @@ AgentConfig AgentConfig::load(const std::string& path) {
     c.failure_memory = p->number("failure_memory", c.failure_memory);
     c.disappointment_memory = p->number("disappointment_memory", c.disappointment_memory);
     c.goal_wait = p->number("goal_wait", c.goal_wait);
+    c.avoid_paths = static_cast<std::size_t>(
+        p->whole("avoid_paths", static_cast<std::int64_t>(c.avoid_paths), 0, 100));
   }
   if (auto e = r.optionalChild("exploration")) {
     e->allowOnly({"action_period", "salience", "weak_plan_chance"});

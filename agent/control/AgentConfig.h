@@ -28,6 +28,10 @@ struct AgentConfig {
   MinerOptions miner;
   std::string axioms_path;  // Atomese loaded at start: the action semantics
   std::string goal = "(EvaluationLink (PredicateNode \"Reward\"))";
+  // What to keep from happening (Atomese; empty: nothing): the first action of
+  // each of the likeliest ways to it is left out of plans and exploration.
+  std::string avoid;
+  std::size_t avoid_paths = 3;  // ways to it looked for, each planning
   std::vector<ActionDefinition> actions;
   double plan_period = 0.5;       // simulated seconds between planning attempts
   double min_strength = 0.2;      // a plan is followed when its goal strength reaches this

@@ -22,6 +22,7 @@ AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
   loadAtomeseFile(space_, config_.axioms_path);
   const auto goal = readAtomese(space_, config_.goal, "goal");
   goal_ = goal.at(0);
+  if (!config_.avoid.empty()) avoid_ = readAtomese(space_, config_.avoid, "avoid").at(0);
 }
 
 void AgentMind::load(const std::string& path) {
@@ -115,6 +116,7 @@ void AgentMind::planIfDue(double now) {
   o.require_action = true;
   o.action_predicate = actionPredicate();
   o.context = currentContext();
+  findAvoided(o);
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
   weak_plan_.reset();
@@ -129,6 +131,37 @@ void AgentMind::planIfDue(double now) {
     return;
   }
   adopt(std::move(schema), std::move(proof), now);
+}
+
+void AgentMind::findAvoided(pln::ChainerOptions& o) {
+  avoided_.clear();
+  if (!avoid_) return;
+  // The likeliest way to what is to be avoided, then the next without its
+  // first action, and so on: each first action is what not to do now.
+  for (std::size_t i = 0; i < config_.avoid_paths; ++i) {
+    pln::BackwardChainer chainer(space_, o);
+    const pln::ProofTree proof = chainer.prove(avoid_);
+    // Thin evidence is no reason to avoid anything: a single coincidence
+    // would rule out an action for good.
+    if (!proof.found ||
+        pln::evidenceWeighted(proof.rootNode().tv, config_.evidence_prior) < config_.min_strength) {
+      return;
+    }
+    const pln::Schema schema = pln::schematize(space_, proof, actionPredicate());
+    if (schema.steps.empty()) return;
+    const auto& first = schema.steps.front();
+    const Handle tried =
+        predicates_.evaluation(actionPredicate(), {executionLink(first.action, first.arguments)});
+    if (!avoided_.insert(tried).second) return;
+    o.context.unavailable.insert(tried);
+    FW_LOG(kDebug, "agent") << "avoiding " << pln::shorthand(space_, tried) << " "
+                            << proof.rootNode().tv.toString();
+  }
+}
+
+bool AgentMind::avoided(const Intent& intent) {
+  return !avoided_.empty() &&
+         avoided_.count(predicates_.evaluation(actionPredicate(), {intent.execution}));
 }
 
 void AgentMind::adopt(pln::Schema schema, pln::ProofTree proof, double now) {
@@ -150,6 +183,17 @@ std::optional<Intent> AgentMind::explore(double now) {
     applicable.push_back(&a);
   }
   if (applicable.empty()) return std::nullopt;
+  // What leads to what is to be avoided is not tried; a few draws find another.
+  for (int draw = 0; draw < 8; ++draw) {
+    auto intent = exploratoryIntent(applicable, candidates);
+    if (!intent || !avoided(*intent)) return intent;
+  }
+  return std::nullopt;
+}
+
+std::optional<Intent> AgentMind::exploratoryIntent(
+    const std::vector<const ActionDefinition*>& applicable,
+    const std::vector<const PerceivedObject*>& candidates) {
   const ActionDefinition& action = *applicable[rng_() % applicable.size()];
   const PerceivedObject* object = nullptr;
   if (action.argument == ActionDefinition::Argument::kHeld) {

@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "agent/atoms/AtomSpace.h"
@@ -20,6 +21,7 @@
 #include "agent/mining/SchematicMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
+#include "agent/pln/BackwardChainer.h"
 #include "agent/pln/Overlay.h"
 #include "agent/pln/ProofTree.h"
 #include "agent/pln/Schematizer.h"
@@ -66,6 +68,9 @@ class AgentMind {
   Handle executionLink(const std::string& action, const std::vector<std::string>& arguments);
   std::optional<Intent> intentFor(const ActionDefinition& action, const PerceivedObject* object);
   std::optional<Intent> explore(double now);
+  // One random applicable action, aimed as exploration aims.
+  std::optional<Intent> exploratoryIntent(const std::vector<const ActionDefinition*>& applicable,
+                                          const std::vector<const PerceivedObject*>& candidates);
   void planIfDue(double now);
   void adopt(pln::Schema schema, pln::ProofTree proof, double now);
   // The best plan of the last planning when it fell short of min_strength.
@@ -89,6 +94,12 @@ class AgentMind {
   PredicateEvaluator predicates_;
   SchematicMiner miner_;
   Handle goal_;
+  Handle avoid_;  // none when the configuration names nothing to avoid
+  // Tried actions, (EvaluationLink try X), that begin the likeliest ways to
+  // `avoid_` from the last planning: left out of plans and exploration.
+  std::unordered_set<Handle> avoided_;
+  void findAvoided(pln::ChainerOptions& options);
+  bool avoided(const Intent& intent);
   std::vector<Handle> current_facts_;  // of the last planning
 
   pln::Schema plan_;       // what remains to do

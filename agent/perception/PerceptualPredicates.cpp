@@ -16,6 +16,7 @@ constexpr SourceName kSources[] = {
     {"moving", PredicateSource::kMoving},
     {"heard", PredicateSource::kHeard},
     {"reward", PredicateSource::kReward},
+    {"punishment", PredicateSource::kPunishment},
     {"action_tried", PredicateSource::kActionTried},
     {"action_done", PredicateSource::kActionDone},
     {"action_running", PredicateSource::kActionRunning},
@@ -132,6 +133,11 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
   if (const auto* d = predicates_.bySource(PredicateSource::kReward)) {
     for (const auto& r : p.rewards()) {
       if (r.value() > 0) events_.instant(evaluation(d->name, {}), t);
+    }
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kPunishment)) {
+    for (const auto& r : p.rewards()) {
+      if (r.value() < 0) events_.instant(evaluation(d->name, {}), t);
     }
   }
   for (const auto& s : p.statuses()) {

@@ -23,7 +23,8 @@ enum class PredicateSource {
   kHolding,        // persistent: the object at the hand while holding
   kMoving,         // persistent: an object faster than `speed`
   kHeard,          // instantaneous: a word heard
-  kReward,         // instantaneous: a reward percept
+  kReward,         // instantaneous: a reward percept of positive value
+  kPunishment,     // instantaneous: a reward percept of negative value
   kActionTried,    // instantaneous: an action was sent
   kActionDone,     // instantaneous: the world reported it done
   kActionRunning,  // persistent: from sending until done or failed

@@ -69,8 +69,7 @@ ProofTree BackwardChainer::prove(Handle target) {
 }
 
 double BackwardChainer::score(const TruthValue& tv) const {
-  const double n = tv.count();
-  return tv.strength() * n / (n + options_.evidence_prior);
+  return evidenceWeighted(tv, options_.evidence_prior);
 }
 
 bool BackwardChainer::overBudget() {

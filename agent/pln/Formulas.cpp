@@ -15,6 +15,11 @@ TruthValue modusPonens(const TruthValue& implication, const TruthValue& antecede
   return {s, std::min(implication.confidence(), antecedent.confidence())};
 }
 
+double evidenceWeighted(const TruthValue& tv, double prior) {
+  const double n = tv.count();
+  return tv.strength() * n / (n + prior);
+}
+
 bool consistentConditional(double sA, double sB, double sAB) {
   if (!(sA > 0)) return false;
   const double low = std::max((sA + sB - 1.0) / sA, 0.0);

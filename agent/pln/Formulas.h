@@ -55,6 +55,11 @@ TruthValue withFailures(const TruthValue& tv, double failures);
 // of A without B). Unknown when the second covers all of it.
 TruthValue remainder(const TruthValue& general, const TruthValue& specific);
 
+// A strength discounted for thin evidence, as if `prior` failures had been
+// seen too: s n / (n + prior), n the truth value's count. Proofs are ranked
+// by it, and what is to be avoided must reach min_strength by it.
+double evidenceWeighted(const TruthValue& tv, double prior);
+
 // Rewriting: AND then modus ponens through a crisp implication; the truth
 // value passes through unchanged.
 inline TruthValue rewriting(const TruthValue& premise) {
