@@ -114,7 +114,7 @@ struct LearnedPlan {
   std::string trajectory;
 };
 
-LearnedPlan learnedPlan(const std::string& kb) {
+LearnedPlan learnedPlan(const std::string& kb, const std::string& facts = "") {
   agent::AtomSpace space;
   agent::loadAtomeseFile(space, kb);
   const agent::Handle goal =
@@ -122,6 +122,12 @@ LearnedPlan learnedPlan(const std::string& kb) {
   agent::pln::ChainerOptions o;
   o.require_action = true;
   o.max_seconds = 1e9;
+  // What holds now, with the truth value the agent's perception gives it.
+  if (!facts.empty()) {
+    for (agent::Handle f : agent::readAtomese(space, facts, "facts")) {
+      o.context.facts.insert_or_assign(f, agent::TruthValue(1.0, 0.9));
+    }
+  }
   agent::pln::BackwardChainer chainer(space, o);
   const agent::pln::ProofTree proof = chainer.prove(goal);
   LearnedPlan plan;
@@ -199,6 +205,77 @@ TEST_CASE("acceptance: a stick thrown in another room, the teacher elsewhere, is
   train(stick, 1, kb);
   checkFetchPlan(kb, "stick", false);
   std::remove(kb.c_str());
+}
+
+// A task of the suite (teacher/curricula/suite.json) trained for `seed`; the
+// plan its knowledge gives from nothing.
+LearnedPlan trainTask(const std::string& world, const std::string& curriculum, int seed,
+                      std::vector<teacher::EpisodeRecord>* episodes = nullptr,
+                      const std::string& facts = "") {
+  const Setting setting{std::string(FETCHWORLD_WORLDS_DIR "/") + world,
+                        std::string(FETCHWORLD_CURRICULA_DIR "/") + curriculum};
+  const std::string kb = tempPath(curriculum + std::to_string(seed) + ".scm");
+  std::remove(kb.c_str());
+  auto server = startServer(setting, seed);
+  test::ChildProcess agent(agentArgs(server, seed, kb));
+  Teacher teacher(server, curriculumFor(setting, seed));
+  teacher.runToEnd();
+  INFO(curriculum << " seed " << seed << ": " << teacher.bot->progressLine());
+  CHECK(teacher.bot->criterionMet());
+  REQUIRE(agent.stop() == 0);
+  if (episodes) *episodes = teacher.bot->episodes();
+  LearnedPlan plan = learnedPlan(kb, facts);
+  std::remove(kb.c_str());
+  return plan;
+}
+
+TEST_CASE("acceptance: sit on command is learned: the word, then sitting",
+          "[acceptance][learning]") {
+  for (int seed : {1, 2, 3}) {
+    // Once the word is heard, the plan is to sit.
+    const LearnedPlan plan =
+        trainTask("fetch-room.json", "sit-on-command.json", seed, nullptr,
+                  "(EvaluationLink (PredicateNode \"TeacherSay\") (ConceptNode \"sit\"))");
+    INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
+    CHECK(plan.steps == std::vector<std::string>{"sit"});
+  }
+}
+
+TEST_CASE("acceptance: punished barking stops while coming when called is learned",
+          "[acceptance][learning]") {
+  for (int seed : {1, 2, 3}) {
+    std::vector<teacher::EpisodeRecord> episodes;
+    const LearnedPlan plan = trainTask("fetch-room.json", "avoid-barking.json", seed, &episodes);
+    INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
+    // Going to the teacher, from where the episode leaves the agent (by a landmark, maybe).
+    REQUIRE_FALSE(plan.steps.empty());
+    CHECK(plan.steps.size() <= 2);
+    CHECK(plan.steps.back() == "goto person-1");
+    // It barked at first and was punished; by the end it no longer does.
+    int punished = 0, late = 0;
+    for (std::size_t i = 0; i < episodes.size(); ++i) {
+      punished += episodes[i].punishments;
+      if (i + 5 >= episodes.size()) late += episodes[i].punishments;
+    }
+    CHECK(punished > 0);
+    CHECK(late == 0);
+  }
+}
+
+TEST_CASE(
+    "acceptance: of two balls thrown, the rewarded colour is fetched and the punished one left",
+    "[acceptance][learning]") {
+  for (int seed : {1, 2, 3}) {
+    std::vector<teacher::EpisodeRecord> episodes;
+    const LearnedPlan plan =
+        trainTask("two-balls.json", "colour-discrimination.json", seed, &episodes);
+    INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
+    REQUIRE(plan.steps.size() >= 4);
+    const std::string& lifted = plan.steps[plan.steps.size() - 3];
+    CHECK(lifted.rfind("lift ball-", 0) == 0);
+    CHECK(plan.steps.back() == "drop " + lifted.substr(5));
+    CHECK(plan.steps[plan.steps.size() - 2] == "goto person-1");
+  }
 }
 
 TEST_CASE("acceptance: an agent reloaded after training fetches in its first stage-2 episode",

@@ -334,7 +334,7 @@ TEST_CASE("an occurrence while the target already holds is not evidence about it
 
 TEST_CASE("the miner's data file loads, and its mistakes name the file and field") {
   const MinerOptions o = MinerOptions::load(FETCHWORLD_AGENT_DATA_DIR "/miner.json");
-  CHECK(o.targets == std::vector<std::string>{"Reward", "holding", "near"});
+  CHECK(o.targets == std::vector<std::string>{"Reward", "Punishment", "holding", "near"});
   CHECK(o.actions == std::vector<std::string>{"try"});
   CHECK(o.max_length == 4);
   const std::string ok = R"("targets": ["R"], "actions": ["try"])";

@@ -64,9 +64,20 @@ TEST_CASE("connections that never say Hello are closed, and their slots serve ot
     CHECK(e.code() == wire::ERROR_TIMEOUT);
     CHECK_THAT(e.message(), Catch::Contains("no Hello within"));
   }
-  Client agent;
-  agent.connect("127.0.0.1", server.port());
-  CHECK_FALSE(agent.hello(wire::ROLE_AGENT, "agent").avatar().empty());
+  // The slots free as the server closes those connections, just after their errors.
+  std::string avatar, refusal;
+  for (int attempt = 0; attempt < 20 && avatar.empty(); ++attempt) {
+    Client agent;
+    agent.connect("127.0.0.1", server.port());
+    try {
+      avatar = agent.hello(wire::ROLE_AGENT, "agent").avatar();
+    } catch (const std::exception& e) {
+      refusal = e.what();
+      std::this_thread::sleep_for(100ms);
+    }
+  }
+  INFO("last refusal: " << refusal);
+  CHECK_FALSE(avatar.empty());
 }
 
 TEST_CASE("unfinished frames of all clients together stay within the server's budget",

@@ -48,7 +48,7 @@ AgentConfig AgentConfig::load(const std::string& path) {
   if (c.actions.empty()) r.fail("actions", "expected at least one action");
   if (auto p = r.optionalChild("planning")) {
     p->allowOnly({"period", "min_strength", "evidence_prior", "max_steps", "failure_memory",
-                  "disappointment_memory", "goal_wait", "avoid_paths"});
+                  "disappointment_memory", "goal_wait", "avoid_paths", "instant_memory"});
     c.plan_period = p->number("period", c.plan_period);
     c.min_strength = p->number("min_strength", c.min_strength);
     c.evidence_prior = p->number("evidence_prior", c.evidence_prior);
@@ -58,6 +58,8 @@ AgentConfig AgentConfig::load(const std::string& path) {
     c.failure_memory = p->number("failure_memory", c.failure_memory);
     c.disappointment_memory = p->number("disappointment_memory", c.disappointment_memory);
     c.goal_wait = p->number("goal_wait", c.goal_wait);
+    c.instant_memory = p->number("instant_memory", c.instant_memory);
+    if (!(c.instant_memory >= 0)) p->fail("instant_memory", "expected seconds, at least 0");
     c.avoid_paths = static_cast<std::size_t>(
         p->whole("avoid_paths", static_cast<std::int64_t>(c.avoid_paths), 0, 100));
   }

@@ -39,6 +39,8 @@ struct AgentConfig {
   std::size_t max_steps = 20000;  // chainer budget
   double failure_memory = 10.0;   // seconds an action that failed in a plan is left out of plans
   double disappointment_memory = 20.0;  // seconds a plan that did not bring the goal counts against
+  double instant_memory =
+      3.0;                     // seconds a heard word (an instant of a context predicate) is a fact
   double goal_wait = 3.0;      // seconds after a plan's last step within which the goal must come
   double action_period = 1.0;  // seconds between exploratory actions
   double salience = 0.6;       // chance to aim at the object that moved last

@@ -83,14 +83,25 @@ std::optional<Intent> AgentMind::intentFor(const ActionDefinition& action,
   return intent;
 }
 
-pln::Overlay AgentMind::currentContext() {
+bool AgentMind::recentInstant(const Event& e, double now) const {
+  // A word heard a moment ago is still the context of what to do now.
+  if (e.open || e.start != e.end || now - e.start > config_.instant_memory) return false;
+  if (e.atom == goal_ || e.atom == avoid_) return false;
+  const auto& antecedents = config_.miner.antecedents;
+  const auto& outgoing = space_.outgoing(e.atom);
+  if (outgoing.empty()) return false;
+  return antecedents.empty() || std::find(antecedents.begin(), antecedents.end(),
+                                          space_.name(outgoing.front())) != antecedents.end();
+}
+
+pln::Overlay AgentMind::currentContext(double now) {
   // What holds now is a fact for planning: a plan need not bring it about.
   pln::Overlay context;
   current_facts_.clear();
   for (const Event& e : events_.events()) {
     const bool distrusted = std::any_of(distrusted_.begin(), distrusted_.end(),
                                         [&](const auto& d) { return d.first == e.atom; });
-    if (e.open && !distrusted) {
+    if ((e.open || recentInstant(e, now)) && !distrusted) {
       context.facts.insert_or_assign(e.atom, TruthValue(1.0, 0.9));
       current_facts_.push_back(e.atom);
     }
@@ -115,7 +126,7 @@ void AgentMind::planIfDue(double now) {
   o.max_seconds = 1e9;
   o.require_action = true;
   o.action_predicate = actionPredicate();
-  o.context = currentContext();
+  o.context = currentContext(now);
   findAvoided(o);
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
@@ -293,8 +304,11 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
         plan_.steps.erase(plan_.steps.begin());
         if (plan_.steps.empty()) awaitGoal(now);
       }
-    } else if (done.from_plan) {
+    } else if (done.from_plan && !p.episode_reset() && !goalSince(done.started)) {
+      // (Cut short by a new episode, or by the goal itself coming, is no failure.)
       planStepFailed(done.execution, now);
+    } else if (done.from_plan) {
+      plan_.steps.clear();
     }
   }
   if (running_failed_) {
@@ -307,6 +321,11 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
   // before the next action starts, so that it is not taken for the next one's.
   if (finished) return std::nullopt;
   return next(now);
+}
+
+bool AgentMind::goalSince(double time) const {
+  const Event* e = events_.latest(goal_);
+  return e && e->start >= time;
 }
 
 Handle AgentMind::planImplication() const {
@@ -398,6 +417,7 @@ void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time
   }
   r.request_id = request_id;
   r.execution = intent.execution;
+  r.started = intent.continues && running_ ? running_->started : time;
   // Every accepted action reports done or failed, at once or later: wait for it.
   const auto& exec = space_.outgoing(intent.execution);
   if (intent.command.has_goto_() && exec.size() > 1) {

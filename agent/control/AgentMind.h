@@ -79,9 +79,12 @@ class AgentMind {
     pln::ProofTree proof;
   };
   std::optional<WeakPlan> weak_plan_;
-  // The planner's momentary context: current facts (less the distrusted),
+  // The planner's momentary context: current facts (less the distrusted, with words just heard),
   // unavailable tries and recent disappointments.
-  pln::Overlay currentContext();
+  pln::Overlay currentContext(double now);
+  // An instantaneous event of a predicate the miner takes as context (a word
+  // heard) within instant_memory seconds: a current fact too.
+  bool recentInstant(const Event& e, double now) const;
   const ActionDefinition* actionNamed(const std::string& name) const;
   // The predicate of tried actions in the agent's knowledge (the paper's "try").
   const std::string& actionPredicate() const;
@@ -113,7 +116,9 @@ class AgentMind {
     Eigen::Vector3d sent_at = Eigen::Vector3d::Zero();
     bool from_plan = false;
     Handle execution;
+    double started = 0;  // when the action was first sent
   };
+  bool goalSince(double time) const;  // the goal came at or after `time`
   std::optional<Running> running_;
   // Actions that failed in a plan, (EvaluationLink try X), and when.
   std::vector<std::pair<Handle, double>> failed_;
@@ -141,7 +146,6 @@ class AgentMind {
   // Objects that caught attention (moved, or were where a sound came from), latest last.
   std::vector<std::string> salient_;
   void noticed(const std::string& name);
-  wire::Percept percept_;
 };
 
 }  // namespace fetchworld::agent
