@@ -172,6 +172,39 @@ Attribute parseAttribute(const ConfigReader& r) {
 
 }  // namespace
 
+void Curriculum::checkNames(const std::set<std::string>& known) const {
+  auto check = [&](const std::string& name, const std::string& field) {
+    if (name.empty() || known.count(name) || places.count(name)) return;
+    throw ConfigError(source, field, "no object, avatar or place '" + name + "' in this world");
+  };
+  auto checkSetup = [&](const Setup& s, const std::string& at) {
+    for (const auto& o : s.throw_objects) check(o, at + "throw.objects");
+    for (std::size_t i = 0; i < s.placements.size(); ++i) {
+      const std::string f = at + "place[" + std::to_string(i) + "]";
+      for (const auto& o : s.placements[i].objects) check(o, f + ".object");
+      check(s.placements[i].behind, f + ".behind");
+    }
+    for (std::size_t i = 0; i < s.cues.size(); ++i) {
+      check(s.cues[i].target, at + "cues[" + std::to_string(i) + "].target");
+    }
+  };
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const std::string at = "stages[" + std::to_string(i) + "].";
+    checkSetup(stages[i].setup, at + "setup.");
+    for (std::size_t r = 0; r < stages[i].rewards.size(); ++r) {
+      const auto& when = stages[i].rewards[r].when;
+      for (std::size_t k = 0; k < when.size(); ++k) {
+        for (const Target& t : when[k].targets) {
+          if (t.kind == Target::Kind::kNamed) {
+            check(t.name,
+                  at + "rewards[" + std::to_string(r) + "].when[" + std::to_string(k) + "]");
+          }
+        }
+      }
+    }
+  }
+}
+
 int Curriculum::floor() const {
   int n = 0;
   for (std::size_t i = 0; i + 1 < stages.size(); ++i) {
@@ -188,6 +221,7 @@ Curriculum Curriculum::parse(const std::string& json_text, const std::string& so
   r.allowOnly({"comment", "seed", "episode_timeout", "near_radius", "places", "attributes", "setup",
                "stages", "criterion", "object", "cue", "throw"});
   Curriculum c;
+  c.source = source;
   // Up to 2^53: every such seed is exact in JSON's doubles.
   c.seed = static_cast<std::uint64_t>(r.whole("seed", 1, 0, std::int64_t{1} << 53));
   c.episode_timeout = r.number("episode_timeout", c.episode_timeout);

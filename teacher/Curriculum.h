@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,11 @@ struct Curriculum {
   std::map<std::string, Attribute> attributes;
   std::vector<Stage> stages;
   Criterion criterion;  // in the last stage
+  std::string source;   // the file it was read from, for errors
+
+  // Throws ConfigError naming the field when a step or the set-up names an
+  // object or avatar that is not in `known` (nor a place of the curriculum).
+  void checkNames(const std::set<std::string>& known) const;
 
   // The fewest episodes the schedule allows to meet the criterion.
   int floor() const;

@@ -1,6 +1,7 @@
 #include "teacher/TeacherBot.h"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include <Eigen/Core>
@@ -240,6 +241,14 @@ void TeacherBot::endEpisode(bool success, double now) {
 
 std::optional<EpisodeRecord> TeacherBot::onPercept(const wire::Percept& p, Client& client) {
   const double now = p.time();
+  if (!names_checked_) {
+    // A misspelt name would never be rewarded: refuse it before the first episode.
+    std::set<std::string> known;
+    for (const auto& o : p.objects()) known.insert(o.id());
+    for (const auto& a : p.avatars()) known.insert(a.name());
+    curriculum_.checkNames(known);
+    names_checked_ = true;
+  }
   std::optional<EpisodeRecord> ended;
   switch (state_) {
     case State::kPause:

@@ -40,6 +40,8 @@ class TeacherBot {
   TeacherBot(Curriculum curriculum, std::string self, std::string agent);
 
   // Acts on one percept through `client`, always ending the client's turn.
+  // Throws ConfigError on the first percept if the curriculum names an
+  // object or avatar the world does not have.
   // Returns the record of an episode that ended in this frame, if any.
   std::optional<EpisodeRecord> onPercept(const wire::Percept& percept, Client& client);
 
@@ -81,7 +83,7 @@ class TeacherBot {
   std::string cue_, cued_, thrown_;
   double thrown_at_ = 0, pause_until_ = 0, episode_reward_ = 0;
   int agent_commands_ = 0, punishments_ = 0;
-  bool finished_ = false, criterion_met_ = false;
+  bool finished_ = false, criterion_met_ = false, names_checked_ = false;
   int episodes_to_criterion_ = -1;
   std::vector<EpisodeRecord> episodes_;
 };

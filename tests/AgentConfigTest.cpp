@@ -18,6 +18,9 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   CHECK(c.disappointment_memory == Approx(20.0));
   CHECK(c.weak_plan_chance == Approx(0.3));
   CHECK(c.miner.actions == std::vector<std::string>{"try"});
+  CHECK(c.avoid == "(EvaluationLink (PredicateNode \"Punishment\"))");
+  CHECK(c.avoid_paths == 3);
+  CHECK(c.instant_memory == Approx(3.0));
 
   // A copy of the data directory with one planning field wrong.
   const auto dir = std::filesystem::temp_directory_path() /
@@ -43,6 +46,12 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   with("planning", "max_steps", 2.5);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": planning.max_steps: expected a whole number from 1 to 100000000");
+  with("planning", "instant_memory", -1);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": planning.instant_memory: expected seconds, at least 0");
+  with("planning", "avoid_paths", 101);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": planning.avoid_paths: expected a whole number from 0 to 100");
   // What the file names overrides the default; the rest stays.
   with("planning", "min_strength", 0.4);
   const AgentConfig changed = AgentConfig::load(path);

@@ -34,6 +34,7 @@ add_executable(fetchworld_tests
   EventStoreTest.cpp
   SchematicMinerTest.cpp
   AgentConfigTest.cpp
+  AgentPlanningTest.cpp
   CurriculumTest.cpp
   RewardJudgeTest.cpp
   AgentLearningTest.cpp

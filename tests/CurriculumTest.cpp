@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <set>
 
 #include "TestPaths.h"
 #include "common/ConfigReader.h"
@@ -172,5 +173,24 @@ TEST_CASE("the task suite names at least ten tasks, each a world and a curriculu
                                                   t.at("world").get<std::string>());
     CHECK(c.floor() > 0);
     CHECK_FALSE(w.objects.empty());
+    // Everything the curriculum names is in its world.
+    std::set<std::string> known;
+    for (const auto& o : w.objects) known.insert(o.name);
+    for (const auto& a : w.avatars) known.insert(a.name);
+    CHECK_NOTHROW(c.checkNames(known));
   }
+}
+
+TEST_CASE("a curriculum naming what its world lacks is refused with the field") {
+  const Curriculum c = Curriculum::parse(
+      R"J({"setup": {"throw": {"objects": ["ball"]}},
+           "stages": [{"name": "s", "episodes": 1, "sequence": ["holding bal"]}]})J",
+      "c.json");
+  CHECK_THROWS_WITH(c.checkNames({"ball", "teacher", "dog"}),
+                    "c.json: stages[0].rewards[0].when[0]: no object, avatar or place 'bal' in "
+                    "this world");
+  CHECK_THROWS_WITH(c.checkNames({"bal", "teacher", "dog"}),
+                    "c.json: stages[0].setup.throw.objects: no object, avatar or place 'ball' in "
+                    "this world");
+  CHECK_NOTHROW(c.checkNames({"ball", "bal"}));
 }

@@ -48,9 +48,14 @@ AgentConfig AgentConfig::load(const std::string& path) {
   if (c.actions.empty()) r.fail("actions", "expected at least one action");
   if (auto p = r.optionalChild("planning")) {
     p->allowOnly({"period", "min_strength", "evidence_prior", "max_steps", "failure_memory",
-                  "disappointment_memory", "goal_wait", "avoid_paths", "instant_memory"});
+                  "disappointment_memory", "goal_wait", "avoid_paths", "instant_memory",
+                  "weak_premise"});
     c.plan_period = p->number("period", c.plan_period);
     c.min_strength = p->number("min_strength", c.min_strength);
+    c.weak_premise = p->number("weak_premise", c.weak_premise);
+    if (!(c.weak_premise >= 0 && c.weak_premise <= 1)) {
+      p->fail("weak_premise", "expected a strength, from 0 to 1");
+    }
     c.evidence_prior = p->number("evidence_prior", c.evidence_prior);
     if (c.evidence_prior < 0) p->fail("evidence_prior", "expected a number of at least 0");
     c.max_steps = static_cast<std::size_t>(

@@ -35,6 +35,7 @@ struct AgentConfig {
   std::vector<ActionDefinition> actions;
   double plan_period = 0.5;       // simulated seconds between planning attempts
   double min_strength = 0.2;      // a plan is followed when its goal strength reaches this
+  double weak_premise = 0.1;      // ...unless it rests on a premise this weak (see restsOnDefault)
   double evidence_prior = 4.0;    // imagined failures when proofs are compared (ChainerOptions)
   std::size_t max_steps = 20000;  // chainer budget
   double failure_memory = 10.0;   // seconds an action that failed in a plan is left out of plans

@@ -137,11 +137,25 @@ void AgentMind::planIfDue(double now) {
   for (const auto& step : schema.steps) {
     if (!actionNamed(step.action)) return;  // a plan through actions this body lacks
   }
-  if (proof.rootNode().tv.strength() < config_.min_strength) {
+  if (proof.rootNode().tv.strength() < config_.min_strength ||
+      restsOnDefault(proof, o.rules.modus_ponens_default)) {
     weak_plan_ = WeakPlan{std::move(schema), std::move(proof)};
     return;
   }
   adopt(std::move(schema), std::move(proof), now);
+}
+
+bool AgentMind::restsOnDefault(const pln::ProofTree& proof, double d) const {
+  // Modus ponens gives sAB sA + d (1 - sA): the second term is the goal
+  // coming without the antecedent, which favours no plan. On a premise that
+  // is almost surely false (weaker than weak_premise), a proof that owes
+  // most of its strength to that term is no plan, however it compares with
+  // min_strength.
+  const pln::ProofNode& root = proof.rootNode();
+  if (root.rule != pln::Rule::kModusPonens || root.premises.size() != 2) return false;
+  const double sAB = proof.nodes[root.premises[0]].tv.strength();
+  const double sA = proof.nodes[root.premises[1]].tv.strength();
+  return sA < config_.weak_premise && d * (1.0 - sA) > sAB * sA;
 }
 
 void AgentMind::findAvoided(pln::ChainerOptions& o) {

@@ -102,6 +102,8 @@ class AgentMind {
   // `avoid_` from the last planning: left out of plans and exploration.
   std::unordered_set<Handle> avoided_;
   void findAvoided(pln::ChainerOptions& options);
+  // Most of the proof's strength is modus ponens' default d.
+  bool restsOnDefault(const pln::ProofTree& proof, double d) const;
   bool avoided(const Intent& intent);
   std::vector<Handle> current_facts_;  // of the last planning
 
