@@ -391,13 +391,26 @@ Simulation::Target Simulation::resolveTarget(const Client& c, const std::string&
   return {};
 }
 
-void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& events) {
+void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& events,
+                             std::map<std::uint64_t, std::shared_ptr<const std::string>>* shared) {
+  const std::uint64_t dropped = c.counters ? c.counters->percepts_dropped.load() : 0;
+  const bool observer = c.role == wire::ROLE_OBSERVER && c.avatar < 0;
+  if (observer && shared) {
+    if (auto it = shared->find(dropped); it != shared->end()) {
+      live_.percept_bytes += it->second->size();
+      ++live_.percepts_sent;
+      c.last_frame_sent = frame_;
+      c.awaiting_answer = isController(c);
+      outbox_.send(c.id, it->second, true);
+      return;
+    }
+  }
   wire::Envelope envelope;
   envelope.set_protocol_major(kProtocolMajor);
   wire::Percept& p = *envelope.mutable_percept();
   p.set_frame(frame_);
   p.set_time(world_->time());
-  p.set_frames_dropped(c.counters ? c.counters->percepts_dropped.load() : 0);
+  p.set_frames_dropped(dropped);
   if (c.role == wire::ROLE_AGENT) {
     percepts_->addPolygonVision(c.avatar, p);
     if (c.vision == wire::VISION_OBJECT) {
@@ -425,6 +438,7 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
     for (const auto& t : inbox.touch) *p.add_touch() = toWire(t);
   }
   auto frame = std::make_shared<const std::string>(encodeFrame(envelope));
+  if (observer && shared) shared->emplace(dropped, frame);
   live_.percept_bytes += frame->size();
   ++live_.percepts_sent;
   c.last_frame_sent = frame_;
@@ -459,8 +473,9 @@ void Simulation::advance() {
   ++frame_;
   std::vector<wire::WorldEvent> events;
   for (const auto& e : world_->takeEvents()) events.push_back(toWire(e));
+  std::map<std::uint64_t, std::shared_ptr<const std::string>> observer_frames;
   for (auto& [id, c] : clients_) {
-    if (c->welcomed) sendPercept(*c, events);
+    if (c->welcomed) sendPercept(*c, events, &observer_frames);
   }
   frame_sent_at_ = Clock::now();
 }

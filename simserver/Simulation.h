@@ -95,7 +95,10 @@ class Simulation {
   void reply(const Client& client, std::uint64_t request_id, const CommandResult& result);
   void sendError(const Client& client, std::uint64_t request_id, wire::ErrorCode code,
                  const std::string& message, bool fatal);
-  void sendPercept(Client& client, const std::vector<wire::WorldEvent>& events);
+  // `shared`: observers' frames of this view, by their dropped count (the only
+  // field that differs between them), encoded once for all of them.
+  void sendPercept(Client& client, const std::vector<wire::WorldEvent>& events,
+                   std::map<std::uint64_t, std::shared_ptr<const std::string>>* shared = nullptr);
   void advance();
   bool gatesOpen(bool& timed_out) const;
   bool isController(const Client& client) const;

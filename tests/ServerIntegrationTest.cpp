@@ -179,6 +179,31 @@ TEST_CASE("a second agent finds no free slot; an observer is still welcome", "[i
   CHECK(p.avatars_size() == 2);
 }
 
+TEST_CASE("observers see the same frames, each world event once", "[integration]") {
+  // Their frames are encoded once for all of them (Simulation::sendPercept).
+  ServerProcess server({"--speed", "20"});
+  Client teacher, a, b;
+  join(teacher, server, wire::ROLE_TEACHER, "teacher");
+  join(a, server, wire::ROLE_OBSERVER, "a");
+  join(b, server, wire::ROLE_OBSERVER, "b");
+  wire::Command say;
+  say.mutable_say()->set_text("hello");
+  REQUIRE(teacher.awaitReply(teacher.send(say)).accepted());
+  auto saidIn = [](Client& c) {
+    std::vector<std::uint64_t> frames;
+    for (int i = 0; i < 15; ++i) {
+      const wire::Percept p = nextPercept(c);
+      for (const auto& e : p.events()) {
+        if (e.kind() == wire::WorldEvent::SAID && e.text() == "hello") frames.push_back(p.frame());
+      }
+    }
+    return frames;
+  };
+  const auto in_a = saidIn(a), in_b = saidIn(b);
+  CHECK(in_a.size() == 1);
+  CHECK(in_a == in_b);
+}
+
 TEST_CASE("a teacher throws the ball and grants a reward the agent receives", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client teacher, agent;
