@@ -217,7 +217,8 @@ TEST_CASE("a teacher throws the ball and grants a reward the agent receives", "[
   toss.mutable_throw_()->set_speed(4);
   REQUIRE(teacher.awaitReply(teacher.send(toss)).accepted());
   bool thrown_event = false, ball_flew = false;
-  for (int i = 0; i < 10 && !(thrown_event && ball_flew); ++i) {
+  // Percepts queued before the throw come first; under a sanitizer there can be many.
+  for (int i = 0; i < 100 && !(thrown_event && ball_flew); ++i) {
     const wire::Percept p = nextPercept(teacher);
     for (const auto& e : p.events())
       thrown_event = thrown_event || e.kind() == wire::WorldEvent::THROWN;
