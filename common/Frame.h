@@ -33,6 +33,8 @@ class FrameDecoder {
   // Why the last next() failed, for an Error reply.
   const std::string& error() const { return error_; }
   std::size_t buffered() const { return buffer_.size() - offset_; }
+  // Applies from the next frame on (a frame already begun is judged by it too).
+  void setMaxFrameBytes(std::size_t bytes) { max_frame_bytes_ = bytes; }
 
  private:
   std::size_t max_frame_bytes_;

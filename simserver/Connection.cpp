@@ -50,7 +50,7 @@ Connection::Connection(asio::ip::tcp::socket socket, std::uint64_t id, Connectio
       limits_(limits),
       on_envelope_(std::move(on_envelope)),
       on_closed_(std::move(on_closed)),
-      decoder_(limits.max_frame_bytes),
+      decoder_(limits.max_small_frame_bytes),
       budget_(std::move(budget)),
       pause_(socket_.get_executor()),
       watchdog_(socket_.get_executor()) {}
@@ -146,15 +146,21 @@ void Connection::drain() {
   while (!closed_ && !closing_) {
     // Within limits? Otherwise look again in a moment: the bytes wait in the decoder.
     const auto now = Clock::now();
-    const double rate = counters_->controller.load(std::memory_order_relaxed)
-                            ? limits_.max_controller_envelopes_per_second
-                            : limits_.max_envelopes_per_second;
+    const bool controller = counters_->controller.load(std::memory_order_relaxed);
+    const double rate =
+        controller ? limits_.max_controller_envelopes_per_second : limits_.max_envelopes_per_second;
+    decoder_.setMaxFrameBytes(controller ? limits_.max_frame_bytes : limits_.max_small_frame_bytes);
     tokens_ =
         std::min(rate, tokens_ + std::chrono::duration<double>(now - refilled_).count() * rate);
     refilled_ = now;
-    if (tokens_ < 1 || counters_->pending.load(std::memory_order_acquire) >= limits_.max_pending) {
+    const bool backlog = counters_->pending.load(std::memory_order_acquire) >= limits_.max_pending;
+    if (tokens_ < 1 || backlog) {
       paused_ = true;
-      pause_.expires_after(std::chrono::milliseconds(2));
+      // Wake when the next token is due, not sooner: a flood then costs a
+      // wake-up per envelope it may send, not one every few milliseconds.
+      const double wait = backlog ? 0.002 : std::max(0.002, (1 - tokens_) / rate);
+      pause_.expires_after(
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait)));
       pause_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
         if (!ec && !self->closed_ && !self->closing_) self->drain();
       });

@@ -23,7 +23,10 @@ namespace fetchworld::sim {
 // three is closed with an Error; one that sends faster than the last two is
 // read more slowly (TCP then slows the sender), never cut off for it.
 struct ConnectionLimits {
-  std::size_t max_frame_bytes = 1u << 20;   // a client frame (commands are small)
+  std::size_t max_frame_bytes = 1u << 20;  // a frame from an agent or the teacher
+  // A frame from a client not yet welcomed (its Hello) or from an observer
+  // (which may only wait): a large one is refused at its length prefix.
+  std::size_t max_small_frame_bytes = 64u << 10;
   std::size_t max_queued_bytes = 8u << 20;  // unsent frames to the client
   std::size_t max_queued_percepts = 2;      // older unsent percepts are dropped
   double hello_timeout = 5.0;               // seconds to the first whole frame (the Hello)
@@ -32,7 +35,7 @@ struct ConnectionLimits {
   // Sustained rates, with a burst of as many: for observers and clients not
   // yet welcomed (who can only wait), and for agents and the teacher (far
   // above a lockstep agent at full speed, a command a frame).
-  double max_envelopes_per_second = 1000;
+  double max_envelopes_per_second = 100;
   double max_controller_envelopes_per_second = 100000;
 };
 

@@ -12,6 +12,11 @@ namespace asio = boost::asio;
 using asio::ip::tcp;
 
 namespace fetchworld::sim {
+namespace {
+// How long observers' percepts wait after the controllers': an agent's reply
+// to its percept then goes out before the crowd's copies (scripts/bench-load).
+constexpr std::chrono::milliseconds kObserverDelay{2};
+}  // namespace
 
 struct Server::Impl {
   ServerOptions options;
@@ -40,11 +45,15 @@ struct Server::Impl {
     };
     outbox.flush = [this] {
       if (unsent.empty()) return;
+      asio::post(io, [this, batch = std::move(unsent)]() mutable { deliver(batch); });
+      unsent = {};
+    };
+    outbox.flushDeferred = [this] {
+      if (unsent.empty()) return;
       asio::post(io, [this, batch = std::move(unsent)]() mutable {
-        for (auto& item : batch) {
-          auto it = connections.find(item.client);
-          if (it != connections.end()) it->second->send(std::move(item.frame), item.is_percept);
-        }
+        auto timer = std::make_shared<asio::steady_timer>(io, kObserverDelay);
+        timer->async_wait([this, timer, batch = std::move(batch)](
+                              const boost::system::error_code&) mutable { deliver(batch); });
       });
       unsent = {};
     };
@@ -75,6 +84,14 @@ struct Server::Impl {
     if (ec) {
       throw std::runtime_error("cannot listen on " + options.bind + ":" +
                                std::to_string(options.port) + ": " + ec.message());
+    }
+  }
+
+  // On the I/O thread.
+  void deliver(std::vector<Unsent>& batch) {
+    for (auto& item : batch) {
+      auto it = connections.find(item.client);
+      if (it != connections.end()) it->second->send(std::move(item.frame), item.is_percept);
     }
   }
 

@@ -475,8 +475,13 @@ void Simulation::advance() {
   for (const auto& e : world_->takeEvents()) events.push_back(toWire(e));
   std::map<std::uint64_t, std::shared_ptr<const std::string>> observer_frames;
   for (auto& [id, c] : clients_) {
-    if (c->welcomed) sendPercept(*c, events, &observer_frames);
+    if (c->welcomed && isController(*c)) sendPercept(*c, events, &observer_frames);
   }
+  outbox_.flush();
+  for (auto& [id, c] : clients_) {
+    if (c->welcomed && !isController(*c)) sendPercept(*c, events, &observer_frames);
+  }
+  if (outbox_.flushDeferred) outbox_.flushDeferred();
   frame_sent_at_ = Clock::now();
 }
 

@@ -56,6 +56,9 @@ struct Outbox {
       send;
   std::function<void(std::uint64_t client, const wire::Error& error)> fatal;
   std::function<void()> flush;
+  // As flush, but the frames go out a little later: observers' percepts wait
+  // so that the controllers' replies to the same frame are not behind them.
+  std::function<void()> flushDeferred;
 };
 
 class Simulation {

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
       "connections served at once; more are refused with 'server is full'")(
       "hello-timeout", po::value<double>()->default_value(sim::ConnectionLimits{}.hello_timeout),
       "seconds a new connection has to send its Hello")(
+      "frame-budget", po::value<std::size_t>()->default_value(sim::ServerOptions{}.frame_budget),
+      "bytes of unfinished client frames the server holds, all clients together")(
       "teacher-token-file", po::value<std::string>(),
       "require the secret in this file of any client that asks for the teacher role")(
       "print-world", "print the world file in use (JSON) and exit")(
@@ -86,6 +88,8 @@ int main(int argc, char** argv) {
     if (o.max_clients < 1 || o.max_clients > 10000) {
       throw po::error("--max-clients must be from 1 to 10000");
     }
+    o.frame_budget = vm["frame-budget"].as<std::size_t>();
+    if (o.frame_budget < (64u << 10)) throw po::error("--frame-budget must be at least 65536");
     o.limits.hello_timeout = vm["hello-timeout"].as<double>();
     if (!(o.limits.hello_timeout > 0 && o.limits.hello_timeout <= 3600)) {
       throw po::error("--hello-timeout must be more than 0 and at most 3600 seconds");

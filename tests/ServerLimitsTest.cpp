@@ -83,14 +83,14 @@ TEST_CASE("connections that never say Hello are closed, and their slots serve ot
 TEST_CASE("unfinished frames of all clients together stay within the server's budget",
           "[integration]") {
   // 40 nearly whole 16 MiB frames once took the server to 684 MB.
-  ServerProcess server;
+  ServerProcess server({"--frame-budget", "2000000"});
   Client agent;
   agent.connect("127.0.0.1", server.port());
   agent.hello(wire::ROLE_AGENT, "agent");
-  // 36 clients, each 1,000,000 bytes into a frame one byte longer: 36 MB
-  // against a budget of 32 MiB.
+  // 36 clients, each 60,000 bytes into a Hello one byte longer (within the
+  // 64 KiB a Hello may have): 2.16 MB against a budget of 2 MB.
   std::vector<std::unique_ptr<Client>> crowd;
-  const std::uint32_t length = 1000001;
+  const std::uint32_t length = 60001;
   std::string prefix(4, '\0');
   for (int i = 0; i < 4; ++i) prefix[i] = static_cast<char>((length >> (24 - 8 * i)) & 0xff);
   const std::string body(length - 1 - 4, 'x');
@@ -104,6 +104,35 @@ TEST_CASE("unfinished frames of all clients together stay within the server's bu
   CHECK(over >= 1);
   CHECK(over <= 4);
   CHECK(perceptsWithin(agent, 1000ms) >= 5);  // the agent is still served
+  CHECK(server.running());
+}
+
+TEST_CASE("a large frame before the Hello, or from an observer, is refused at its prefix",
+          "[integration]") {
+  // A megabyte held before the Hello cost every client's latency; a Hello
+  // and an observer's Wait are small.
+  ServerProcess server;
+  Client stranger;
+  stranger.connect("127.0.0.1", server.port());
+  stranger.sendRaw(std::string("\0\x10\0\0", 4));  // 1 MiB to come
+  wire::Error err = awaitError(stranger, 2000ms);
+  CHECK(err.code() == wire::ERROR_FRAME_TOO_LARGE);
+  CHECK_THAT(err.message(), Catch::Contains("65536"));
+
+  Client observer;
+  observer.connect("127.0.0.1", server.port());
+  observer.hello(wire::ROLE_OBSERVER, "viewer");
+  observer.sendRaw(std::string("\0\x01\0\x01", 4));  // 65,537 bytes to come
+  err = awaitError(observer, 2000ms);
+  CHECK(err.code() == wire::ERROR_FRAME_TOO_LARGE);
+
+  // An agent's frames may be larger: a 100 kB say is read whole and answered.
+  Client agent;
+  agent.connect("127.0.0.1", server.port());
+  agent.hello(wire::ROLE_AGENT, "agent");
+  wire::Command say;
+  say.mutable_say()->set_text(std::string(100000, 'a'));
+  CHECK(agent.awaitReply(agent.send(say)).code() == wire::REJECT_BAD_ARGUMENT);
   CHECK(server.running());
 }
 

@@ -2,11 +2,12 @@
 // once (not a test). One agent answers every percept and times its command
 // replies; well-behaved observers read everything; hostile clients flood
 // commands without reading, stay idle, send half a length prefix, or hold
-// nearly whole 1 MB frames, and reconnect whenever the server drops them; a
-// newcomer connects every 2 s and times its Welcome. Prints the agent's
+// nearly whole frames (of 64 KiB, or of 1 MB, refused at its prefix), and reconnect whenever the
+// server drops them; a newcomer connects every 2 s and times its Welcome. Prints the agent's
 // percepts per second, its reply latencies, the server's peak memory and the
 // newcomers' worst welcome time.
-// Usage: bench-load [SECONDS=60] [GOOD=64] [HOSTILE=64]
+// Usage: bench-load [SECONDS=60] [GOOD=64] [HOSTILE=64]; BENCH_TRACE=1 prints
+// each reply slower than 2 ms with its time.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -16,6 +17,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "ServerProcess.h"
 #include "common/Client.h"
@@ -47,44 +51,12 @@ std::string frameOfLength(std::uint32_t length, std::size_t present) {
   return s + std::string(present, 'x');
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 60;
-  const int good = argc > 2 ? std::atoi(argv[2]) : 64;
-  const int hostile = argc > 3 ? std::atoi(argv[3]) : 64;
-  const int cap = good + hostile + 16;
-  test::ServerProcess server({"--max-clients", std::to_string(cap)});
-  const std::uint16_t port = server.port();
-  std::atomic<bool> stop{false};
-  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
-
-  // The agent: answers every percept, times the reply to each command.
-  std::vector<double> reply_ms;
-  std::uint64_t percepts = 0;
-  double agent_seconds = 0;
-  std::thread agent([&] {
-    Client c;
-    c.connect("127.0.0.1", port);
-    c.hello(wire::ROLE_AGENT, "agent");
-    const auto start = Clock::now();
-    while (Clock::now() < end) {
-      auto e = c.receive(200ms);
-      if (!e || !e->has_percept()) continue;
-      ++percepts;
-      wire::Command turn;
-      turn.mutable_turn()->set_angle(0.1);
-      const auto sent = Clock::now();
-      const auto reply = c.awaitReply(c.send(turn), 5000ms);
-      (void)reply;
-      reply_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
-    }
-    agent_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  });
-
+// Well-behaved observers and hostile clients until `end`; returns how often
+// the hostile ones were dropped and came back.
+int runCrowd(std::uint16_t port, int observers, int hostile, Clock::time_point end) {
   std::vector<std::thread> threads;
   // Well-behaved observers (the agent is one of the good clients).
-  for (int i = 0; i + 1 < good; ++i) {
+  for (int i = 0; i < observers; ++i) {
     threads.emplace_back([&] {
       try {
         Client c;
@@ -114,7 +86,10 @@ int main(int argc, char** argv) {
           } else if (kind == 2) {
             c.sendRaw(std::string("\0\0", 2));  // half a length prefix
           } else if (kind == 3) {
-            c.sendRaw(frameOfLength(1000000, 999000));  // a nearly whole frame
+            // A nearly whole Hello, every other one of a megabyte (refused
+            // at its prefix), the others as large as a Hello may be.
+            c.sendRaw(reconnects % 2 ? frameOfLength(1000000, 999000)
+                                     : frameOfLength(65536, 65000));
           }
           // Idle (kind 1), or waiting to be dropped.
           while (Clock::now() < end) c.receive(500ms);
@@ -125,6 +100,65 @@ int main(int argc, char** argv) {
       }
     });
   }
+  for (auto& t : threads) t.join();
+  return reconnects.load();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 60;
+  const int good = argc > 2 ? std::atoi(argv[2]) : 64;
+  const int hostile = argc > 3 ? std::atoi(argv[3]) : 64;
+  const int cap = good + hostile + 16;
+  // The server, the agent and the crowd are three processes, each a session
+  // of its own as on separate machines: the kernel's autogroup scheduling
+  // then weighs them as three groups, where in one process the crowd's 130
+  // threads would each weigh as much as the agent's one.
+  test::ServerProcess server({"--max-clients", std::to_string(cap)}, /*own_session=*/true);
+  const std::uint16_t port = server.port();
+  const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(seconds));
+  int crowd_pipe[2];
+  if (pipe(crowd_pipe) != 0) return 1;
+  const pid_t crowd = fork();
+  if (crowd < 0) return 1;
+  if (crowd == 0) {
+    setsid();
+    close(crowd_pipe[0]);
+    const int reconnects = runCrowd(port, good - 1, hostile, end);
+    const ssize_t ignored = write(crowd_pipe[1], &reconnects, sizeof reconnects);
+    (void)ignored;
+    _exit(0);  // not the parent's destructors: they would stop the server
+  }
+  close(crowd_pipe[1]);
+
+  // The agent: answers every percept, times the reply to each command.
+  std::vector<double> reply_ms;
+  std::uint64_t percepts = 0;
+  double agent_seconds = 0;
+  std::thread agent([&] {
+    Client c;
+    c.connect("127.0.0.1", port);
+    c.hello(wire::ROLE_AGENT, "agent");
+    const auto start = Clock::now();
+    while (Clock::now() < end) {
+      auto e = c.receive(200ms);
+      if (!e || !e->has_percept()) continue;
+      ++percepts;
+      wire::Command turn;
+      turn.mutable_turn()->set_angle(0.1);
+      const auto sent = Clock::now();
+      const auto reply = c.awaitReply(c.send(turn), 5000ms);
+      (void)reply;
+      reply_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
+      if (getenv("BENCH_TRACE") && reply_ms.back() > 2)
+        std::fprintf(stderr, "slow %.1f ms at %.2f s\n", reply_ms.back(),
+                     std::chrono::duration<double>(sent - start).count());
+    }
+    agent_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  });
+
   // Newcomers, and the server's memory.
   std::vector<double> welcome_ms;
   long peak_rss = 0;
@@ -144,12 +178,16 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(100ms);
     }
   }
-  stop = true;
   agent.join();
-  for (auto& t : threads) t.join();
+  // A flood may still be blocked in a send the server reads slowly; it ends
+  // when the server does.
+  server.stop();
+  int reconnects = 0;
+  if (read(crowd_pipe[0], &reconnects, sizeof reconnects) != sizeof reconnects) reconnects = -1;
+  waitpid(crowd, nullptr, 0);
   std::printf(
       "bench-load: %d good clients (1 agent), %d hostile (floods, idle, half prefixes, "
-      "1 MB partial frames), %.0f s at real time\n",
+      "partial frames), %.0f s at real time\n",
       good, hostile, seconds);
   std::printf("agent percepts/s %.2f; command replies p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
               static_cast<double>(percepts) / std::max(agent_seconds, 1e-9),
@@ -158,6 +196,6 @@ int main(int argc, char** argv) {
       "server peak RSS %.1f MB; newcomers welcomed %zu, refused %d, worst %.1f ms; "
       "hostile reconnects %d\n",
       static_cast<double>(peak_rss) / 1024.0, welcome_ms.size(), refused,
-      percentile(welcome_ms, 1.0), reconnects.load());
+      percentile(welcome_ms, 1.0), reconnects);
   return 0;
 }

@@ -11,7 +11,7 @@
 
 namespace fetchworld::test {
 
-ChildProcess::ChildProcess(std::vector<std::string> argv, bool pipe_stdout) {
+ChildProcess::ChildProcess(std::vector<std::string> argv, bool pipe_stdout, bool own_session) {
   log_path_ = "/tmp/fetchworld-test-child-" + std::to_string(getpid()) + "-" +
               std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + ".log";
   int out[2] = {-1, -1};
@@ -19,6 +19,7 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, bool pipe_stdout) {
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
+    if (own_session) setsid();
     const int log = open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (log >= 0) dup2(log, STDERR_FILENO);
     if (pipe_stdout) {

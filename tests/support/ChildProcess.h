@@ -13,7 +13,11 @@ namespace fetchworld::test {
 class ChildProcess {
  public:
   // With pipe_stdout, the child's stdout can be read through stdoutFd().
-  explicit ChildProcess(std::vector<std::string> argv, bool pipe_stdout = false);
+  // With own_session, the child is a session of its own, as a daemon is: the
+  // kernel's autogroup scheduling then weighs it against this process's
+  // threads as one group against another, not thread against thread.
+  explicit ChildProcess(std::vector<std::string> argv, bool pipe_stdout = false,
+                        bool own_session = false);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

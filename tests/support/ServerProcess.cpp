@@ -16,8 +16,8 @@ std::vector<std::string> ServerProcess::command(std::vector<std::string> args) {
   return args;
 }
 
-ServerProcess::ServerProcess(std::vector<std::string> args)
-    : child_(command(std::move(args)), /*pipe_stdout=*/true) {
+ServerProcess::ServerProcess(std::vector<std::string> args, bool own_session)
+    : child_(command(std::move(args)), /*pipe_stdout=*/true, own_session) {
   // Read the "listening on HOST:PORT" line.
   std::string line;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);

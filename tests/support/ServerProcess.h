@@ -14,7 +14,8 @@ class ServerProcess {
  public:
   // Starts simserver with `args` plus --port 0 and waits for its
   // "listening on" line. Throws std::runtime_error if it does not come.
-  explicit ServerProcess(std::vector<std::string> args = {});
+  // own_session: see ChildProcess.
+  explicit ServerProcess(std::vector<std::string> args = {}, bool own_session = false);
 
   std::uint16_t port() const { return port_; }
   bool running() { return child_.running(); }
