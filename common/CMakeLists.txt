@@ -8,6 +8,7 @@ add_library(fetchworld_common STATIC
   Commands.cpp
   DataPaths.cpp
   TokenFile.cpp
+  Footprint.cpp
 )
 fetchworld_expose(fetchworld_common common)
 target_compile_definitions(fetchworld_common PUBLIC

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "simserver/WorldState.h"
 
 namespace fetchworld::sim {
@@ -9,7 +11,46 @@ constexpr double kEnergyPerMetre = 0.01;
 constexpr double kEnergyRecoveryPerSecond = 0.02;
 constexpr double kProgressEpsilon = 0.05;  // metres of progress that reset the blocked timer
 constexpr double kArriveFraction = 0.9;    // goto stops at this fraction of the reach
+// A goto to an avatar ends face to face, this far apart: reach says how near
+// an object must be to lift it, not how near one comes to a body.
+constexpr double kFaceToFace = 0.1;
+constexpr double kOnBody = 0.1;  // metres off an avatar's body a goto's point may be
 }  // namespace
+
+Footprint World::Impl::avatarFootprint(int a) const {
+  const Eigen::Vector3d p = avatarPosition(a);
+  const AvatarSpec& s = *avatars[a].spec;
+  const Footprint body = Footprint::box(p.head<2>(), avatars[a].yaw, s.size.x(), s.size.y());
+  const int o = avatars[a].holding;
+  if (o < 0) return body;
+  // What it carries comes first: a drop face to face must not land inside the other.
+  return body.extendedForward(heldOffset(a, o) +
+                              objects[o].spec->extents().head<2>().maxCoeff() / 2);
+}
+
+int World::Impl::avatarAt(const Eigen::Vector3d& point, int self) const {
+  const Footprint at = Footprint::point(point.head<2>());
+  int best = -1;
+  double best_gap = kOnBody;
+  for (std::size_t b = 0; b < avatars.size(); ++b) {
+    if (static_cast<int>(b) == self) continue;
+    const double gap = footprintGap(at, avatarFootprint(static_cast<int>(b)));
+    if (gap <= best_gap) best = static_cast<int>(b), best_gap = gap;
+  }
+  if (best < 0) return -1;
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    if (objects[o].holder >= 0) continue;
+    // The object's whole extent on the floor, however it lies: a point on a
+    // stick by the teacher is the stick's, even at the stick's far end.
+    const dReal* q = dBodyGetQuaternion(objects[o].body);
+    const Eigen::Matrix3d r = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+    const Eigen::Vector3d e = r.cwiseAbs() * objects[o].spec->extents();
+    const Footprint f =
+        Footprint::box(objectPosition(static_cast<int>(o)).head<2>(), 0.0, e.x(), e.y());
+    if (footprintGap(at, f) < best_gap) return -1;
+  }
+  return best;
+}
 
 double World::Impl::heldOffset(int a, int o) const {
   return avatars[a].spec->size.x() / 2 + objects[o].spec->extents().head<2>().maxCoeff() / 2 + 0.05;
@@ -123,8 +164,11 @@ void World::Impl::driveAvatar(int a) {
         act.target = avatarPosition(act.avatar);
       }
       const Eigen::Vector2d to = (act.target - pos).head<2>();
-      const double dist = to.norm();
-      const double arrive = s.reach * kArriveFraction;
+      // To an avatar, what is left is the gap between the bodies.
+      const double dist = act.avatar >= 0
+                              ? footprintGap(avatarFootprint(a), avatarFootprint(act.avatar))
+                              : to.norm();
+      const double arrive = act.avatar >= 0 ? kFaceToFace : s.reach * kArriveFraction;
       if (dist <= arrive) {
         finish(a, ActionState::kDone);
         break;

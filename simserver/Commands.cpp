@@ -31,7 +31,10 @@ CommandResult World::goTo(int avatar, const Eigen::Vector3d& target, double time
   Action act(ActionKind::kGoto, "goto", request_id);
   act.target = target;
   act.deadline = timeout > 0 ? timeout : m.spec.actions.goto_timeout;
-  act.best_distance = (target - m.avatarPosition(avatar)).head<2>().norm();
+  act.avatar = m.avatarAt(target, avatar);
+  act.best_distance = act.avatar >= 0
+                          ? footprintGap(m.avatarFootprint(avatar), m.avatarFootprint(act.avatar))
+                          : (target - m.avatarPosition(avatar)).head<2>().norm();
   act.best_time = m.time;
   m.begin(avatar, act);
   return CommandResult::ok();
@@ -44,7 +47,12 @@ CommandResult World::goToObject(int avatar, int object, double timeout, std::uin
     return CommandResult::reject(Reject::kUnknownTarget, "no such object");
   }
   const CommandResult r = goTo(avatar, m.objectPosition(object), timeout, request_id);
-  if (r.accepted()) m.avatars[avatar].action.object = object;
+  if (r.accepted()) {
+    Action& act = m.avatars[avatar].action;
+    act.object = object;
+    act.avatar = -1;  // the object, even beside an avatar
+    act.best_distance = (act.target - m.avatarPosition(avatar)).head<2>().norm();
+  }
   return r;
 }
 
@@ -55,7 +63,11 @@ CommandResult World::goToAvatar(int avatar, int target, double timeout, std::uin
     return CommandResult::reject(Reject::kUnknownTarget, "no such other avatar");
   }
   const CommandResult r = goTo(avatar, m.avatarPosition(target), timeout, request_id);
-  if (r.accepted()) m.avatars[avatar].action.avatar = target;
+  if (r.accepted()) {
+    Action& act = m.avatars[avatar].action;
+    act.avatar = target;
+    act.best_distance = footprintGap(m.avatarFootprint(avatar), m.avatarFootprint(target));
+  }
   return r;
 }
 

@@ -183,6 +183,7 @@ void PerceptBuilder::addAvatars(int viewer, bool names, std::uint64_t id_salt,
                                                               : wire::ROLE_TEACHER);
     setVec3(seen->mutable_position(), s.position);
     seen->set_yaw(world_.avatarYaw(a));
+    setVec3(seen->mutable_size(), spec.avatars[i].size);
     const int held = world_.holding(a);
     if (held >= 0) seen->set_holding(names ? spec.objects[held].name : opaqueId(id_salt, held));
   }

@@ -12,6 +12,7 @@
 
 #include <ode/ode.h>
 
+#include "common/Footprint.h"
 #include "simserver/World.h"
 
 namespace fetchworld::sim {
@@ -96,6 +97,10 @@ struct World::Impl {
   Eigen::Vector3d avatarPosition(int a) const { return toEigen(dBodyGetPosition(avatars[a].body)); }
   Eigen::Vector3d objectPosition(int o) const { return toEigen(dBodyGetPosition(objects[o].body)); }
   Eigen::Vector3d forward(int a) const;
+  Footprint avatarFootprint(int a) const;
+  // The avatar other than `self` on whose body (within kOnBody) the point
+  // lies, when no free object lies as near it: a goto there is a goto to it.
+  int avatarAt(const Eigen::Vector3d& point, int self) const;
   // A body that blew up numerically, or an object that left the room, goes
   // back to its start pose.
   void keepInWorld();

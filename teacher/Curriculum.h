@@ -80,7 +80,7 @@ struct Stage {
 struct Curriculum {
   std::uint64_t seed = 1;
   double episode_timeout = 60.0;  // simulated seconds
-  double near_radius = 1.2;
+  double near_radius = 0.5;  // the gap between two bodies on the floor (m)
   std::map<std::string, Eigen::Vector2d> places;
   std::map<std::string, Attribute> attributes;
   std::vector<Stage> stages;

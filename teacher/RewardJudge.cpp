@@ -1,5 +1,7 @@
 #include "teacher/RewardJudge.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "common/WireGeometry.h"
@@ -22,8 +24,41 @@ bool saysWord(const std::string& text, const std::string& word) {
   return false;
 }
 
-double horizontal(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return (a - b).head<2>().norm();
+Eigen::Vector2d floor(const wire::Vec3& v) {
+  return {v.x(), v.y()};
+}
+
+// Round objects are their circles; a box its rectangle; a cylinder the circle
+// of its radius, however it lies (the percept gives its yaw, not its tilt).
+Footprint objectFootprint(const wire::SeenObject& o) {
+  const Eigen::Vector3d size = toEigen(o.size());
+  if (o.shape() == "box") return Footprint::box(floor(o.position()), o.yaw(), size.x(), size.y());
+  return Footprint::circle(floor(o.position()), std::min(size.x(), size.y()) / 2);
+}
+
+// Where a drop put the object: its footprint there.
+Footprint droppedFootprint(const wire::WorldEvent& e, const wire::Percept& p) {
+  for (const auto& o : p.objects()) {
+    if (o.id() != e.object()) continue;
+    Footprint f = objectFootprint(o);
+    f.centre = floor(e.position());
+    return f;
+  }
+  return Footprint::point(floor(e.position()));
+}
+
+// An avatar with what it carries before it: the teacher sees both.
+Footprint avatarFootprint(const wire::SeenAvatar& a, const wire::Percept& p) {
+  const Footprint body = Footprint::box(floor(a.position()), a.yaw(), a.size().x(), a.size().y());
+  if (a.holding().empty()) return body;
+  for (const auto& o : p.objects()) {
+    if (o.id() != a.holding()) continue;
+    const Eigen::Vector2d forward(std::cos(a.yaw()), std::sin(a.yaw()));
+    const double ahead = (floor(o.position()) - body.centre).dot(forward) +
+                         toEigen(o.size()).head<2>().maxCoeff() / 2;
+    return body.extendedForward(ahead);
+  }
+  return body;
 }
 
 }  // namespace
@@ -62,24 +97,24 @@ bool RewardJudge::matches(const wire::SeenObject& o, const Target& t) const {
   return true;
 }
 
-std::vector<std::pair<std::string, Eigen::Vector3d>> RewardJudge::resolve(const Target& t,
-                                                                          const wire::Percept& p,
-                                                                          const Progress& g) const {
-  std::vector<std::pair<std::string, Eigen::Vector3d>> out;
+std::vector<std::pair<std::string, Footprint>> RewardJudge::resolve(const Target& t,
+                                                                    const wire::Percept& p,
+                                                                    const Progress& g) const {
+  std::vector<std::pair<std::string, Footprint>> out;
   auto named = [&](const std::string& name) {
     if (name.empty()) return;
     if (const auto* a = avatarNamed(p, name)) {
-      out.emplace_back(name, toEigen(a->position()));
+      out.emplace_back(name, avatarFootprint(*a, p));
       return;
     }
     for (const auto& o : p.objects()) {
       if (o.id() == name) {
-        out.emplace_back(name, toEigen(o.position()));
+        out.emplace_back(name, objectFootprint(o));
         return;
       }
     }
     if (auto it = curriculum_.places.find(name); it != curriculum_.places.end()) {
-      out.emplace_back(name, Eigen::Vector3d(it->second.x(), it->second.y(), 0));
+      out.emplace_back(name, Footprint::point(it->second));
     }
   };
   switch (t.kind) {
@@ -104,7 +139,7 @@ std::vector<std::pair<std::string, Eigen::Vector3d>> RewardJudge::resolve(const 
         break;
       }
       for (const auto& o : p.objects()) {
-        if (matches(o, t)) out.emplace_back(o.id(), toEigen(o.position()));
+        if (matches(o, t)) out.emplace_back(o.id(), objectFootprint(o));
       }
       break;
   }
@@ -132,7 +167,7 @@ bool RewardJudge::holds(const Condition& c, const wire::Percept& p, Progress& g)
     case Condition::Kind::kNear: {
       for (const auto& [na, a] : resolve(c.targets[0], p, trial)) {
         for (const auto& [nb, b] : resolve(c.targets[1], p, trial)) {
-          if (found || na == nb || horizontal(a, b) > curriculum_.near_radius) continue;
+          if (found || na == nb || footprintGap(a, b) > curriculum_.near_radius) continue;
           bind(c.targets[0], na);
           bind(c.targets[1], nb);
           trial.has_place = true;
@@ -145,11 +180,9 @@ bool RewardJudge::holds(const Condition& c, const wire::Percept& p, Progress& g)
     case Condition::Kind::kDone:
       if (c.action == "goto") {
         // Having gone to T is being near it: the teacher judges what it sees.
+        const Footprint self = avatarFootprint(*agent, p);
         for (const auto& [n, at] : resolve(c.targets[0], p, trial)) {
-          if (found || n == agent_ ||
-              horizontal(toEigen(agent->position()), at) > curriculum_.near_radius) {
-            continue;
-          }
+          if (found || n == agent_ || footprintGap(self, at) > curriculum_.near_radius) continue;
           bind(c.targets[0], n);
           trial.has_place = true;
           trial.place = at;
@@ -161,7 +194,7 @@ bool RewardJudge::holds(const Condition& c, const wire::Percept& p, Progress& g)
           if (found || e.kind() != kind || e.actor() != agent_) continue;
           // A drop counts near the place the rule went to.
           if (c.action == "drop" && g.has_place &&
-              horizontal(toEigen(e.position()), g.place) > curriculum_.near_radius) {
+              footprintGap(droppedFootprint(e, p), g.place) > curriculum_.near_radius) {
             continue;
           }
           found = isTarget(c.targets[0], e.object());

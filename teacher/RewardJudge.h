@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "common/Footprint.h"
 #include "fetchworld.pb.h"
 #include "teacher/Curriculum.h"
 
@@ -36,15 +37,14 @@ class RewardJudge {
     double since = 0;                          // when the step before happened
     std::map<std::string, std::string> bound;  // any(...) as written -> the object it found
     bool has_place = false;
-    Eigen::Vector3d place = Eigen::Vector3d::Zero();  // where a near or goto step went
+    Footprint place;  // where a near or goto step went
     bool armed = true;
   };
   // Whether `c` holds in `p`; binds what it found into `g` when it does.
   bool holds(const Condition& c, const wire::Percept& p, Progress& g) const;
   // The names `t` can stand for, with their positions, in `p`.
-  std::vector<std::pair<std::string, Eigen::Vector3d>> resolve(const Target& t,
-                                                               const wire::Percept& p,
-                                                               const Progress& g) const;
+  std::vector<std::pair<std::string, Footprint>> resolve(const Target& t, const wire::Percept& p,
+                                                         const Progress& g) const;
   bool matches(const wire::SeenObject& o, const Target& t) const;
   void restart(Progress& g) const;
 

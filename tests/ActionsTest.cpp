@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "TestWorlds.h"
+#include "common/Footprint.h"
 #include "simserver/World.h"
 
 using namespace fetchworld;
@@ -223,4 +224,33 @@ TEST_CASE("the teacher places an avatar, itself included, standing and facing a 
   CHECK(world.place(teacher, "dog", Vector3d(0.7, 0, 0)).code == sim::Reject::kBadArgument);
   CHECK(world.place(teacher, "block", Vector3d(1, 1, 0.1), 0.5).code == sim::Reject::kBadArgument);
   CHECK(world.place(teacher, "nobody", Vector3d(1, 1, 0)).code == sim::Reject::kUnknownTarget);
+}
+
+TEST_CASE("a goto to a point on another avatar's body ends face to face") {
+  // It once stopped 0.72 m from the point, whatever the point was on: 0.9 m
+  // centre to centre end on, and a teacher judging 0.8 m was never met.
+  // The teacher (0.4 x 0.5 m) at (-3, 0) faces +x, towards the dog at the origin.
+  for (const Vector3d& point : {Vector3d(-2.8, 0, 0.5), Vector3d(-3, 0.25, 0.5)}) {
+    sim::World world(test::roomWith("", /*with_teacher=*/true), 1);
+    const int dog = world.findAvatar("dog");
+    const int teacher = world.findAvatar("teacher");
+    REQUIRE(world.goTo(dog, point, 0, 21).accepted());
+    const auto status = runAction(world, dog, 21, 20);
+    CHECK(status.state == sim::ActionState::kDone);
+    auto footprint = [&](int a, double length, double width) {
+      return Footprint::box(world.avatarState(a).position.head<2>(), world.avatarYaw(a), length,
+                            width);
+    };
+    const double gap = footprintGap(footprint(dog, 0.8, 0.35), footprint(teacher, 0.4, 0.5));
+    INFO("to " << point.transpose() << ": a gap of " << gap << " m");
+    CHECK(gap < 0.15);
+    CHECK(gap > 0.02);  // and not pushing into it
+  }
+  // A point off every body is reached as before, within 0.9 of the reach.
+  sim::World world(test::roomWith("", /*with_teacher=*/true), 1);
+  const int dog = world.findAvatar("dog");
+  REQUIRE(world.goTo(dog, Vector3d(-2.0, 0, 0.5), 0, 22).accepted());
+  CHECK(runAction(world, dog, 22, 20).state == sim::ActionState::kDone);
+  CHECK((world.avatarState(dog).position - Vector3d(-2.0, 0, 0)).head<2>().norm() ==
+        Approx(0.72).margin(0.05));
 }

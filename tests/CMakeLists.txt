@@ -20,6 +20,7 @@ add_executable(fetchworld_tests
   main.cpp
   FrameTest.cpp
   CommandsTest.cpp
+  FootprintTest.cpp
   ConfigReaderTest.cpp
   WorldSpecTest.cpp
   PhysicsTest.cpp

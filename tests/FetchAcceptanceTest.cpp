@@ -164,10 +164,8 @@ void train(const Setting& setting, int seed, const std::string& kb) {
 
 // What the knowledge says to do from nothing is the paper's plan: goto X,
 // lift X, goto T, drop X, resting on PredImp(SeqAnd(holding X, near(me, T),
-// try drop X), Reward) of strength at least 0.8 (seeds 1, 2, 4: 0.89 each).
-// Measured over seeds 1 to 10 (see README): exactly these four steps for 8 of
-// them (for seeds 3 and 10 the plan from nothing rests on a stale stage-1
-// implication), and seeds 1, 2 and 4 must give exactly them; in the stick
+// try drop X), Reward) of strength at least 0.8. Seeds 1 and 4 must give
+// exactly these four steps, seed 2 them as the last four of five; in the stick
 // room 4 of 5 seeds put a goto first, so there the steps are checked as the
 // last four of at most five.
 void checkFetchPlan(const std::string& kb, const std::string& object, bool exactly) {
@@ -188,11 +186,14 @@ void checkFetchPlan(const std::string& kb, const std::string& object, bool exact
 
 TEST_CASE("acceptance: from an empty AtomSpace the agent learns to fetch, for three seeds",
           "[acceptance][learning]") {
-  // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15 or 16 episodes.
+  // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15 to 18 episodes.
   for (int seed : {1, 2, 4}) {
     const std::string kb = tempPath("seed" + std::to_string(seed) + ".scm");
     train({}, seed, kb);
-    checkFetchPlan(kb, "ball", true);
+    INFO("seed " << seed);
+    // Seed 2's lift rests on near(me, crate-1) as well since gotos to the
+    // teacher end face to face: a goto crate-1 comes first.
+    checkFetchPlan(kb, "ball", seed != 2);
     std::remove(kb.c_str());
   }
 }

@@ -30,9 +30,11 @@ struct Scene {
     a->set_name("dog");
     setVec3(a->mutable_position(), dog);
     a->set_holding(holding);
+    setVec3(a->mutable_size(), Eigen::Vector3d(0.8, 0.35, 0.5));
     auto* t = p.add_avatars();
     t->set_name("teacher");
     setVec3(t->mutable_position(), Eigen::Vector3d(-3, 0, 0.9));
+    setVec3(t->mutable_size(), Eigen::Vector3d(0.8, 0.35, 0.5));
     object("red_ball", "sphere", {0.9, 0.1, 0.1}, {1, 0, 0.1});
     object("blue_ball", "sphere", {0.1, 0.1, 0.9}, {1, 1, 0.1});
   }
@@ -100,7 +102,7 @@ TEST_CASE("a fetch of the red one: bound by attributes, dropped near where it we
   CHECK(judge.judge(Scene(0.5, {0, 0, 0}, "red_ball").p).empty());
   CHECK(judge.judge(Scene(0.6, {3.5, 3.5, 0}, "red_ball").p).empty());
   CHECK(judge.judge(Scene(0.7, {3.6, 3.5, 0})
-                        .event(wire::WorldEvent::DROPPED, "dog", "red_ball", "", {3.8, 3.5, 0})
+                        .event(wire::WorldEvent::DROPPED, "dog", "red_ball", "", {3.8, 3.7, 0})
                         .p) == std::vector<std::size_t>{0});
   // The blue one never counts.
   judge.start(c.stages[0].rewards, 1, "", "");
@@ -130,4 +132,29 @@ TEST_CASE("a heard word, then an action within a time; 'cued' is the episode's t
   // Near the red ball is not near the cued (blue) one.
   CHECK(judge.judge(Scene(3.6, {1, -1, 0}).p).empty());
   CHECK(judge.judge(Scene(3.7, {1, 2, 0}).p) == std::vector<std::size_t>{1});
+}
+
+TEST_CASE("near is the gap between bodies, what is carried included") {
+  // Two 0.8 m bodies nose to nose are 0.8 m apart centre to centre: judged by
+  // centres, a teacher of 0.8 m could not be come near from the front.
+  const Curriculum c = curriculum(R"J([{"when": ["near agent teacher"]}])J");
+  REQUIRE(c.near_radius == 0.5);
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  // The teacher's body spans x from -3.4 to -2.6; the dog comes from the front.
+  CHECK(judge.judge(Scene(0.1, {-1.6, 0, 0.9}).p).empty());  // a gap of 0.6 m
+  CHECK(judge.judge(Scene(0.2, {-2.05, 0, 0.9}).p) == std::vector<std::size_t>{0});  // 0.15 m
+  CHECK(c.near_radius < 3 - 2.05);  // though the centres are 0.95 m apart
+
+  // What the dog holds before it is part of it.
+  judge.start(c.stages[0].rewards, 1, "", "");
+  auto facing = [](double time, double x, double ball_x) {
+    Scene s(time, {x, 0, 0.9}, "red_ball");
+    s.p.mutable_avatars(0)->set_yaw(3.14159265358979);
+    setVec3(s.p.mutable_objects(0)->mutable_position(), Eigen::Vector3d(ball_x, 0, 0.9));
+    return s;
+  };
+  CHECK(judge.judge(facing(1.1, -1.3, -1.85).p).empty());  // ball's front 0.65 m away
+  // The body 0.55 m away, the ball's front 0.3 m.
+  CHECK(judge.judge(facing(1.2, -1.65, -2.2).p) == std::vector<std::size_t>{0});
 }

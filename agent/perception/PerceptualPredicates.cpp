@@ -1,5 +1,7 @@
 #include "agent/perception/PerceptualPredicates.h"
 
+#include <algorithm>
+
 #include "common/ConfigReader.h"
 #include "common/WireGeometry.h"
 
@@ -103,12 +105,18 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
     if (space_.truthValue(is).isUnknown()) space_.setTruthValue(is, {1.0, 0.9});
   }
   const Eigen::Vector3d me = toEigen(p.self().position());
+  // With something in hand, near is also measured from the hand: what I carry
+  // before me comes first, and a goto ends with it, not my body, by the target.
+  const bool carrying = objects.held() && p.self().has_hand();
+  const Eigen::Vector3d hand = carrying ? toEigen(p.self().hand()) : me;
   if (const auto* d = predicates_.bySource(PredicateSource::kNearSelf)) {
     std::unordered_set<Handle> now;
     for (const auto* o : objects.visible()) {
       // What is in hand is held, not near: being near it says nothing then.
       if (o == objects.held()) continue;
-      if ((o->position - me).head<2>().norm() <= d->threshold) {
+      const double distance =
+          std::min((o->position - me).head<2>().norm(), (o->position - hand).head<2>().norm());
+      if (distance <= d->threshold) {
         now.insert(evaluation(d->name, {self_, objectNode(o->name)}));
       }
     }
