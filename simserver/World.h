@@ -60,11 +60,14 @@ class World {
   // rejected, never asserted on. Instantaneous actions report started and
   // done at once; persistent ones (goto, turn, step, sit) started now, and
   // done or failed later, in the avatar's inbox.
+  // Done when the target is within 0.9 of the reach; a point on another
+  // avatar's body (no free object as near it) is a goto to that avatar.
   CommandResult goTo(int avatar, const Eigen::Vector3d& target, double timeout,
                      std::uint64_t request_id);
   // Follows the object wherever it moves.
   CommandResult goToObject(int avatar, int object, double timeout, std::uint64_t request_id);
-  // Follows another avatar wherever it goes.
+  // Follows another avatar wherever it goes; done face to face, the bodies
+  // (with what the walker carries) 0.1 m apart.
   CommandResult goToAvatar(int avatar, int target, double timeout, std::uint64_t request_id);
   CommandResult turn(int avatar, double angle, std::uint64_t request_id);
   CommandResult stepBy(int avatar, double distance, std::uint64_t request_id);
