@@ -173,7 +173,9 @@ AvatarSpec parseAvatar(const ConfigReader& r) {
   a.position = r.vec3("position");
   a.yaw = r.number("yaw", 0.0);
   a.size = r.vec3("size", a.size);
-  if (!(a.size.minCoeff() > 0)) r.fail("size", "expected three positive extents");
+  if (!(a.size.minCoeff() >= kMinSize && a.size.maxCoeff() <= kMaxSize)) {
+    r.fail("size", "expected three extents from 0.001 to 1000 m");
+  }
   a.mass = positive(r, "mass", a.mass);
   a.colour = colour(r, "colour", a.colour);
   a.speed = positive(r, "speed", a.speed);

@@ -155,6 +155,12 @@ TEST_CASE("world files ODE could not integrate, or JSON numbers out of range, ar
           with(R"({"name": "b", "shape": "sphere", "radius": 1e999, "position": [2, 2, 0.1]})"),
           "w.json"),
       Catch::StartsWith("w.json: not usable JSON:"));
+  // An avatar 8.9e33 m long once overflowed the overlap check's grid (found by fuzzing).
+  CHECK_THROWS_WITH(
+      WorldSpec::parse(R"({"room": {"size": [10, 10]}, "avatars": [{"name": "a", "role": "agent",
+                           "position": [0, 0, 0.25], "size": [8.9e33, 0.35, 0.5]}]})",
+                       "w.json"),
+      "w.json: avatars[0].size: expected three extents from 0.001 to 1000 m");
 }
 
 TEST_CASE("overlap checks find the first overlap among many things") {
