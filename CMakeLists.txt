@@ -67,7 +67,8 @@ file(RELATIVE_PATH FETCHWORLD_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
 get_filename_component(FETCHWORLD_BUILD_DATA_DIR
                        ${PROJECT_BINARY_DIR}/agent/${FETCHWORLD_DATA_FROM_BIN} ABSOLUTE)
 file(MAKE_DIRECTORY ${FETCHWORLD_BUILD_DATA_DIR})
-foreach(pair "agent;agent/data" "curricula;teacher/curricula" "worlds;simserver/worlds")
+foreach(pair "agent;agent/data" "curricula;teacher/curricula" "worlds;simserver/worlds"
+        "viewer;simserver/viewer")
   list(GET pair 0 name)
   list(GET pair 1 source)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${source} ${FETCHWORLD_BUILD_DATA_DIR}/${name} SYMBOLIC)

@@ -14,6 +14,9 @@ add_library(fetchworld_simserver STATIC
   WireConversion.cpp
   PerceptBuilder.cpp
   Connection.cpp
+  StaticFiles.cpp
+  WebSocketLink.cpp
+  HttpServer.cpp
   Simulation.cpp
   Server.cpp
 )

@@ -23,7 +23,8 @@ struct Server::Impl {
   asio::io_context io;
   tcp::acceptor acceptor{io};
   asio::signal_set signals{io};
-  std::map<std::uint64_t, std::shared_ptr<Connection>> connections;
+  std::map<std::uint64_t, std::shared_ptr<ClientLink>> connections;
+  std::unique_ptr<HttpServer> http;
   std::uint64_t next_id = 1;
   std::unique_ptr<Simulation> simulation;
   std::shared_ptr<FrameBudget> frame_budget = std::make_shared<FrameBudget>();
@@ -85,6 +86,7 @@ struct Server::Impl {
       throw std::runtime_error("cannot listen on " + options.bind + ":" +
                                std::to_string(options.port) + ": " + ec.message());
     }
+    startHttp();
   }
 
   // On the I/O thread.
@@ -105,29 +107,47 @@ struct Server::Impl {
         return;
       }
       const std::uint64_t id = next_id++;
-      auto connection = std::make_shared<Connection>(
-          std::move(socket), id, options.limits, frame_budget,
-          [this](std::uint64_t cid, wire::Envelope&& e) {
-            simulation->received(cid, std::move(e));
-          },
-          [this](std::uint64_t cid) {
-            // Erase later: the connection is still on the call stack.
-            asio::post(io, [this, cid] { connections.erase(cid); });
-            simulation->disconnected(cid);
-          });
-      if (connections.size() >= options.max_clients) {
-        wire::Error error;
-        error.set_code(wire::ERROR_NO_SLOT);
-        error.set_message("server is full (" + std::to_string(options.max_clients) + " clients)");
-        connections[id] = connection;
-        connection->sendFatal(error);
-      } else {
-        connections[id] = connection;
-        simulation->connected(id, connection->counters());
-        connection->start();
-      }
+      auto connection = std::make_shared<Connection>(std::move(socket), id, options.limits,
+                                                     frame_budget, received(), closed());
+      if (admit(id, connection)) connection->start();
       accept();
     });
+  }
+
+  std::function<void(std::uint64_t, wire::Envelope&&)> received() {
+    return [this](std::uint64_t id, wire::Envelope&& e) { simulation->received(id, std::move(e)); };
+  }
+  std::function<void(std::uint64_t)> closed() {
+    return [this](std::uint64_t id) {
+      // Erase later: the link is still on the call stack.
+      asio::post(io, [this, id] { connections.erase(id); });
+      simulation->disconnected(id);
+    };
+  }
+  // Registers a new client with the simulation; false (and ERROR_NO_SLOT sent) when full.
+  bool admit(std::uint64_t id, const std::shared_ptr<ClientLink>& link) {
+    connections[id] = link;
+    if (connections.size() > options.max_clients) {
+      wire::Error error;
+      error.set_code(wire::ERROR_NO_SLOT);
+      error.set_message("server is full (" + std::to_string(options.max_clients) + " clients)");
+      link->sendFatal(error);
+      return false;
+    }
+    simulation->connected(id, link->counters());
+    return true;
+  }
+
+  void startHttp() {
+    if (!options.http) return;
+    LinkHub hub;
+    hub.next_id = [this] { return next_id++; };
+    hub.admit = [this](std::uint64_t id, std::shared_ptr<ClientLink> link) { admit(id, link); };
+    hub.received = received();
+    hub.closed = closed();
+    HttpOptions http_options = *options.http;
+    http_options.bind = options.bind;
+    http = std::make_unique<HttpServer>(io, http_options, options.limits, std::move(hub));
   }
 };
 
@@ -141,6 +161,10 @@ Server::~Server() {
 std::uint16_t Server::port() const {
   return impl_->acceptor.local_endpoint().port();
 }
+std::uint16_t Server::httpPort() const {
+  return impl_->http ? impl_->http->port() : 0;
+}
+
 std::string Server::address() const {
   return impl_->acceptor.local_endpoint().address().to_string();
 }
@@ -155,6 +179,7 @@ void Server::run() {
     });
   }
   m.accept();
+  if (m.http) m.http->start();
   std::thread sim([&m] {
     try {
       m.simulation->run();
@@ -166,6 +191,7 @@ void Server::run() {
       boost::system::error_code ec;
       m.acceptor.close(ec);
       m.signals.cancel(ec);
+      if (m.http) m.http->stop();
       for (auto& [id, c] : std::map(m.connections)) c->close();
       m.io.stop();
     });

@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "simserver/Connection.h"
+#include "simserver/HttpServer.h"
 #include "simserver/Simulation.h"
 #include "simserver/WorldSpec.h"
 
@@ -21,6 +23,8 @@ struct ServerOptions {
   bool handle_signals = false;           // SIGINT and SIGTERM stop the server cleanly
   ConnectionLimits limits;
   SimulationOptions simulation;
+  // The viewer's page and WebSocket clients (simserver --http); off when unset.
+  std::optional<HttpOptions> http;
 };
 
 class Server {
@@ -33,6 +37,8 @@ class Server {
 
   std::uint16_t port() const;
   std::string address() const;
+  // The HTTP port, when ServerOptions::http is set; 0 otherwise.
+  std::uint16_t httpPort() const;
 
   // Serves until stop(), SIGINT/SIGTERM (with handle_signals), or the
   // simulation's duration ends.

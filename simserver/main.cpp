@@ -34,6 +34,13 @@ int main(int argc, char** argv) {
       "seconds a new connection has to send its Hello")(
       "frame-budget", po::value<std::size_t>()->default_value(sim::ServerOptions{}.frame_budget),
       "bytes of unfinished client frames the server holds, all clients together")(
+      "http", po::value<unsigned>(),
+      "also serve the viewer's page and WebSocket clients (/ws) over HTTP on this port "
+      "(0 picks a free one), on the --bind address")(
+      "viewer-dir", po::value<std::string>(),
+      "the page's folder; default: the installed viewer beside the data files")(
+      "three-dir", po::value<std::string>()->default_value(sim::HttpOptions{}.three_dir),
+      "three.js's folder (Debian's libjs-three)")(
       "teacher-token-file", po::value<std::string>(),
       "require the secret in this file of any client that asks for the teacher role")(
       "print-world", "print the world file in use (JSON) and exit")(
@@ -95,6 +102,14 @@ int main(int argc, char** argv) {
       throw po::error("--hello-timeout must be more than 0 and at most 3600 seconds");
     }
 
+    if (vm.count("http")) {
+      const unsigned http_port = vm["http"].as<unsigned>();
+      if (http_port > 65535) throw po::error("--http must be at most 65535");
+      o.http.emplace();
+      o.http->port = static_cast<std::uint16_t>(http_port);
+      o.http->three_dir = vm["three-dir"].as<std::string>();
+      if (vm.count("viewer-dir")) o.http->viewer_dir = vm["viewer-dir"].as<std::string>();
+    }
     if (vm.count("teacher-token-file")) {
       o.simulation.teacher_token = readTokenFile(vm["teacher-token-file"].as<std::string>());
     } else {
@@ -104,6 +119,10 @@ int main(int argc, char** argv) {
     o.handle_signals = true;
     sim::Server server(spec, o);
     std::cout << "listening on " << server.address() << ":" << server.port() << std::endl;
+    if (o.http) {
+      std::cout << "viewer on http://" << server.address() << ":" << server.httpPort() << "/"
+                << std::endl;
+    }
     FW_LOG(kInfo, "simserver") << "world '" << spec.name << "' with " << spec.objects.size()
                                << " objects, speed " << speed
                                << (o.simulation.lockstep ? ", lockstep" : "") << ", seed "

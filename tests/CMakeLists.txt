@@ -3,6 +3,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 "#pragma once
 #define FETCHWORLD_SIMSERVER_EXE \"$<TARGET_FILE:simserver>\"
 #define FETCHWORLD_AGENTD_EXE \"$<TARGET_FILE:agentd>\"
+#define FETCHWORLD_BUILD_DIR \"${PROJECT_BINARY_DIR}\"
 #define FETCHWORLD_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\"
 #define FETCHWORLD_WORLDS_DIR \"${PROJECT_SOURCE_DIR}/simserver/worlds\"
 #define FETCHWORLD_TEST_DATA_DIR \"${PROJECT_SOURCE_DIR}/tests/data\"
@@ -11,9 +12,12 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 ")
 
 # Helpers shared by the integration tests and the benchmarks.
-add_library(fetchworld_testsupport STATIC support/ServerProcess.cpp support/ChildProcess.cpp)
+find_package(ZLIB REQUIRED)
+add_library(fetchworld_testsupport STATIC support/ServerProcess.cpp support/ChildProcess.cpp
+            support/HeadlessBrowser.cpp support/PngImage.cpp)
 target_include_directories(fetchworld_testsupport PUBLIC ${CMAKE_CURRENT_BINARY_DIR} support)
-target_link_libraries(fetchworld_testsupport PUBLIC fetchworld_simserver PRIVATE fetchworld_warnings)
+target_link_libraries(fetchworld_testsupport PUBLIC fetchworld_simserver nlohmann_json::nlohmann_json
+                      PRIVATE ZLIB::ZLIB fetchworld_warnings)
 add_dependencies(fetchworld_testsupport simserver agentd)
 
 add_executable(fetchworld_tests
@@ -41,6 +45,7 @@ add_executable(fetchworld_tests
   AgentLearningTest.cpp
   AgentProcessTest.cpp
   FetchAcceptanceTest.cpp
+  ViewerTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
   fetchworld_testsupport fetchworld_teacher fetchworld_agent Catch2::Catch2 fetchworld_warnings)

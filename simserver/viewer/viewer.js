@@ -1,0 +1,363 @@
+// fetchworld's viewer: a WebSocket client of simserver (the same Envelopes as
+// a TCP client, in protobuf's JSON mapping) that draws the observer's view
+// with three.js, shows the minds that agents and the teacher publish, and is
+// the teacher's console when the server's token is given (?token=... or the
+// field). Every action goes through the teacher role's checks on the server.
+'use strict';
+
+const params = new URLSearchParams(location.search);
+const PROTOCOL_MAJOR = 1;
+const PROTOCOL_MINOR = 1;
+
+// --- The scene ---------------------------------------------------------------
+const view = document.getElementById('view');
+const renderer = new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
+renderer.setPixelRatio(window.devicePixelRatio || 1);
+view.appendChild(renderer.domElement);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0x2b2e33);
+const camera = new THREE.PerspectiveCamera(50, 1, 0.05, 500);
+camera.up.set(0, 0, 1);  // the world is z up
+camera.position.set(-6, -7, 7);
+const controls = new THREE.OrbitControls(camera, renderer.domElement);
+controls.target.set(0, 0, 0);
+controls.update();
+scene.add(new THREE.AmbientLight(0xffffff, 0.55));
+const sun = new THREE.DirectionalLight(0xffffff, 0.7);
+sun.position.set(4, -3, 10);
+scene.add(sun);
+
+function resize() {
+  const w = view.clientWidth, h = view.clientHeight;
+  renderer.setSize(w, h);
+  camera.aspect = w / Math.max(1, h);
+  camera.updateProjectionMatrix();
+}
+window.addEventListener('resize', resize);
+resize();
+
+const vec = (v) => new THREE.Vector3((v && v.x) || 0, (v && v.y) || 0, (v && v.z) || 0);
+const colourOf = (c) => new THREE.Color((c && c.r) || 0, (c && c.g) || 0, (c && c.b) || 0);
+
+let room = null;
+function buildRoom(size) {
+  if (room) scene.remove(room);
+  room = new THREE.Group();
+  const sx = size.x || 10, sy = size.y || 10, h = size.z || 1;
+  const floor = new THREE.Mesh(new THREE.PlaneGeometry(sx, sy),
+                               new THREE.MeshLambertMaterial({color: 0x8a8f7a}));
+  room.add(floor);
+  const grid = new THREE.GridHelper(Math.max(sx, sy), Math.round(Math.max(sx, sy)), 0x666666, 0x777777);
+  grid.rotation.x = Math.PI / 2;
+  grid.position.z = 0.002;
+  room.add(grid);
+  const wallMaterial = new THREE.MeshLambertMaterial({color: 0xd9d9cc, transparent: true, opacity: 0.55});
+  const t = 0.2;
+  for (const [w, d, x, y] of [[sx + 2 * t, t, 0, sy / 2 + t / 2], [sx + 2 * t, t, 0, -sy / 2 - t / 2],
+                              [t, sy, sx / 2 + t / 2, 0], [t, sy, -sx / 2 - t / 2, 0]]) {
+    const wall = new THREE.Mesh(new THREE.BoxGeometry(w, d, h), wallMaterial);
+    wall.position.set(x, y, h / 2);
+    room.add(wall);
+  }
+  scene.add(room);
+  camera.position.set(-0.6 * sx, -0.75 * sy, 0.7 * Math.max(sx, sy));
+  controls.target.set(0, 0, 0);
+  controls.update();
+}
+
+function shapeMesh(shape, size, colour) {
+  const s = vec(size);
+  let geometry;
+  if (shape === 'sphere') {
+    geometry = new THREE.SphereGeometry(Math.max(s.x, 0.01) / 2, 24, 16);
+  } else if (shape === 'cylinder') {
+    geometry = new THREE.CylinderGeometry(s.x / 2, s.x / 2, s.z, 24);
+    geometry.rotateX(Math.PI / 2);  // three's cylinders stand along y; ours along z
+  } else {
+    geometry = new THREE.BoxGeometry(s.x || 0.1, s.y || 0.1, s.z || 0.1);
+  }
+  return new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({color: colourOf(colour)}));
+}
+
+const objects = new Map();  // name -> {mesh, trail, points}
+const avatars = new Map();  // name -> group
+const ROLE_COLOURS = {ROLE_AGENT: 0xc8823c, ROLE_TEACHER: 0x4a78d0, ROLE_OBSERVER: 0x888888};
+
+function trailFor(entry) {
+  if (!entry.trail) {
+    entry.points = [];
+    entry.trail = new THREE.Line(new THREE.BufferGeometry(),
+                                 new THREE.LineBasicMaterial({color: 0xffee88}));
+    scene.add(entry.trail);
+  }
+  return entry;
+}
+
+function updateObjects(seen) {
+  const present = new Set();
+  for (const o of seen || []) {
+    present.add(o.id);
+    let entry = objects.get(o.id);
+    if (!entry) {
+      entry = {mesh: shapeMesh(o.shape, o.size, o.colour)};
+      scene.add(entry.mesh);
+      objects.set(o.id, entry);
+      refreshObjectChoices();
+    }
+    const p = vec(o.position);
+    entry.mesh.position.copy(p);
+    entry.mesh.rotation.z = o.yaw || 0;
+    entry.position = p;
+    // The flight of a thrown object: a trail while it moves fast and free.
+    const speed = vec(o.velocity).length();
+    if (!o.held && speed > 1.0) {
+      trailFor(entry);
+      entry.points.push(p.clone());
+      if (entry.points.length > 300) entry.points.shift();
+      entry.trail.geometry.setFromPoints(entry.points);
+    }
+  }
+  for (const [name, entry] of objects) {
+    if (present.has(name)) continue;
+    scene.remove(entry.mesh);
+    if (entry.trail) scene.remove(entry.trail);
+    objects.delete(name);
+  }
+}
+
+function clearTrails() {
+  for (const entry of objects.values()) {
+    if (entry.trail) scene.remove(entry.trail);
+    entry.trail = null;
+  }
+}
+
+function updateAvatars(seen) {
+  for (const a of seen || []) {
+    const name = a.name || a.id;
+    let group = avatars.get(name);
+    if (!group) {
+      group = new THREE.Group();
+      const s = vec(a.size);
+      const body = new THREE.Mesh(new THREE.BoxGeometry(s.x || 0.6, s.y || 0.4, s.z || 0.5),
+                                  new THREE.MeshLambertMaterial({color: ROLE_COLOURS[a.role] || 0xaaaaaa}));
+      group.add(body);
+      // A nose where it faces (+x of its body).
+      const nose = new THREE.Mesh(new THREE.ConeGeometry(0.08, 0.25, 12),
+                                  new THREE.MeshLambertMaterial({color: 0x222222}));
+      nose.rotation.z = -Math.PI / 2;
+      nose.position.set((s.x || 0.6) / 2 + 0.1, 0, (s.z || 0.5) * 0.25);
+      group.add(nose);
+      group.userData = {role: a.role};
+      scene.add(group);
+      avatars.set(name, group);
+    }
+    group.position.copy(vec(a.position));
+    group.rotation.z = a.yaw || 0;
+  }
+}
+
+// --- Follow camera -----------------------------------------------------------
+const follow = document.getElementById('follow');
+follow.checked = params.get('follow') === '1';
+let followed = null;  // the agent's last position
+function updateFollow() {
+  let agent = null;
+  for (const group of avatars.values()) if (group.userData.role === 'ROLE_AGENT') { agent = group; break; }
+  if (!agent) return;
+  const p = agent.position.clone();
+  if (follow.checked && followed) {
+    const delta = p.clone().sub(followed);
+    camera.position.add(delta);
+    controls.target.add(delta);
+    controls.update();
+  }
+  followed = p;
+}
+
+// --- Counters, flash, minds --------------------------------------------------
+const $ = (id) => document.getElementById(id);
+let episodes = 0, rewardCount = 0, percepts = 0;
+function flash(value) {
+  const f = $('flash');
+  f.className = value >= 0 ? 'reward' : 'punish';
+  requestAnimationFrame(() => requestAnimationFrame(() => { f.className = ''; }));
+}
+
+function onEvent(e) {
+  if (e.kind === 'REWARDED') {
+    rewardCount += 1;
+    $('rewards').textContent = rewardCount;
+    $('last-reward').textContent = `${(e.value || 0).toFixed(2)} by ${e.actor || '?'} at ${(e.time || 0).toFixed(1)} s`;
+    flash(e.value || 0);
+  } else if (e.kind === 'EPISODE_RESET') {
+    episodes += 1;
+    $('episode').textContent = episodes;
+    clearTrails();
+  } else if (e.kind === 'THROWN') {
+    const entry = objects.get(e.object);
+    if (entry) { clearTrails(); trailFor(entry); }
+  }
+}
+
+function setList(id, items, running) {
+  const list = $(id);
+  list.textContent = '';
+  (items || []).forEach((text, i) => {
+    const li = document.createElement('li');
+    li.textContent = text;
+    if (i === running) li.className = 'running';
+    list.appendChild(li);
+  });
+}
+
+const minds = new Map();  // avatar -> the last Mind it published
+function showMinds() {
+  const counters = [];
+  for (const [avatar, mind] of minds) {
+    if (mind.role === 'ROLE_TEACHER') {
+      for (const [key, value] of Object.entries(mind.counters || {})) counters.push(`${key} ${value}`);
+      if (mind.summary) counters.push(mind.summary);
+      continue;
+    }
+    $('mind-agent').textContent = `${avatar}: ${mind.summary || ''}`;
+    $('mind-agent').className = '';
+    setList('plan', mind.plan, mind.runningStep === undefined ? 0 : mind.runningStep);
+    $('rests-on').textContent = mind.restsOn || '';
+    $('proof').textContent = mind.proof || '(no proof)';
+    setList('beliefs', mind.beliefs);
+    setList('attending', mind.attending);
+  }
+  $('teacher-counters').textContent = counters.join(' · ');
+}
+$('show-proof').addEventListener('click', () => {
+  $('proof').hidden = !$('proof').hidden;
+  $('show-proof').textContent = $('proof').hidden ? 'show the proof tree' : 'hide the proof tree';
+});
+
+// --- The connection ------------------------------------------------------------
+let ws = null, welcome = null, role = null, nextRequest = 1;
+const pending = new Map();  // request id -> what was asked
+function log(text) {
+  const line = document.createElement('div');
+  line.textContent = text;
+  const box = $('console-log');
+  box.prepend(line);
+  while (box.childNodes.length > 50) box.removeChild(box.lastChild);
+}
+
+function send(body, requestId) {
+  if (!ws || ws.readyState !== WebSocket.OPEN) return;
+  ws.send(JSON.stringify(Object.assign({protocolMajor: PROTOCOL_MAJOR, requestId: String(requestId || 0)}, body)));
+}
+
+function command(action, what) {
+  const id = nextRequest++;
+  pending.set(String(id), what);
+  send({command: action}, id);
+}
+
+function connect(token) {
+  if (ws) { ws.onclose = null; ws.close(); }
+  welcome = null;
+  ws = new WebSocket(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
+  ws.onopen = () => {
+    role = token ? 'ROLE_TEACHER' : 'ROLE_OBSERVER';
+    send({hello: {protocolMajor: PROTOCOL_MAJOR, protocolMinor: PROTOCOL_MINOR, role,
+                  name: token ? 'browser teacher' : 'browser', options: {token: token || ''}}});
+    $('status').textContent = 'connected, waiting for the Welcome';
+  };
+  ws.onmessage = (message) => handle(JSON.parse(message.data));
+  ws.onclose = () => {
+    $('status').textContent = 'disconnected; retrying';
+    setTimeout(() => connect(token), 1000);
+  };
+}
+
+function handle(envelope) {
+  if (envelope.welcome) {
+    welcome = envelope.welcome;
+    const world = welcome.world || {};
+    $('world').textContent = world.name || '?';
+    buildRoom(world.roomSize || {});
+    $('status').textContent = `${role === 'ROLE_TEACHER' ? 'teacher' : 'observer'} of '${world.name}'` +
+                              (welcome.lockstep ? ' (lockstep)' : '');
+    $('console-actions').hidden = role !== 'ROLE_TEACHER';
+    $('console-login').hidden = role === 'ROLE_TEACHER';
+  } else if (envelope.percept) {
+    const p = envelope.percept;
+    percepts += 1;
+    $('time').textContent = (p.time || 0).toFixed(1);
+    $('frame').textContent = p.frame || 0;
+    updateObjects(p.objects);
+    updateAvatars(p.avatars);
+    for (const e of p.events || []) onEvent(e);
+    for (const m of p.minds || []) minds.set(m.avatar, m);
+    if ((p.minds || []).length) showMinds();
+    // In lockstep the world waits for the teacher's turn: the console answers each frame.
+    if (welcome && welcome.lockstep && role === 'ROLE_TEACHER') send({command: {wait: {}}}, 0);
+  } else if (envelope.reply) {
+    const what = pending.get(envelope.requestId);
+    pending.delete(envelope.requestId);
+    if (what) log(envelope.reply.accepted ? `${what}: accepted` : `${what}: refused, ${envelope.reply.reason}`);
+  } else if (envelope.error) {
+    log(`error ${envelope.error.code}: ${envelope.error.message}`);
+    $('status').textContent = `error: ${envelope.error.message}`;
+    if (envelope.error.code === 'ERROR_UNAUTHORIZED') { ws.onclose = null; }
+  }
+}
+
+// --- The teacher's console -----------------------------------------------------
+function refreshObjectChoices() {
+  const select = $('object');
+  const chosen = select.value;
+  select.textContent = '';
+  for (const name of objects.keys()) {
+    const option = document.createElement('option');
+    option.value = option.textContent = name;
+    select.appendChild(option);
+  }
+  if (chosen) select.value = chosen;
+}
+
+function teacher() {
+  for (const group of avatars.values()) if (group.userData.role === 'ROLE_TEACHER') return group;
+  return null;
+}
+function firstAgent() {
+  for (const [name, group] of avatars) if (group.userData.role === 'ROLE_AGENT') return name;
+  return '';
+}
+
+$('be-teacher').addEventListener('click', () => connect($('token').value));
+$('throw').addEventListener('click', () => {
+  const t = teacher();
+  const yaw = t ? t.rotation.z : 0;
+  const direction = {x: Math.cos(yaw) * Math.SQRT1_2, y: Math.sin(yaw) * Math.SQRT1_2, z: Math.SQRT1_2};
+  const speed = Number($('speed').value);
+  command({throw: {object: $('object').value, direction, speed}}, `throw ${$('object').value}`);
+});
+$('say').addEventListener('click', () => command({say: {text: $('say-text').value}}, `say "${$('say-text').value}"`));
+$('reward').addEventListener('click', () => command({reward: {agent: firstAgent(), value: 1}}, 'reward +1'));
+$('punish').addEventListener('click', () => command({reward: {agent: firstAgent(), value: -1}}, 'punish -1'));
+$('reset').addEventListener('click', () => command({resetEpisode: {}}, 'reset episode'));
+$('place').addEventListener('click', () => {
+  const name = $('object').value;
+  const entry = objects.get(name);
+  const z = entry ? entry.position.z : 0.2;
+  command({place: {object: name, position: {x: Number($('place-x').value), y: Number($('place-y').value), z}}},
+          `place ${name}`);
+});
+
+// --- The loop ------------------------------------------------------------------
+// Figures for benchmarks and tests (scripts/bench-viewer): frames drawn, percepts.
+window.viewerStats = {framesDrawn: 0, percepts: 0, started: performance.now()};
+function draw() {
+  requestAnimationFrame(draw);
+  updateFollow();
+  renderer.render(scene, camera);
+  window.viewerStats.framesDrawn += 1;
+  window.viewerStats.percepts = percepts;
+}
+draw();
+connect(params.get('token') || '');

@@ -1,0 +1,365 @@
+// The HTTP side of simserver (--http): its static files, its WebSocket
+// clients, what bad input does to it, and the page in a real browser
+// (Debian's headless Chromium). Real processes and sockets throughout.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "HeadlessBrowser.h"
+#include "PngImage.h"
+#include "ServerProcess.h"
+#include "TestPaths.h"
+#include "common/Asio.h"
+#include "common/Client.h"
+#include "simserver/StaticFiles.h"
+
+using namespace fetchworld;
+using namespace std::chrono_literals;
+using test::ServerProcess;
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+using asio::ip::tcp;
+
+namespace {
+
+// The HTTP port from simserver's "viewer on http://HOST:PORT/" line.
+std::uint16_t httpPort(ServerProcess& server) {
+  const std::regex line("viewer on http://[0-9.]+:([0-9]+)/");
+  std::smatch m;
+  for (int i = 0; i < 100; ++i) {
+    const std::string out = server.readStdout();
+    if (std::regex_search(out, m, line)) return static_cast<std::uint16_t>(std::stoi(m[1]));
+    std::this_thread::sleep_for(20ms);
+  }
+  FAIL("simserver printed no 'viewer on' line");
+  return 0;
+}
+
+// Sends raw bytes and returns all the server answers until it closes (or 3 s).
+std::string rawHttp(std::uint16_t port, const std::string& request) {
+  asio::io_context io;
+  tcp::socket socket(io);
+  socket.connect({asio::ip::make_address("127.0.0.1"), port});
+  asio::write(socket, asio::buffer(request));
+  std::string answer;
+  const auto deadline = std::chrono::steady_clock::now() + 3s;
+  socket.non_blocking(true);
+  while (std::chrono::steady_clock::now() < deadline) {
+    char buf[65536];
+    boost::system::error_code ec;
+    const std::size_t n = socket.read_some(asio::buffer(buf), ec);
+    if (ec == asio::error::would_block) {
+      std::this_thread::sleep_for(5ms);
+      continue;
+    }
+    if (ec) break;
+    answer.append(buf, n);
+  }
+  return answer;
+}
+
+std::string get(std::uint16_t port, const std::string& target) {
+  return rawHttp(port, "GET " + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+}
+
+// A WebSocket client speaking the server's Envelopes as JSON, as the page does.
+class JsonSocket {
+ public:
+  explicit JsonSocket(std::uint16_t port) {
+    asio::connect(ws_.next_layer(), tcp::resolver(io_).resolve("127.0.0.1", std::to_string(port)));
+    ws_.handshake("127.0.0.1", "/ws");
+  }
+  void sendText(const std::string& text) {
+    ws_.text(true);
+    ws_.write(asio::buffer(text));
+  }
+  void send(const nlohmann::json& envelope) { sendText(envelope.dump()); }
+  // The next message, or null when the server closed the socket.
+  nlohmann::json receive() {
+    beast::flat_buffer buffer;
+    boost::system::error_code ec;
+    ws_.read(buffer, ec);
+    if (ec) return nullptr;
+    return nlohmann::json::parse(beast::buffers_to_string(buffer.data()));
+  }
+  // The next message that has `key` (skipping percepts and the like).
+  nlohmann::json receiveWith(const std::string& key) {
+    for (int i = 0; i < 500; ++i) {
+      const auto m = receive();
+      if (m.is_null() || m.contains(key)) return m;
+    }
+    return nullptr;
+  }
+
+ private:
+  asio::io_context io_;
+  beast::websocket::stream<tcp::socket> ws_{io_};
+};
+
+nlohmann::json hello(const std::string& role, const std::string& token = "") {
+  return {
+      {"protocolMajor", 1},
+      {"hello",
+       {{"protocolMajor", 1}, {"role", role}, {"name", "ws"}, {"options", {{"token", token}}}}}};
+}
+
+std::string writeToken(const std::string& secret) {
+  const std::string path = "/tmp/fetchworld-viewer-token-" + std::to_string(getpid());
+  std::ofstream(path) << secret << "\n";
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("StaticFiles maps URL paths into its folders and nowhere else", "[viewer]") {
+  namespace fs = std::filesystem;
+  const fs::path root =
+      fs::temp_directory_path() / ("fetchworld-static-" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "page" / "sub");
+  fs::create_directories(root / "lib");
+  std::ofstream(root / "page" / "index.html") << "<html>";
+  std::ofstream(root / "page" / "sub" / "a.js") << "x";
+  std::ofstream(root / "page" / ".secret") << "no";
+  std::ofstream(root / "outside.txt") << "no";
+  std::ofstream(root / "lib" / "three.min.js") << "three";
+  fs::create_symlink(root / "outside.txt", root / "page" / "link.txt");
+  sim::StaticFiles files({{"/", (root / "page").string()}, {"/three/", (root / "lib").string()}});
+  using R = sim::StaticFiles::Refusal;
+  auto found = [&](const std::string& target) {
+    const auto r = files.resolve(target);
+    return std::holds_alternative<sim::StaticFiles::Found>(r)
+               ? std::get<sim::StaticFiles::Found>(r).path
+               : std::string();
+  };
+  auto refused = [&](const std::string& target) {
+    const auto r = files.resolve(target);
+    return std::holds_alternative<R>(r) ? std::get<R>(r) : static_cast<R>(-1);
+  };
+  CHECK(found("/") == (root / "page" / "index.html").string());
+  CHECK(found("/?token=x#y") == (root / "page" / "index.html").string());
+  CHECK(found("/sub/a.js") == (root / "page" / "sub" / "a.js").string());
+  CHECK(found("/sub/%61.js") == (root / "page" / "sub" / "a.js").string());
+  CHECK(found("/three/three.min.js") == (root / "lib" / "three.min.js").string());
+  CHECK(std::get<sim::StaticFiles::Found>(files.resolve("/sub/a.js")).content_type ==
+        "text/javascript; charset=utf-8");
+  CHECK(refused("/../outside.txt") == R::kForbidden);
+  CHECK(refused("/sub/../../outside.txt") == R::kForbidden);
+  CHECK(refused("/%2e%2e/outside.txt") == R::kForbidden);
+  CHECK(refused("/sub%2f..%2f..%2foutside.txt") == R::kForbidden);
+  CHECK(refused("/.secret") == R::kForbidden);
+  CHECK(refused("/link.txt") == R::kForbidden);  // a symlink out of the folder
+  CHECK(refused("/a%zz") == R::kForbidden);
+  CHECK(refused("/a%00b") == R::kForbidden);
+  CHECK(refused("relative") == R::kForbidden);
+  CHECK(refused("/missing.js") == R::kNotFound);
+  CHECK(refused("/sub") == R::kNotFound);  // a folder is not a file
+  CHECK(sim::percentDecode("a%20b%41") == std::optional<std::string>("a bA"));
+  CHECK(sim::percentDecode("%4") == std::nullopt);
+  fs::remove_all(root);
+}
+
+TEST_CASE("simserver --http serves the page and three.js, and nothing outside them",
+          "[viewer][integration]") {
+  ServerProcess server({"--http", "0"});
+  const std::uint16_t port = httpPort(server);
+  const std::string page = get(port, "/");
+  CHECK_THAT(page, Catch::StartsWith("HTTP/1.1 200 OK"));
+  CHECK_THAT(page, Catch::Contains("text/html"));
+  CHECK_THAT(page, Catch::Contains("viewer.js"));
+  CHECK_THAT(get(port, "/viewer.js"), Catch::Contains("new WebSocket"));
+  CHECK_THAT(get(port, "/three/three.min.js"), Catch::StartsWith("HTTP/1.1 200 OK"));
+  CHECK_THAT(get(port, "/three/examples/js/controls/OrbitControls.js"),
+             Catch::StartsWith("HTTP/1.1 200 OK"));
+  CHECK_THAT(get(port, "/../../etc/passwd"), Catch::StartsWith("HTTP/1.1 403"));
+  CHECK_THAT(get(port, "/three/../../../../etc/passwd"), Catch::StartsWith("HTTP/1.1 403"));
+  CHECK_THAT(get(port, "/%2e%2e/%2e%2e/etc/passwd"), Catch::StartsWith("HTTP/1.1 403"));
+  CHECK_THAT(get(port, "/no-such-file.js"), Catch::StartsWith("HTTP/1.1 404"));
+  CHECK_THAT(rawHttp(port,
+                     "POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\nConnection: "
+                     "close\r\n\r\n"),
+             Catch::StartsWith("HTTP/1.1 405"));
+  const std::string head =
+      rawHttp(port, "HEAD /viewer.js HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  CHECK_THAT(head, Catch::StartsWith("HTTP/1.1 200 OK"));
+  CHECK_THAT(head, !Catch::Contains("new WebSocket"));
+  CHECK(server.stop() == 0);
+}
+
+TEST_CASE("bad HTTP or WebSocket input closes only that connection", "[viewer][integration]") {
+  ServerProcess server({"--http", "0"});
+  const std::uint16_t port = httpPort(server);
+  Client agent;
+  agent.connect("127.0.0.1", server.port());
+  agent.hello(wire::ROLE_AGENT, "agent");
+  auto perceptsArrive = [&] {
+    int percepts = 0;
+    for (int i = 0; i < 50 && percepts < 3; ++i) {
+      auto e = agent.receive(200ms);
+      if (e && e->has_percept()) ++percepts;
+    }
+    return percepts >= 3;
+  };
+  CHECK(perceptsArrive());
+
+  CHECK_THAT(rawHttp(port, "GARBAGE\r\n\r\n"), Catch::StartsWith("HTTP/1.1 400"));
+  CHECK_THAT(
+      rawHttp(port, "GET / HTTP/1.1\r\nHost: x\r\nX: " + std::string(40000, 'a') + "\r\n\r\n"),
+      Catch::StartsWith("HTTP/1.1 400"));
+  CHECK(rawHttp(port, std::string("\x16\x03\x01\x02\x00\x01\x00\x01\xfc\x03\x03", 11)) != "");
+  // A WebSocket upgrade anywhere but /ws.
+  CHECK_THAT(rawHttp(port,
+                     "GET /elsewhere HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\n"
+                     "Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+                     "Sec-WebSocket-Version: 13\r\n\r\n"),
+             Catch::StartsWith("HTTP/1.1 404"));
+  {
+    JsonSocket ws(port);
+    ws.sendText("this is not JSON");
+    const auto error = ws.receiveWith("error");
+    REQUIRE(error.is_object());
+    CHECK(error["error"]["code"] == "ERROR_BAD_FRAME");
+    CHECK(error["error"]["fatal"] == true);
+    CHECK(ws.receive().is_null());  // and the socket is closed
+  }
+  {
+    JsonSocket ws(port);
+    ws.send(nlohmann::json{{"command", {{"wait", nlohmann::json::object()}}}});
+    const auto error = ws.receiveWith("error");
+    REQUIRE(error.is_object());
+    CHECK(error["error"]["code"] == "ERROR_NOT_WELCOMED");
+  }
+  {
+    JsonSocket ws(port);
+    ws.sendText(std::string(200000, 'x'));  // over the 64 KiB a frame before the Hello may have
+    CHECK(ws.receive().is_null());
+  }
+  CHECK(perceptsArrive());
+  CHECK(server.stop() == 0);
+}
+
+TEST_CASE("a WebSocket client is an observer or the teacher, with the checks of a TCP one",
+          "[viewer][integration]") {
+  const std::string token = writeToken("viewer-secret");
+  ServerProcess server({"--http", "0", "--teacher-token-file", token});
+  const std::uint16_t port = httpPort(server);
+  {
+    JsonSocket observer(port);
+    observer.send(hello("ROLE_OBSERVER"));
+    const auto welcome = observer.receiveWith("welcome");
+    REQUIRE(welcome.is_object());
+    CHECK(welcome["welcome"]["world"]["name"] == "fetch-room");
+    const auto percept = observer.receiveWith("percept");
+    REQUIRE(percept.is_object());
+    bool ball = false;
+    for (const auto& o : percept["percept"]["objects"]) ball = ball || o["id"] == "ball";
+    CHECK(ball);
+    observer.send(nlohmann::json{{"requestId", "7"},
+                                 {"command", {{"reward", {{"agent", "dog"}, {"value", 1}}}}}});
+    const auto reply = observer.receiveWith("reply");
+    REQUIRE(reply.is_object());
+    CHECK(reply["requestId"] == "7");
+    CHECK(reply["reply"]["code"] == "REJECT_NOT_ALLOWED");
+  }
+  {
+    JsonSocket impostor(port);
+    impostor.send(hello("ROLE_TEACHER", "wrong"));
+    const auto error = impostor.receiveWith("error");
+    REQUIRE(error.is_object());
+    CHECK(error["error"]["code"] == "ERROR_UNAUTHORIZED");
+  }
+  JsonSocket teacher(port);
+  teacher.send(hello("ROLE_TEACHER", "viewer-secret"));
+  const auto welcome = teacher.receiveWith("welcome");
+  REQUIRE(welcome.is_object());
+  std::string dog;
+  for (const auto& a : welcome["welcome"]["world"]["avatars"]) {
+    if (a.value("role", "") == "ROLE_AGENT") dog = a["name"];
+  }
+  teacher.send(nlohmann::json{{"requestId", "8"},
+                              {"command", {{"reward", {{"agent", dog}, {"value", 1e300}}}}}});
+  auto reply = teacher.receiveWith("reply");
+  CHECK(reply["reply"]["code"] == "REJECT_BAD_ARGUMENT");
+  teacher.send(nlohmann::json{{"requestId", "9"},
+                              {"command", {{"reward", {{"agent", dog}, {"value", -1}}}}}});
+  reply = teacher.receiveWith("reply");
+  CHECK(reply["reply"]["accepted"] == true);
+  CHECK(server.stop() == 0);
+  std::remove(token.c_str());
+}
+
+TEST_CASE("the page draws the world in a real browser, and its reward button reaches the world",
+          "[viewer][browser][integration]") {
+  const std::string token = writeToken("browser-secret");
+  ServerProcess server({"--http", "0", "--teacher-token-file", token});
+  const std::uint16_t port = httpPort(server);
+  Client watcher;  // a TCP observer: what reaches the world
+  watcher.connect("127.0.0.1", server.port());
+  const wire::Welcome welcome = watcher.hello(wire::ROLE_OBSERVER, "watcher");
+  std::string teacher_avatar;
+  for (const auto& a : welcome.world().avatars()) {
+    if (a.role() == wire::ROLE_TEACHER) teacher_avatar = a.name();
+  }
+
+  test::HeadlessBrowser browser;
+  browser.open("http://127.0.0.1:" + std::to_string(port) + "/?token=browser-secret", 1200, 700);
+  REQUIRE(
+      browser.waitFor("window.viewerStats && window.viewerStats.percepts >= 5 && "
+                      "objects.has('ball') && window.viewerStats.framesDrawn >= 5",
+                      30));
+  // Where the ball is on the screen, as the page's camera projects it.
+  const auto where = browser.evaluate(
+      "(() => { const v = objects.get('ball').mesh.position.clone().project(camera);"
+      " const r = renderer.domElement.getBoundingClientRect();"
+      " return [r.left + (v.x + 1) / 2 * r.width, r.top + (1 - v.y) / 2 * r.height]; })()");
+  const std::string png = browser.screenshot();
+  std::ofstream(std::string(FETCHWORLD_BUILD_DIR) + "/viewer-screenshot.png", std::ios::binary)
+      << png;
+  const test::PngImage image(png);
+  CHECK(image.width() == 1200);
+  const int bx = static_cast<int>(where[0].get<double>()),
+            by = static_cast<int>(where[1].get<double>());
+  INFO("the ball is drawn at " << bx << ", " << by);
+  int red = 0, total = 0;
+  for (int dy = -2; dy <= 2; ++dy) {
+    for (int dx = -2; dx <= 2; ++dx) {
+      const test::Rgb p = image.at(bx + dx, by + dy);
+      ++total;
+      // The ball is red (0.9, 0.1, 0.1) under the page's lights.
+      if (p.r > 100 && p.r > 2 * p.g && p.r > 2 * p.b) ++red;
+    }
+  }
+  CHECK(red >= total * 2 / 3);
+  // And away from the ball, the floor is not red.
+  const test::Rgb floor = image.at(bx + 60, by + 60);
+  CHECK_FALSE((floor.r > 100 && floor.r > 2 * floor.g));
+
+  REQUIRE(browser.waitFor("!document.getElementById('console-actions').hidden", 10));
+  browser.evaluate("document.getElementById('reward').click()");
+  bool rewarded = false;
+  for (int i = 0; i < 100 && !rewarded; ++i) {
+    auto e = watcher.receive(100ms);
+    if (!e || !e->has_percept()) continue;
+    for (const auto& event : e->percept().events()) {
+      if (event.kind() == wire::WorldEvent::REWARDED && event.actor() == teacher_avatar &&
+          event.value() == 1) {
+        rewarded = true;
+      }
+    }
+  }
+  CHECK(rewarded);
+  CHECK(browser.waitFor("document.getElementById('rewards').textContent === '1'", 5));
+  CHECK(server.stop() == 0);
+  std::remove(token.c_str());
+}
