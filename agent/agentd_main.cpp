@@ -18,6 +18,7 @@
 #include "common/ConfigReader.h"
 #include "common/DataPaths.h"
 #include "common/Log.h"
+#include "common/Version.h"
 
 namespace po = boost::program_options;
 using namespace fetchworld;
@@ -28,6 +29,35 @@ std::atomic<bool> g_stop{false};
 void onSignal(int) {
   g_stop = true;
 }
+
+// Publishes the agent's Mind at most `rate` times a wall second, and when the
+// plan changes, with a tenth of a second between publications at least.
+class MindPublisher {
+ public:
+  explicit MindPublisher(double rate) : rate_(rate) {}
+  void maybePublish(const agent::AgentMind& mind, Client& client) {
+    if (rate_ <= 0) return;
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    const std::string plan = mind.following() ? mind.lastPlan().toString() : "";
+    const std::size_t remaining = mind.plan().steps.size();
+    const bool changed = plan != last_plan_ || remaining != last_remaining_;
+    if (since < 1.0 / rate_ && !(changed && since >= 0.1)) return;
+    wire::Envelope envelope;
+    envelope.set_protocol_major(kProtocolMajor);
+    *envelope.mutable_mind() = mind.publicMind();
+    client.sendEnvelope(envelope);
+    last_ = now;
+    last_plan_ = plan;
+    last_remaining_ = remaining;
+  }
+
+ private:
+  double rate_;
+  Clock::time_point last_{};
+  std::string last_plan_;
+  std::size_t last_remaining_ = 0;
+};
 
 void writeExplanation(const agent::AgentMind& mind, const std::string& path) {
   std::ofstream text(path);
@@ -50,6 +80,9 @@ int main(int argc, char** argv) {
   add("explain", po::value<std::string>(),
       "at exit, write the learned implications, the plan and its inference trajectory here "
       "(and the trajectory as DOT to FILE.dot)");
+  add("mind-rate", po::value<double>()->default_value(2),
+      "times a wall second, at most, that the agent publishes its plan and beliefs to observers "
+      "(wire::Mind; at once when the plan changes); 0 publishes nothing");
   po::variables_map vm;
   if (auto exit = parseCommandLine(argc, argv, "agentd",
                                    "The learning agent: perception, mining, PLN, schema execution.",
@@ -81,6 +114,12 @@ int main(int argc, char** argv) {
     const wire::Welcome welcome = client.hello(wire::ROLE_AGENT, "agentd");
     FW_LOG(kInfo, "agentd") << "controlling '" << welcome.avatar() << "' in world '"
                             << welcome.world().name() << "'";
+    const double mind_rate = vm["mind-rate"].as<double>();
+    if (!(mind_rate >= 0 && mind_rate <= 1000)) {
+      FW_LOG(kError, "agentd") << "--mind-rate must be from 0 to 1000, not " << mind_rate;
+      return kExitUsage;
+    }
+    MindPublisher publisher(mind_rate);
     auto last_save = Clock::now();
     int status = kExitOk;
     double last_time = 0;
@@ -125,6 +164,8 @@ int main(int argc, char** argv) {
         wait.mutable_wait();
         client.send(wait);
       }
+      // After the command: publishing never delays a decision.
+      publisher.maybePublish(mind, client);
       if (!save.empty() && Clock::now() - last_save > std::chrono::duration<double>(save_period)) {
         mind.save(save);
         last_save = Clock::now();

@@ -18,6 +18,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kLockstepSpin = std::chrono::microseconds(200);
+constexpr std::size_t kMaxMindBytes = 64u << 10;
 
 }  // namespace
 
@@ -33,7 +34,8 @@ struct Simulation::Client {
   std::uint64_t last_frame_sent = 0;
   std::uint64_t answered_frame = 0;
   bool awaiting_answer = false;
-  bool absent = false;  // missed the lockstep timeout: not waited for until it answers
+  bool absent = false;      // missed the lockstep timeout: not waited for until it answers
+  bool minds_sent = false;  // a teacher's or observer's first percept carries every Mind
 };
 
 struct Simulation::Incoming {
@@ -134,6 +136,16 @@ void Simulation::handle(Incoming& item) {
                              << "' is free";
         world_->stop(it->second->avatar, 0);
         world_->takeInbox(it->second->avatar);
+        // Those who watch learn that this mind is gone.
+        if (auto m = minds_.find(it->second->avatar); m != minds_.end()) {
+          wire::Mind gone;
+          gone.set_avatar(m->second.avatar());
+          gone.set_role(m->second.role());
+          gone.set_time(world_->time());
+          gone.set_summary("disconnected");
+          m->second = gone;
+          minds_changed_.push_back(it->second->avatar);
+        }
       }
       clients_.erase(it);
       return;
@@ -157,13 +169,16 @@ void Simulation::handle(Incoming& item) {
           }
           handleCommand(c, e);
           return;
+        case wire::Envelope::kMind:
+          handleMind(c, e);
+          return;
         case wire::Envelope::BODY_NOT_SET:
           sendError(c, e.request_id(), wire::ERROR_UNEXPECTED_MESSAGE,
                     "envelope carries no message", false);
           return;
         default:
           sendError(c, e.request_id(), wire::ERROR_UNEXPECTED_MESSAGE,
-                    "clients may send only Hello and Command", false);
+                    "clients may send only Hello, Command and Mind", false);
           return;
       }
     }
@@ -391,11 +406,34 @@ Simulation::Target Simulation::resolveTarget(const Client& c, const std::string&
   return {};
 }
 
+void Simulation::handleMind(Client& c, const wire::Envelope& e) {
+  if (!isController(c) || c.avatar < 0) {
+    sendError(c, e.request_id(), wire::ERROR_UNEXPECTED_MESSAGE,
+              "only an agent or the teacher publishes a Mind", false);
+    return;
+  }
+  if (e.mind().ByteSizeLong() > kMaxMindBytes) {
+    sendError(c, e.request_id(), wire::ERROR_FRAME_TOO_LARGE,
+              "a Mind may have " + std::to_string(kMaxMindBytes) + " bytes at most, not " +
+                  std::to_string(e.mind().ByteSizeLong()),
+              false);
+    return;
+  }
+  wire::Mind& mind = minds_[c.avatar] = e.mind();
+  mind.set_avatar(spec_.avatars[c.avatar].name);
+  mind.set_role(c.role);
+  mind.set_time(world_->time());
+  if (std::find(minds_changed_.begin(), minds_changed_.end(), c.avatar) == minds_changed_.end()) {
+    minds_changed_.push_back(c.avatar);
+  }
+}
+
 void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& events,
                              std::map<std::uint64_t, std::shared_ptr<const std::string>>* shared) {
   const std::uint64_t dropped = c.counters ? c.counters->percepts_dropped.load() : 0;
   const bool observer = c.role == wire::ROLE_OBSERVER && c.avatar < 0;
-  if (observer && shared) {
+  // An observer's first percept carries every Mind, so it is its own.
+  if (observer && shared && c.minds_sent) {
     if (auto it = shared->find(dropped); it != shared->end()) {
       live_.percept_bytes += it->second->size();
       ++live_.percepts_sent;
@@ -426,6 +464,11 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
     percepts_->addObjectVision(-1, true, 0, p);
     percepts_->addAvatars(p);
     for (const auto& e : events) *p.add_events() = e;
+    if (!c.minds_sent) {
+      for (const auto& [avatar, mind] : minds_) *p.add_minds() = mind;
+    } else {
+      for (const int avatar : minds_changed_) *p.add_minds() = minds_.at(avatar);
+    }
   }
   if (c.avatar >= 0) {
     const bool names = c.role != wire::ROLE_AGENT;
@@ -438,7 +481,8 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
     for (const auto& t : inbox.touch) *p.add_touch() = toWire(t);
   }
   auto frame = std::make_shared<const std::string>(encodeFrame(envelope));
-  if (observer && shared) shared->emplace(dropped, frame);
+  if (observer && shared && c.minds_sent) shared->emplace(dropped, frame);
+  if (c.role != wire::ROLE_AGENT) c.minds_sent = true;
   live_.percept_bytes += frame->size();
   ++live_.percepts_sent;
   c.last_frame_sent = frame_;
@@ -482,6 +526,7 @@ void Simulation::advance() {
     if (c->welcomed && !isController(*c)) sendPercept(*c, events, &observer_frames);
   }
   if (outbox_.flushDeferred) outbox_.flushDeferred();
+  minds_changed_.clear();
   frame_sent_at_ = Clock::now();
 }
 

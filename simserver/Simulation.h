@@ -88,6 +88,7 @@ class Simulation {
   void applyHeld();
   void handleHello(Client& client, const wire::Envelope& envelope);
   void handleCommand(Client& client, const wire::Envelope& envelope);
+  void handleMind(Client& client, const wire::Envelope& envelope);
   CommandResult apply(Client& client, const wire::Command& command, std::uint64_t request_id);
   // What a client means by `id`: a name for a teacher, an opaque id for an agent.
   struct Target {
@@ -114,6 +115,8 @@ class Simulation {
   std::unique_ptr<World> world_;
   std::unique_ptr<PerceptBuilder> percepts_;
   std::map<std::uint64_t, std::unique_ptr<Client>> clients_;
+  std::map<int, wire::Mind> minds_;  // each avatar's latest published Mind
+  std::vector<int> minds_changed_;   // avatars whose Mind came since the last percept
   std::uint64_t frame_ = 0;
   bool started_ = false;
   std::chrono::steady_clock::time_point frame_sent_at_;

@@ -332,4 +332,18 @@ std::string TeacherBot::progressLine() const {
   return s.str();
 }
 
+wire::Mind TeacherBot::publicMind() const {
+  wire::Mind mind;
+  mind.set_summary(progressLine());
+  int successes = 0;
+  for (const auto& e : episodes_) successes += e.success;
+  auto& counters = *mind.mutable_counters();
+  counters["episode"] = static_cast<double>(episodes_.size());
+  counters["stage"] = static_cast<double>(stage_index_ + 1);
+  counters["stage_episodes"] = stage_episodes_;
+  counters["successes"] = successes;
+  counters["criterion_met"] = criterion_met_ ? 1 : 0;
+  return mind;
+}
+
 }  // namespace fetchworld::teacher

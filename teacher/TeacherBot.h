@@ -53,6 +53,9 @@ class TeacherBot {
   nlohmann::json summary(double sim_seconds, double wall_seconds) const;
   // "stage 1, episode 4: 3 successes (last: success in 5.2 s)"
   std::string progressLine() const;
+  // The progress for those who watch (wire::Mind): the line above, and
+  // episode, stage, stage_episodes, successes and criterion_met as counters.
+  wire::Mind publicMind() const;
 
  private:
   enum class State { kReset, kSetup, kScript, kWatching, kPause };

@@ -14,6 +14,7 @@
 #include "common/ConfigReader.h"
 #include "common/DataPaths.h"
 #include "common/Log.h"
+#include "common/Version.h"
 #include "teacher/TeacherBot.h"
 
 namespace po = boost::program_options;
@@ -138,10 +139,19 @@ int main(int argc, char** argv) {
     const auto start = Clock::now();
     double sim = 0;
     const bool tty = isatty(STDERR_FILENO);
+    // Its progress, for the viewer's counters: at the start and after each episode.
+    auto publish = [&] {
+      wire::Envelope envelope;
+      envelope.set_protocol_major(kProtocolMajor);
+      *envelope.mutable_mind() = bot.publicMind();
+      client.sendEnvelope(envelope);
+    };
+    publish();
     while (!bot.finished()) {
       const wire::Percept p = nextPercept(client);
       sim = p.time();
       if (const auto ended = bot.onPercept(p, client)) {
+        publish();
         if (log) log << ended->toJson().dump() << std::endl;
         std::cerr << (tty ? "\r\033[K" : "") << bot.progressLine() << (tty ? "" : "\n")
                   << std::flush;

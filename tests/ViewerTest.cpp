@@ -312,6 +312,11 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
     if (a.role() == wire::ROLE_TEACHER) teacher_avatar = a.name();
   }
 
+  // An agent that has learned fetch (scripts/demo's saved knowledge): it plans once the ball flies.
+  test::ChildProcess agentd({FETCHWORLD_AGENTD_EXE, "--port", std::to_string(server.port()),
+                             "--load", FETCHWORLD_TEST_DATA_DIR "/fetch-learned-kb.scm",
+                             "--mind-rate", "5"});
+
   test::HeadlessBrowser browser;
   browser.open("http://127.0.0.1:" + std::to_string(port) + "/?token=browser-secret", 1200, 700);
   REQUIRE(
@@ -360,6 +365,97 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
   }
   CHECK(rewarded);
   CHECK(browser.waitFor("document.getElementById('rewards').textContent === '1'", 5));
+
+  // The agent's mind: published by agentd, relayed by the server, shown by the page.
+  CHECK(browser.waitFor("document.getElementById('mind-agent').textContent.includes('dog:')", 10));
+  CHECK(browser.waitFor("document.getElementById('beliefs').textContent.includes('Reward')", 10));
+  // It sees the ball and plans a fetch: the page shows the plan, its running
+  // step, the implication it rests on and its proof tree.
+  const bool planned = browser.waitFor(
+      "document.getElementById('plan').textContent.includes('try drop ball-1')", 20);
+  INFO(browser.evaluate("document.getElementById('side').innerText").get<std::string>());
+  CHECK(planned);
+  CHECK(browser.waitFor("document.querySelector('#plan li.running') !== null", 5));
+  CHECK(browser.evaluate("document.getElementById('rests-on').textContent")
+            .get<std::string>()
+            .find("Reward") != std::string::npos);
+  CHECK(browser.evaluate("document.getElementById('proof').textContent")
+            .get<std::string>()
+            .find("ModusPonensRule") != std::string::npos);
   CHECK(server.stop() == 0);
   std::remove(token.c_str());
+}
+
+TEST_CASE("a Mind from an agent reaches teachers and observers once, and later observers too",
+          "[viewer][integration]") {
+  ServerProcess server;
+  Client agent, early;
+  agent.connect("127.0.0.1", server.port());
+  const wire::Welcome welcome = agent.hello(wire::ROLE_AGENT, "agent");
+  early.connect("127.0.0.1", server.port());
+  early.hello(wire::ROLE_OBSERVER, "early");
+  wire::Envelope envelope;
+  envelope.set_protocol_major(1);
+  envelope.mutable_mind()->set_summary("thinking");
+  envelope.mutable_mind()->add_plan("try goto ball-1");
+  envelope.mutable_mind()->set_avatar("someone else");  // the server says whose it is
+  agent.sendEnvelope(envelope);
+  // The minds an observer's next few percepts carry.
+  auto mindsSeen = [](Client& c, int percepts) {
+    std::vector<wire::Mind> minds;
+    for (int i = 0; i < 200 && percepts > 0; ++i) {
+      auto e = c.receive(100ms);
+      if (!e || !e->has_percept()) continue;
+      --percepts;
+      for (const auto& m : e->percept().minds()) minds.push_back(m);
+    }
+    return minds;
+  };
+  const auto first = mindsSeen(early, 5);
+  REQUIRE(first.size() == 1);
+  CHECK(first[0].avatar() == welcome.avatar());
+  CHECK(first[0].role() == wire::ROLE_AGENT);
+  CHECK(first[0].summary() == "thinking");
+  CHECK(first[0].plan(0) == "try goto ball-1");
+  CHECK(mindsSeen(early, 3).empty());  // once, not in every percept
+
+  Client late;
+  late.connect("127.0.0.1", server.port());
+  late.hello(wire::ROLE_OBSERVER, "late");
+  const auto joined = mindsSeen(late, 2);
+  REQUIRE(joined.size() == 1);
+  CHECK(joined[0].summary() == "thinking");
+
+  // An observer has no mind to publish; a huge Mind is refused; neither is fatal.
+  early.sendEnvelope(envelope);
+  bool refused = false;
+  for (int i = 0; i < 50 && !refused; ++i) {
+    auto e = early.receive(100ms);
+    refused = e && e->has_error() && e->error().code() == wire::ERROR_UNEXPECTED_MESSAGE &&
+              !e->error().fatal();
+  }
+  CHECK(refused);
+  envelope.mutable_mind()->set_proof(std::string(70000, 'p'));
+  agent.sendEnvelope(envelope);
+  refused = false;
+  int percepts = 0;
+  for (int i = 0; i < 100 && (percepts < 3 || !refused); ++i) {
+    auto e = agent.receive(100ms);
+    if (e && e->has_error()) {
+      INFO(e->error().message());
+      refused = e->error().code() == wire::ERROR_FRAME_TOO_LARGE && !e->error().fatal();
+    }
+    if (e && e->has_percept()) {
+      ++percepts;
+      CHECK(e->percept().minds().empty());  // agents do not read minds
+    }
+  }
+  CHECK(refused);
+  CHECK(percepts >= 3);
+  // When the agent leaves, those who watch learn that its mind is gone.
+  agent.close();
+  const auto gone = mindsSeen(late, 5);
+  REQUIRE(gone.size() == 1);
+  CHECK(gone[0].summary() == "disconnected");
+  CHECK(server.stop() == 0);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <ostream>
+#include <sstream>
 
 #include "agent/atoms/Atomese.h"
 #include "agent/pln/BackwardChainer.h"
@@ -484,6 +485,60 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
   out << "\nInference trajectory of the last plan:\n";
   pln::writeTrajectory(space_, last_proof_, out);
   if (dot) pln::writeTrajectoryDot(space_, last_proof_, *dot);
+}
+
+wire::Mind AgentMind::publicMind() const {
+  constexpr std::size_t kBeliefs = 8;
+  constexpr std::size_t kMaxProofChars = 16000;  // within the server's 64 KiB for a Mind
+  wire::Mind mind;
+  const std::string goal = pln::shorthand(space_, goal_);
+  if (following()) {
+    mind.set_summary("following a plan to " + goal);
+  } else if (weak_plan_) {
+    mind.set_summary("exploring; the best plan to " + goal + " is too weak (" +
+                     weak_plan_->proof.rootNode().tv.toString() +
+                     "): " + weak_plan_->schema.toString());
+  } else {
+    mind.set_summary("exploring; no plan to " + goal + " yet");
+  }
+  if (following()) {
+    for (const auto& step : last_plan_.steps) {
+      std::string text = "try " + step.action;
+      for (const auto& a : step.arguments) text += " " + a;
+      mind.add_plan(text);
+    }
+    mind.set_running_step(static_cast<int>(last_plan_.steps.size() - plan_.steps.size()));
+    if (const Handle implication = planImplication()) {
+      mind.set_rests_on(pln::shorthand(space_, implication) + " " +
+                        space_.truthValue(implication).toString());
+    }
+    std::ostringstream proof;
+    pln::writeTrajectory(space_, last_proof_, proof);
+    std::string text = proof.str();
+    if (text.size() > kMaxProofChars) text = text.substr(0, kMaxProofChars) + "\n...";
+    mind.set_proof(text);
+  }
+  // Implications to the goal first, then the others; each by strength times confidence.
+  std::vector<std::pair<double, Handle>> implications;
+  for (Handle h : space_.ofType(AtomType::kPredictiveImplicationLink)) {
+    const TruthValue& tv = space_.truthValue(h);
+    if (tv.isUnknown() || space_.hasVariables(h)) continue;
+    const auto& outgoing = space_.outgoing(h);
+    const bool to_goal = outgoing.size() == 2 && outgoing[1] == goal_;
+    implications.emplace_back(tv.strength() * tv.confidence() + (to_goal ? 1 : 0), h);
+  }
+  const std::size_t shown = std::min(kBeliefs, implications.size());
+  std::partial_sort(implications.begin(), implications.begin() + static_cast<std::ptrdiff_t>(shown),
+                    implications.end(),
+                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t i = 0; i < shown; ++i) {
+    const Handle h = implications[i].second;
+    mind.add_beliefs(pln::shorthand(space_, h) + " " + space_.truthValue(h).toString());
+  }
+  for (auto it = salient_.rbegin(); it != salient_.rend(); ++it) mind.add_attending(*it);
+  (*mind.mutable_counters())["atoms"] = static_cast<double>(space_.size());
+  (*mind.mutable_counters())["implications"] = static_cast<double>(implications.size());
+  return mind;
 }
 
 }  // namespace fetchworld::agent

@@ -61,6 +61,9 @@ class AgentMind {
   // Learned implications with truth values, the current plan and the last
   // plan's inference trajectory, as text; the trajectory also as DOT.
   void explain(std::ostream& text, std::ostream* dot = nullptr) const;
+  // What it plans, why, what it believes most and attends to, for those who
+  // watch (wire::Mind): the same knowledge as explain(), in brief.
+  wire::Mind publicMind() const;
 
  private:
   std::optional<Intent> next(double now);
