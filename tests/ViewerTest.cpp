@@ -80,11 +80,14 @@ class JsonSocket {
     asio::connect(ws_.next_layer(), tcp::resolver(io_).resolve("127.0.0.1", std::to_string(port)));
     ws_.handshake("127.0.0.1", "/ws");
   }
-  void sendText(const std::string& text) {
+  // False when the server closed the socket before the message was written.
+  bool sendText(const std::string& text) {
     ws_.text(true);
-    ws_.write(asio::buffer(text));
+    boost::system::error_code ec;
+    ws_.write(asio::buffer(text), ec);
+    return !ec;
   }
-  void send(const nlohmann::json& envelope) { sendText(envelope.dump()); }
+  void send(const nlohmann::json& envelope) { REQUIRE(sendText(envelope.dump())); }
   // The next message, or null when the server closed the socket.
   nlohmann::json receive() {
     beast::flat_buffer buffer;
@@ -226,7 +229,7 @@ TEST_CASE("bad HTTP or WebSocket input closes only that connection", "[viewer][i
              Catch::StartsWith("HTTP/1.1 404"));
   {
     JsonSocket ws(port);
-    ws.sendText("this is not JSON");
+    REQUIRE(ws.sendText("this is not JSON"));
     const auto error = ws.receiveWith("error");
     REQUIRE(error.is_object());
     CHECK(error["error"]["code"] == "ERROR_BAD_FRAME");
@@ -242,7 +245,8 @@ TEST_CASE("bad HTTP or WebSocket input closes only that connection", "[viewer][i
   }
   {
     JsonSocket ws(port);
-    ws.sendText(std::string(200000, 'x'));  // over the 64 KiB a frame before the Hello may have
+    // Over the 64 KiB a frame before the Hello may have: closed, maybe before it is all written.
+    ws.sendText(std::string(200000, 'x'));
     CHECK(ws.receive().is_null());
   }
   CHECK(perceptsArrive());
@@ -312,11 +316,6 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
     if (a.role() == wire::ROLE_TEACHER) teacher_avatar = a.name();
   }
 
-  // An agent that has learned fetch (scripts/demo's saved knowledge): it plans once the ball flies.
-  test::ChildProcess agentd({FETCHWORLD_AGENTD_EXE, "--port", std::to_string(server.port()),
-                             "--load", FETCHWORLD_TEST_DATA_DIR "/fetch-learned-kb.scm",
-                             "--mind-rate", "5"});
-
   test::HeadlessBrowser browser;
   browser.open("http://127.0.0.1:" + std::to_string(port) + "/?token=browser-secret", 1200, 700);
   REQUIRE(
@@ -350,6 +349,11 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
   const test::Rgb floor = image.at(bx + 60, by + 60);
   CHECK_FALSE((floor.r > 100 && floor.r > 2 * floor.g));
 
+  // An agent that has learned fetch (scripts/demo's saved knowledge): it plans a fetch
+  // once it sees the ball. Started after the screenshot, so the ball lies where it was drawn.
+  test::ChildProcess agentd({FETCHWORLD_AGENTD_EXE, "--port", std::to_string(server.port()),
+                             "--load", FETCHWORLD_TEST_DATA_DIR "/fetch-learned-kb.scm",
+                             "--mind-rate", "5"});
   REQUIRE(browser.waitFor("!document.getElementById('console-actions').hidden", 10));
   browser.evaluate("document.getElementById('reward').click()");
   bool rewarded = false;
