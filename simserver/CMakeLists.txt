@@ -18,6 +18,8 @@ add_library(fetchworld_simserver STATIC
   WebSocketLink.cpp
   HttpServer.cpp
   Simulation.cpp
+  Recording.cpp
+  Replay.cpp
   Server.cpp
 )
 fetchworld_expose(fetchworld_simserver simserver)

@@ -7,6 +7,7 @@
 
 #include "common/Log.h"
 #include "common/Version.h"
+#include "simserver/Replay.h"
 
 namespace asio = boost::asio;
 using asio::ip::tcp;
@@ -26,7 +27,7 @@ struct Server::Impl {
   std::map<std::uint64_t, std::shared_ptr<ClientLink>> connections;
   std::unique_ptr<HttpServer> http;
   std::uint64_t next_id = 1;
-  std::unique_ptr<Simulation> simulation;
+  std::unique_ptr<FrameSource> simulation;
   std::shared_ptr<FrameBudget> frame_budget = std::make_shared<FrameBudget>();
   struct Unsent {
     std::uint64_t client;
@@ -66,7 +67,13 @@ struct Server::Impl {
         if (it != connections.end()) it->second->sendFatal(error);
       });
     };
-    simulation = std::make_unique<Simulation>(spec, options.simulation, std::move(outbox));
+    if (options.replay.empty()) {
+      simulation = std::make_unique<Simulation>(spec, options.simulation, std::move(outbox));
+    } else {
+      const double speed = options.simulation.speed > 0 ? options.simulation.speed : 1000.0;
+      simulation = std::make_unique<Replay>(Recording::load(options.replay), speed,
+                                            options.simulation.wait_clients, std::move(outbox));
+    }
     // Registered now, before anyone learns the port: a signal that comes
     // before run() is queued rather than killing the process.
     if (options.handle_signals) {

@@ -25,11 +25,15 @@ struct ServerOptions {
   SimulationOptions simulation;
   // The viewer's page and WebSocket clients (simserver --http); off when unset.
   std::optional<HttpOptions> http;
+  // A recording (simserver --replay) to serve instead of the world, at
+  // simulation.speed times its pace (0: 1000 times).
+  std::string replay;
 };
 
 class Server {
  public:
-  // Binds and listens; throws std::runtime_error when it cannot.
+  // Binds and listens; throws std::runtime_error when it cannot (or cannot
+  // read the replay, or create the recording).
   Server(const WorldSpec& spec, ServerOptions options);
   ~Server();
   Server(const Server&) = delete;

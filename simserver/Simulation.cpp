@@ -19,6 +19,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr auto kLockstepSpin = std::chrono::microseconds(200);
 constexpr std::size_t kMaxMindBytes = 64u << 10;
+// The recording's observer: no connection has this id (they count up from 1).
+constexpr std::uint64_t kRecorderId = ~std::uint64_t{0};
 
 }  // namespace
 
@@ -46,7 +48,24 @@ struct Simulation::Incoming {
 };
 
 Simulation::Simulation(const WorldSpec& spec, SimulationOptions options, Outbox outbox)
-    : spec_(spec), options_(options), outbox_(std::move(outbox)) {}
+    : spec_(spec), options_(options), outbox_(std::move(outbox)) {
+  if (options_.record) {
+    wire::RecordingHeader header;
+    header.set_format_version(kRecordingFormat);
+    header.set_world_json(options_.record->world_json);
+    header.set_seed(options_.seed);
+    for (const auto& f : options_.record->flags) header.add_flags(f);
+    header.set_server_version(kVersion);
+    *header.mutable_welcome() = welcome(nullptr);
+    recorder_ = std::make_unique<RecordingWriter>(options_.record->path, header);
+    auto c = std::make_unique<Client>();
+    c->id = kRecorderId;
+    c->welcomed = true;
+    c->role = wire::ROLE_OBSERVER;
+    c->name = "recording";
+    clients_[kRecorderId] = std::move(c);
+  }
+}
 
 Simulation::~Simulation() = default;
 
@@ -271,15 +290,28 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
   wire::Envelope out;
   out.set_protocol_major(kProtocolMajor);
   out.set_request_id(e.request_id());
-  wire::Welcome* w = out.mutable_welcome();
-  w->set_session_id(c.id);
+  *out.mutable_welcome() = welcome(&c);
+  outbox_.send(c.id, std::make_shared<const std::string>(encodeFrame(out)), false);
+  FW_LOG(kInfo, "sim") << "client " << c.id << " '" << c.name << "' joined as "
+                       << wire::Role_Name(c.role)
+                       << (c.avatar >= 0 ? " controlling '" + spec_.avatars[c.avatar].name + "'"
+                                         : std::string());
+  // The current frame, so that the client can act before the world moves on.
+  std::vector<wire::WorldEvent> none;
+  sendPercept(c, none);
+}
+
+wire::Welcome Simulation::welcome(const Client* c) const {
+  wire::Welcome welcome;
+  wire::Welcome* w = &welcome;
+  if (c) w->set_session_id(c->id);
   w->set_protocol_major(kProtocolMajor);
   w->set_protocol_minor(kProtocolMinor);
   w->set_physics_step(spec_.physics.step);
   w->set_percept_period(spec_.physics.step * spec_.stepsPerPercept());
   w->set_lockstep(options_.lockstep);
   w->set_server_version(kVersion);
-  if (c.avatar >= 0) w->set_avatar(spec_.avatars[c.avatar].name);
+  if (c && c->avatar >= 0) w->set_avatar(spec_.avatars[c->avatar].name);
   wire::WorldSummary* ws = w->mutable_world();
   ws->set_name(spec_.name);
   ws->set_object_count(static_cast<std::uint32_t>(spec_.objects.size()));
@@ -291,17 +323,18 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
     s->set_name(a.name);
     s->set_role(a.role == AvatarRole::kAgent ? wire::ROLE_AGENT : wire::ROLE_TEACHER);
   }
-  if (c.avatar >= 0) {
-    for (const auto& a : commandNames(c.role == wire::ROLE_TEACHER)) ws->add_actions(a);
+  if (c && c->avatar >= 0) {
+    for (const auto& a : commandNames(c->role == wire::ROLE_TEACHER)) ws->add_actions(a);
   }
-  outbox_.send(c.id, std::make_shared<const std::string>(encodeFrame(out)), false);
-  FW_LOG(kInfo, "sim") << "client " << c.id << " '" << c.name << "' joined as "
-                       << wire::Role_Name(c.role)
-                       << (c.avatar >= 0 ? " controlling '" + spec_.avatars[c.avatar].name + "'"
-                                         : std::string());
-  // The current frame, so that the client can act before the world moves on.
-  std::vector<wire::WorldEvent> none;
-  sendPercept(c, none);
+  return welcome;
+}
+
+void Simulation::deliverPercept(const Client& c, std::shared_ptr<const std::string> frame) {
+  if (c.id == kRecorderId) {
+    recorder_->append(*frame);
+    return;
+  }
+  outbox_.send(c.id, std::move(frame), true);
 }
 
 void Simulation::handleCommand(Client& c, const wire::Envelope& e) {
@@ -439,7 +472,7 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
       ++live_.percepts_sent;
       c.last_frame_sent = frame_;
       c.awaiting_answer = isController(c);
-      outbox_.send(c.id, it->second, true);
+      deliverPercept(c, it->second);
       return;
     }
   }
@@ -487,7 +520,7 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
   ++live_.percepts_sent;
   c.last_frame_sent = frame_;
   c.awaiting_answer = isController(c);
-  outbox_.send(c.id, std::move(frame), true);
+  deliverPercept(c, std::move(frame));
 }
 
 bool Simulation::gatesOpen(bool& timed_out) const {

@@ -11,15 +11,25 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fetchworld.pb.h"
 #include "simserver/Connection.h"
+#include "simserver/FrameSource.h"
 #include "simserver/PerceptBuilder.h"
+#include "simserver/Recording.h"
 #include "simserver/World.h"
 
 namespace fetchworld::sim {
+
+// simserver --record: where, and what the header says of the run.
+struct RecordOptions {
+  std::string path;
+  std::string world_json;          // the world file in use
+  std::vector<std::string> flags;  // simserver's command line
+};
 
 struct SimulationOptions {
   double speed = 1.0;     // multiples of real time; 0 runs as fast as possible
@@ -32,50 +42,25 @@ struct SimulationOptions {
   double duration = 0;  // simulated seconds, then stop; 0 runs until stopped
   // When set, a teacher's Hello must carry it (HelloOptions.token).
   std::string teacher_token;
+  std::optional<RecordOptions> record;
 };
 
-struct SimulationStats {
-  std::uint64_t frames = 0;
-  std::uint64_t steps = 0;
-  double sim_time = 0;
-  double wall_seconds = 0;
-  std::uint64_t percepts_sent = 0;
-  std::uint64_t percept_bytes = 0;
-  std::uint64_t lockstep_timeouts = 0;
-  std::uint64_t clients_seen = 0;
-  std::uint64_t auth_refusals = 0;  // teacher Hellos without the token
-  WorldCounters world;
-};
-
-// Where the simulation sends encoded frames; called on the simulation thread.
-// Frames given to send() may wait until flush(), which the simulation calls
-// once per pass of its loop so that the I/O thread is woken once, not per frame.
-struct Outbox {
-  std::function<void(std::uint64_t client, std::shared_ptr<const std::string> frame,
-                     bool is_percept)>
-      send;
-  std::function<void(std::uint64_t client, const wire::Error& error)> fatal;
-  std::function<void()> flush;
-  // As flush, but the frames go out a little later: observers' percepts wait
-  // so that the controllers' replies to the same frame are not behind them.
-  std::function<void()> flushDeferred;
-};
-
-class Simulation {
+class Simulation : public FrameSource {
  public:
+  // Throws std::runtime_error when the recording (options.record) cannot be created.
   Simulation(const WorldSpec& spec, SimulationOptions options, Outbox outbox);
-  ~Simulation();
+  ~Simulation() override;
 
   // Thread-safe: called from the I/O thread.
-  void connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters);
-  void received(std::uint64_t client, wire::Envelope&& envelope);
-  void disconnected(std::uint64_t client);
-  void requestStop();
+  void connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) override;
+  void received(std::uint64_t client, wire::Envelope&& envelope) override;
+  void disconnected(std::uint64_t client) override;
+  void requestStop() override;
 
   // The frame loop; returns after requestStop() or when the duration is reached.
-  void run();
+  void run() override;
 
-  SimulationStats stats() const;
+  SimulationStats stats() const override;
 
  private:
   struct Client;
@@ -89,6 +74,9 @@ class Simulation {
   void handleHello(Client& client, const wire::Envelope& envelope);
   void handleCommand(Client& client, const wire::Envelope& envelope);
   void handleMind(Client& client, const wire::Envelope& envelope);
+  // What a client is told on joining; no session id or avatar for nullptr (the recording's).
+  wire::Welcome welcome(const Client* client) const;
+  void deliverPercept(const Client& client, std::shared_ptr<const std::string> frame);
   CommandResult apply(Client& client, const wire::Command& command, std::uint64_t request_id);
   // What a client means by `id`: a name for a teacher, an opaque id for an agent.
   struct Target {
@@ -115,8 +103,9 @@ class Simulation {
   std::unique_ptr<World> world_;
   std::unique_ptr<PerceptBuilder> percepts_;
   std::map<std::uint64_t, std::unique_ptr<Client>> clients_;
-  std::map<int, wire::Mind> minds_;  // each avatar's latest published Mind
-  std::vector<int> minds_changed_;   // avatars whose Mind came since the last percept
+  std::unique_ptr<RecordingWriter> recorder_;  // an observer of its own, from frame 1
+  std::map<int, wire::Mind> minds_;            // each avatar's latest published Mind
+  std::vector<int> minds_changed_;             // avatars whose Mind came since the last percept
   std::uint64_t frame_ = 0;
   bool started_ = false;
   std::chrono::steady_clock::time_point frame_sent_at_;

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
       "realtime | N (times real time) | max")(
       "lockstep", "advance one percept period only when every agent and teacher has answered")(
       "wait-clients", po::value<int>()->default_value(0),
-      "keep the world paused until this many agents and teachers have joined")(
+      "keep the world paused until this many agents and teachers have joined (with --replay: "
+      "observers)")(
       "lockstep-timeout",
       po::value<double>()->default_value(sim::SimulationOptions{}.lockstep_timeout),
       "wall seconds to wait for a lockstep answer; a client that takes longer is absent and not "
@@ -41,6 +42,12 @@ int main(int argc, char** argv) {
       "the page's folder; default: the installed viewer beside the data files")(
       "three-dir", po::value<std::string>()->default_value(sim::HttpOptions{}.three_dir),
       "three.js's folder (Debian's libjs-three)")(
+      "record", po::value<std::string>(),
+      "write every observer frame (world events and published minds included) to this file, "
+      "for --replay")(
+      "replay", po::value<std::string>(),
+      "serve this recording to observers instead of a world, at --speed times its pace "
+      "(max: 1000 times); observers pause, seek and set the pace with ReplayControl")(
       "teacher-token-file", po::value<std::string>(),
       "require the secret in this file of any client that asks for the teacher role")(
       "print-world", "print the world file in use (JSON) and exit")(
@@ -110,6 +117,19 @@ int main(int argc, char** argv) {
       o.http->three_dir = vm["three-dir"].as<std::string>();
       if (vm.count("viewer-dir")) o.http->viewer_dir = vm["viewer-dir"].as<std::string>();
     }
+    if (vm.count("record") && vm.count("replay")) {
+      throw po::error("--record and --replay exclude each other");
+    }
+    if (vm.count("record")) {
+      sim::RecordOptions record;
+      record.path = vm["record"].as<std::string>();
+      record.world_json = vm.count("world")
+                              ? ConfigReader::loadFile(vm["world"].as<std::string>()).dump()
+                              : std::string(sim::defaultWorldJson());
+      for (int i = 1; i < argc; ++i) record.flags.emplace_back(argv[i]);
+      o.simulation.record = std::move(record);
+    }
+    if (vm.count("replay")) o.replay = vm["replay"].as<std::string>();
     if (vm.count("teacher-token-file")) {
       o.simulation.teacher_token = readTokenFile(vm["teacher-token-file"].as<std::string>());
     } else {
@@ -123,10 +143,14 @@ int main(int argc, char** argv) {
       std::cout << "viewer on http://" << server.address() << ":" << server.httpPort() << "/"
                 << std::endl;
     }
-    FW_LOG(kInfo, "simserver") << "world '" << spec.name << "' with " << spec.objects.size()
-                               << " objects, speed " << speed
-                               << (o.simulation.lockstep ? ", lockstep" : "") << ", seed "
-                               << o.simulation.seed;
+    if (!o.replay.empty()) {
+      FW_LOG(kInfo, "simserver") << "replaying " << o.replay << " at speed " << speed;
+    } else {
+      FW_LOG(kInfo, "simserver")
+          << "world '" << spec.name << "' with " << spec.objects.size() << " objects, speed "
+          << speed << (o.simulation.lockstep ? ", lockstep" : "") << ", seed " << o.simulation.seed
+          << (o.simulation.record ? ", recording to " + o.simulation.record->path : std::string());
+    }
     server.run();
     const sim::SimulationStats s = server.stats();
     FW_LOG(kInfo, "simserver") << "stopped after " << s.frames << " frames, " << s.sim_time

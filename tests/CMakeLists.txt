@@ -46,6 +46,8 @@ add_executable(fetchworld_tests
   AgentProcessTest.cpp
   FetchAcceptanceTest.cpp
   ViewerTest.cpp
+  RecordReplayTest.cpp
+  PlotLearningTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
   fetchworld_testsupport fetchworld_teacher fetchworld_agent Catch2::Catch2 fetchworld_warnings)

@@ -283,11 +283,18 @@ function handle(envelope) {
     $('status').textContent = `${role === 'ROLE_TEACHER' ? 'teacher' : 'observer'} of '${world.name}'` +
                               (welcome.lockstep ? ' (lockstep)' : '');
     $('console-actions').hidden = role !== 'ROLE_TEACHER';
-    $('console-login').hidden = role === 'ROLE_TEACHER';
+    $('console-login').hidden = role === 'ROLE_TEACHER' || Boolean(welcome.replay);
+    $('replay-controls').hidden = !welcome.replay;
+    if (welcome.replay) {
+      $('replay-seek').min = welcome.replayStart || 0;
+      $('replay-seek').max = welcome.replayEnd || 0;
+      $('status').textContent = `replay of '${world.name}'`;
+    }
   } else if (envelope.percept) {
     const p = envelope.percept;
     percepts += 1;
     $('time').textContent = (p.time || 0).toFixed(1);
+    if (welcome && welcome.replay && !seeking) $('replay-seek').value = p.time || 0;
     $('frame').textContent = p.frame || 0;
     updateObjects(p.objects);
     updateAvatars(p.avatars);
@@ -348,6 +355,26 @@ $('place').addEventListener('click', () => {
   command({place: {object: name, position: {x: Number($('place-x').value), y: Number($('place-y').value), z}}},
           `place ${name}`);
 });
+
+// --- Replay controls (simserver --replay) ------------------------------------
+let seeking = false, replayPaused = false;
+function control(body) {
+  const id = nextRequest++;
+  pending.set(String(id), 'replay');
+  send({replayControl: body}, id);
+}
+$('replay-pause').addEventListener('click', () => {
+  replayPaused = !replayPaused;
+  control({pause: replayPaused});
+  $('replay-pause').textContent = replayPaused ? 'play' : 'pause';
+});
+$('replay-seek').addEventListener('input', () => { seeking = true; });
+$('replay-seek').addEventListener('change', () => {
+  seeking = false;
+  clearTrails();
+  control({seek: Number($('replay-seek').value)});
+});
+$('replay-speed').addEventListener('change', () => control({speed: Number($('replay-speed').value)}));
 
 // --- The loop ------------------------------------------------------------------
 // Figures for benchmarks and tests (scripts/bench-viewer): frames drawn, percepts.
