@@ -70,6 +70,9 @@ target_link_libraries(bench-perception PRIVATE fetchworld_agent fetchworld_simse
 add_test(NAME "install: the installed binaries play fetch on their installed data"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed-tree-test.sh ${PROJECT_BINARY_DIR})
 
+add_executable(bench-viewer bench/bench_viewer.cpp)
+target_link_libraries(bench-viewer PRIVATE fetchworld_testsupport fetchworld_warnings)
+
 add_executable(bench-load bench/bench_load.cpp)
 target_link_libraries(bench-load PRIVATE fetchworld_testsupport fetchworld_warnings)
 

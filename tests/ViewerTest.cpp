@@ -181,7 +181,12 @@ TEST_CASE("simserver --http serves the page and three.js, and nothing outside th
   CHECK_THAT(page, Catch::StartsWith("HTTP/1.1 200 OK"));
   CHECK_THAT(page, Catch::Contains("text/html"));
   CHECK_THAT(page, Catch::Contains("viewer.js"));
-  CHECK_THAT(get(port, "/viewer.js"), Catch::Contains("new WebSocket"));
+  const std::string script = get(port, "/viewer.js");
+  CHECK_THAT(script, Catch::Contains("new WebSocket"));
+  // Nothing from the network: every script and style is served from here.
+  for (const auto& text : {page, script, get(port, "/viewer.css")}) {
+    CHECK_THAT(text, !Catch::Contains("http://") && !Catch::Contains("https://"));
+  }
   CHECK_THAT(get(port, "/three/three.min.js"), Catch::StartsWith("HTTP/1.1 200 OK"));
   CHECK_THAT(get(port, "/three/examples/js/controls/OrbitControls.js"),
              Catch::StartsWith("HTTP/1.1 200 OK"));
@@ -328,8 +333,6 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
       " const r = renderer.domElement.getBoundingClientRect();"
       " return [r.left + (v.x + 1) / 2 * r.width, r.top + (1 - v.y) / 2 * r.height]; })()");
   const std::string png = browser.screenshot();
-  std::ofstream(std::string(FETCHWORLD_BUILD_DIR) + "/viewer-screenshot.png", std::ios::binary)
-      << png;
   const test::PngImage image(png);
   CHECK(image.width() == 1200);
   const int bx = static_cast<int>(where[0].get<double>()),
@@ -386,6 +389,9 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
   CHECK(browser.evaluate("document.getElementById('proof').textContent")
             .get<std::string>()
             .find("ModusPonensRule") != std::string::npos);
+  // The page as a person sees it now (the README's picture is one of these).
+  std::ofstream(std::string(FETCHWORLD_BUILD_DIR) + "/viewer-screenshot.png", std::ios::binary)
+      << browser.screenshot();
   CHECK(server.stop() == 0);
   std::remove(token.c_str());
 }

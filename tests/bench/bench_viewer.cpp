@@ -1,0 +1,184 @@
+// Benchmark of the viewer (not a test; scripts/bench-viewer): the page's
+// frame rate in headless Chromium with the default world and with 100
+// objects, and what one viewer costs the simulation at --speed max, measured
+// with and without it in one run: once as the page in Chromium (whose
+// software WebGL shares this machine's cores), once as the page's WebSocket
+// stream alone (a JSON client that draws nothing).
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "HeadlessBrowser.h"
+#include "ServerProcess.h"
+#include "common/Client.h"
+#include "simserver/WorldSpec.h"
+
+using namespace fetchworld;
+using namespace std::chrono_literals;
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+
+namespace {
+std::uint16_t httpPort(test::ServerProcess& server) {
+  const std::regex line("viewer on http://[0-9.]+:([0-9]+)/");
+  std::smatch m;
+  for (int i = 0; i < 200; ++i) {
+    const std::string out = server.readStdout();
+    if (std::regex_search(out, m, line)) return static_cast<std::uint16_t>(std::stoi(m[1]));
+    std::this_thread::sleep_for(20ms);
+  }
+  throw std::runtime_error("simserver printed no 'viewer on' line");
+}
+
+// The default room with `extra` more small objects on a grid.
+std::string worldWithObjects(int extra) {
+  nlohmann::json world = nlohmann::json::parse(sim::defaultWorldJson());
+  for (int i = 0; i < extra; ++i) {
+    // A 10 x 10 grid in the quarter of the room that no avatar or object stands in.
+    const double x = -4.4 + (i % 10) * 0.45, y = -4.4 + (i / 10) * 0.32;
+    const int kind = i % 3;
+    nlohmann::json o = {{"name", "extra-" + std::to_string(i)},
+                        {"mass", 0.3},
+                        {"colour", {0.2 + 0.07 * (i % 10), 0.5, 0.9 - 0.08 * (i / 10)}},
+                        {"position", {x, y, 0.1}}};
+    if (kind == 0) {
+      o["shape"] = "sphere";
+      o["radius"] = 0.08;
+    } else if (kind == 1) {
+      o["shape"] = "box";
+      o["size"] = {0.15, 0.15, 0.15};
+    } else {
+      o["shape"] = "cylinder";
+      o["radius"] = 0.07;
+      o["length"] = 0.15;
+    }
+    world["objects"].push_back(o);
+  }
+  const std::string path = "/tmp/fetchworld-bench-viewer-world.json";
+  std::ofstream(path) << world.dump(2);
+  return path;
+}
+
+double pageFps(const std::vector<std::string>& server_args, double seconds) {
+  test::ServerProcess server(server_args);
+  const std::uint16_t port = httpPort(server);
+  test::HeadlessBrowser browser;
+  browser.open("http://127.0.0.1:" + std::to_string(port) + "/");
+  if (!browser.waitFor("window.viewerStats && window.viewerStats.percepts > 3", 30)) {
+    throw std::runtime_error("the page drew no percepts");
+  }
+  const double f0 = browser.evaluate("window.viewerStats.framesDrawn").get<double>();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  const double f1 = browser.evaluate("window.viewerStats.framesDrawn").get<double>();
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  server.stop();
+  return (f1 - f0) / dt;
+}
+
+// Simulated frames a wall second, as a TCP observer sees the frame numbers go by.
+double framesPerSecond(Client& observer, double seconds) {
+  auto frameNow = [&] {
+    std::uint64_t frame = 0;
+    for (int i = 0; i < 50; ++i) {
+      auto e = observer.receive(100ms);
+      if (e && e->has_percept()) frame = e->percept().frame();
+      if (frame) {
+        // Drain what queued up, keeping the newest.
+        while (auto more = observer.receive(0ms)) {
+          if (more->has_percept()) frame = more->percept().frame();
+        }
+        return frame;
+      }
+    }
+    return frame;
+  };
+  const std::uint64_t a = frameNow();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t b = a;
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::duration<double>(seconds)) {
+    b = frameNow();
+  }
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return static_cast<double>(b - a) / dt;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 10;
+  try {
+    const double fps_default = pageFps({"--http", "0"}, seconds);
+    const double fps_100 = pageFps({"--http", "0", "--world", worldWithObjects(96)}, seconds);
+    std::printf("page frame rate, default world (4 objects): %.1f fps (aim >= 60)\n", fps_default);
+    std::printf("page frame rate, 100 objects:               %.1f fps (aim >= 30)\n", fps_100);
+
+    test::ServerProcess server({"--http", "0", "--speed", "max"});
+    const std::uint16_t port = httpPort(server);
+    Client observer;  // the meter, there in every phase
+    observer.connect("127.0.0.1", server.port());
+    observer.hello(wire::ROLE_OBSERVER, "meter");
+    const double alone = framesPerSecond(observer, seconds);
+    double with_stream = 0;
+    {
+      // The page's stream without a page: a WebSocket observer reading JSON.
+      std::atomic<bool> done{false};
+      std::thread reader([&] {
+        asio::io_context io;
+        beast::websocket::stream<asio::ip::tcp::socket> ws(io);
+        asio::connect(ws.next_layer(),
+                      asio::ip::tcp::resolver(io).resolve("127.0.0.1", std::to_string(port)));
+        ws.handshake("127.0.0.1", "/ws");
+        ws.text(true);
+        ws.write(asio::buffer(std::string(
+            R"({"protocolMajor":1,"hello":{"protocolMajor":1,"role":"ROLE_OBSERVER","name":"stream"}})")));
+        while (!done) {
+          beast::flat_buffer buffer;
+          ws.read(buffer);
+          const auto message = nlohmann::json::parse(beast::buffers_to_string(buffer.data()));
+          if (message.contains("error")) throw std::runtime_error(message.dump());
+        }
+      });
+      std::this_thread::sleep_for(500ms);
+      with_stream = framesPerSecond(observer, seconds);
+      done = true;
+      reader.join();
+    }
+    double with_page = 0;
+    {
+      test::HeadlessBrowser browser;
+      browser.open("http://127.0.0.1:" + std::to_string(port) + "/");
+      if (!browser.waitFor("window.viewerStats && window.viewerStats.percepts > 3", 30)) {
+        throw std::runtime_error("the page drew no percepts");
+      }
+      with_page = framesPerSecond(observer, seconds);
+    }
+    const double again = framesPerSecond(observer, seconds);
+    server.stop();
+    const double baseline = (alone + again) / 2;
+    std::printf(
+        "simulation at --speed max, frames/s: without a viewer %.0f (before) and %.0f "
+        "(after)\n",
+        alone, again);
+    std::printf(
+        "  with the page's WebSocket stream (JSON, no drawing): %.0f, cost %.1f%% "
+        "(aim < 5%%)\n",
+        with_stream, 100 * (1 - with_stream / baseline));
+    std::printf(
+        "  with the page in headless Chromium (software WebGL on the same cores): %.0f, "
+        "cost %.1f%%\n",
+        with_page, 100 * (1 - with_page / baseline));
+  } catch (const std::exception& e) {
+    std::cerr << "bench-viewer: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
