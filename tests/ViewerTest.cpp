@@ -33,19 +33,6 @@ using asio::ip::tcp;
 
 namespace {
 
-// The HTTP port from simserver's "viewer on http://HOST:PORT/" line.
-std::uint16_t httpPort(ServerProcess& server) {
-  const std::regex line("viewer on http://[0-9.]+:([0-9]+)/");
-  std::smatch m;
-  for (int i = 0; i < 100; ++i) {
-    const std::string out = server.readStdout();
-    if (std::regex_search(out, m, line)) return static_cast<std::uint16_t>(std::stoi(m[1]));
-    std::this_thread::sleep_for(20ms);
-  }
-  FAIL("simserver printed no 'viewer on' line");
-  return 0;
-}
-
 // Sends raw bytes and returns all the server answers until it closes (or 3 s).
 std::string rawHttp(std::uint16_t port, const std::string& request) {
   asio::io_context io;
@@ -176,7 +163,7 @@ TEST_CASE("StaticFiles maps URL paths into its folders and nowhere else", "[view
 TEST_CASE("simserver --http serves the page and three.js, and nothing outside them",
           "[viewer][integration]") {
   ServerProcess server({"--http", "0"});
-  const std::uint16_t port = httpPort(server);
+  const std::uint16_t port = server.httpPort();
   const std::string page = get(port, "/");
   CHECK_THAT(page, Catch::StartsWith("HTTP/1.1 200 OK"));
   CHECK_THAT(page, Catch::Contains("text/html"));
@@ -207,7 +194,7 @@ TEST_CASE("simserver --http serves the page and three.js, and nothing outside th
 
 TEST_CASE("bad HTTP or WebSocket input closes only that connection", "[viewer][integration]") {
   ServerProcess server({"--http", "0"});
-  const std::uint16_t port = httpPort(server);
+  const std::uint16_t port = server.httpPort();
   Client agent;
   agent.connect("127.0.0.1", server.port());
   agent.hello(wire::ROLE_AGENT, "agent");
@@ -262,7 +249,7 @@ TEST_CASE("a WebSocket client is an observer or the teacher, with the checks of 
           "[viewer][integration]") {
   const std::string token = writeToken("viewer-secret");
   ServerProcess server({"--http", "0", "--teacher-token-file", token});
-  const std::uint16_t port = httpPort(server);
+  const std::uint16_t port = server.httpPort();
   {
     JsonSocket observer(port);
     observer.send(hello("ROLE_OBSERVER"));
@@ -312,7 +299,7 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
           "[viewer][browser][integration]") {
   const std::string token = writeToken("browser-secret");
   ServerProcess server({"--http", "0", "--teacher-token-file", token});
-  const std::uint16_t port = httpPort(server);
+  const std::uint16_t port = server.httpPort();
   Client watcher;  // a TCP observer: what reaches the world
   watcher.connect("127.0.0.1", server.port());
   const wire::Welcome welcome = watcher.hello(wire::ROLE_OBSERVER, "watcher");

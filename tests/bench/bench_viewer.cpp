@@ -28,16 +28,6 @@ namespace asio = boost::asio;
 namespace beast = boost::beast;
 
 namespace {
-std::uint16_t httpPort(test::ServerProcess& server) {
-  const std::regex line("viewer on http://[0-9.]+:([0-9]+)/");
-  std::smatch m;
-  for (int i = 0; i < 200; ++i) {
-    const std::string out = server.readStdout();
-    if (std::regex_search(out, m, line)) return static_cast<std::uint16_t>(std::stoi(m[1]));
-    std::this_thread::sleep_for(20ms);
-  }
-  throw std::runtime_error("simserver printed no 'viewer on' line");
-}
 
 // The default room with `extra` more small objects on a grid.
 std::string worldWithObjects(int extra) {
@@ -70,7 +60,7 @@ std::string worldWithObjects(int extra) {
 
 double pageFps(const std::vector<std::string>& server_args, double seconds) {
   test::ServerProcess server(server_args);
-  const std::uint16_t port = httpPort(server);
+  const std::uint16_t port = server.httpPort();
   test::HeadlessBrowser browser;
   browser.open("http://127.0.0.1:" + std::to_string(port) + "/");
   if (!browser.waitFor("window.viewerStats && window.viewerStats.percepts > 3", 30)) {
@@ -122,7 +112,7 @@ int main(int argc, char** argv) {
     std::printf("page frame rate, 100 objects:               %.1f fps (aim >= 30)\n", fps_100);
 
     test::ServerProcess server({"--http", "0", "--speed", "max"});
-    const std::uint16_t port = httpPort(server);
+    const std::uint16_t port = server.httpPort();
     Client observer;  // the meter, there in every phase
     observer.connect("127.0.0.1", server.port());
     observer.hello(wire::ROLE_OBSERVER, "meter");

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <regex>
 #include <stdexcept>
 #include <thread>
 
@@ -40,6 +41,17 @@ ServerProcess::ServerProcess(std::vector<std::string> args, bool own_session)
                              child_.logPath() + ")");
   }
   port_ = static_cast<std::uint16_t>(std::stoi(line.substr(colon + 1)));
+}
+
+std::uint16_t ServerProcess::httpPort() {
+  const std::regex line("viewer on http://[0-9.]+:([0-9]+)/");
+  std::smatch m;
+  for (int i = 0; i < 250; ++i) {
+    const std::string out = readStdout();
+    if (std::regex_search(out, m, line)) return static_cast<std::uint16_t>(std::stoi(m[1]));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  throw std::runtime_error("simserver printed no 'viewer on' line (log " + child_.logPath() + ")");
 }
 
 bool ServerProcess::waitForExit(double seconds) {

@@ -18,6 +18,9 @@ class ServerProcess {
   explicit ServerProcess(std::vector<std::string> args = {}, bool own_session = false);
 
   std::uint16_t port() const { return port_; }
+  // The HTTP port of a server started with --http, from its "viewer on" line;
+  // throws std::runtime_error when that line does not come.
+  std::uint16_t httpPort();
   bool running() { return child_.running(); }
   // Sends SIGTERM and waits; returns the exit status (or -signal).
   int stop() { return child_.stop(); }
