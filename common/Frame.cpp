@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "common/Version.h"
+
 namespace fetchworld {
 
 std::string encodeFrame(const wire::Envelope& envelope) {
@@ -18,6 +20,47 @@ std::string encodeFrame(const wire::Envelope& envelope) {
   if (!envelope.SerializeToArray(out.data() + 4, static_cast<int>(size))) {
     throw std::runtime_error("protobuf serialization failed");
   }
+  return out;
+}
+
+namespace {
+void appendVarint(std::string& out, std::uint64_t value) {
+  while (value >= 0x80) {
+    out += static_cast<char>((value & 0x7f) | 0x80);
+    value >>= 7;
+  }
+  out += static_cast<char>(value);
+}
+}  // namespace
+
+std::string encodePerceptFrame(const std::string& percept, std::uint64_t frames_dropped) {
+  // Field numbers and wire types of proto/fetchworld.proto: Envelope.protocol_major
+  // (1, varint), Envelope.percept (15, length-delimited), Percept.frames_dropped
+  // (12, varint). A parser takes fields in any order.
+  std::string tail;
+  if (frames_dropped != 0) {
+    tail += static_cast<char>(12 << 3);
+    appendVarint(tail, frames_dropped);
+  }
+  std::string envelope;
+  envelope += static_cast<char>(1 << 3);
+  appendVarint(envelope, kProtocolMajor);
+  envelope += static_cast<char>((15 << 3) | 2);
+  appendVarint(envelope, percept.size() + tail.size());
+  const std::size_t size = envelope.size() + percept.size() + tail.size();
+  if (size > kMaxFrameBytes) {
+    throw std::length_error("envelope of " + std::to_string(size) +
+                            " bytes exceeds the frame limit of " + std::to_string(kMaxFrameBytes));
+  }
+  std::string out;
+  out.reserve(4 + size);
+  out += static_cast<char>((size >> 24) & 0xff);
+  out += static_cast<char>((size >> 16) & 0xff);
+  out += static_cast<char>((size >> 8) & 0xff);
+  out += static_cast<char>(size & 0xff);
+  out += envelope;
+  out += percept;
+  out += tail;
   return out;
 }
 

@@ -16,6 +16,14 @@ inline constexpr std::size_t kMaxFrameBytes = 16u << 20;
 
 std::string encodeFrame(const wire::Envelope& envelope);
 
+// The frame of an Envelope (protocol_major kProtocolMajor, no request id)
+// carrying a Percept already serialized without frames_dropped, with
+// frames_dropped set: the bytes encodeFrame gives when the count is 0, and
+// the count's field appended otherwise. Many observers' frames of one view
+// then cost one serialization.
+std::string encodePerceptFrame(const std::string& percept_without_dropped,
+                               std::uint64_t frames_dropped);
+
 // Incremental decoder for a byte stream that may split or merge frames
 // arbitrarily. After an error it stays failed: the stream cannot be resynced.
 class FrameDecoder {

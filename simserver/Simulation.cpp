@@ -462,23 +462,35 @@ void Simulation::handleMind(Client& c, const wire::Envelope& e) {
 }
 
 void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& events,
-                             std::map<std::uint64_t, std::shared_ptr<const std::string>>* shared) {
+                             ObserverFrames* shared) {
   const std::uint64_t dropped = c.counters ? c.counters->percepts_dropped.load() : 0;
   const bool observer = c.role == wire::ROLE_OBSERVER && c.avatar < 0;
+  std::shared_ptr<const std::string> frame;
   // An observer's first percept carries every Mind, so it is its own.
   if (observer && shared && c.minds_sent) {
-    if (auto it = shared->find(dropped); it != shared->end()) {
-      live_.percept_bytes += it->second->size();
-      ++live_.percepts_sent;
-      c.last_frame_sent = frame_;
-      c.awaiting_answer = isController(c);
-      deliverPercept(c, it->second);
-      return;
+    auto& slot = shared->frames[dropped];
+    if (!slot) {
+      if (shared->percept.empty()) shared->percept = buildPercept(c, events, 0).SerializeAsString();
+      slot = std::make_shared<const std::string>(encodePerceptFrame(shared->percept, dropped));
     }
+    frame = slot;
+  } else {
+    wire::Envelope envelope;
+    envelope.set_protocol_major(kProtocolMajor);
+    *envelope.mutable_percept() = buildPercept(c, events, dropped);
+    frame = std::make_shared<const std::string>(encodeFrame(envelope));
   }
-  wire::Envelope envelope;
-  envelope.set_protocol_major(kProtocolMajor);
-  wire::Percept& p = *envelope.mutable_percept();
+  if (c.role != wire::ROLE_AGENT) c.minds_sent = true;
+  live_.percept_bytes += frame->size();
+  ++live_.percepts_sent;
+  c.last_frame_sent = frame_;
+  c.awaiting_answer = isController(c);
+  deliverPercept(c, std::move(frame));
+}
+
+wire::Percept Simulation::buildPercept(Client& c, const std::vector<wire::WorldEvent>& events,
+                                       std::uint64_t dropped) {
+  wire::Percept p;
   p.set_frame(frame_);
   p.set_time(world_->time());
   p.set_frames_dropped(dropped);
@@ -513,14 +525,7 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
     for (const auto& r : inbox.rewards) *p.add_rewards() = toWire(r);
     for (const auto& t : inbox.touch) *p.add_touch() = toWire(t);
   }
-  auto frame = std::make_shared<const std::string>(encodeFrame(envelope));
-  if (observer && shared && c.minds_sent) shared->emplace(dropped, frame);
-  if (c.role != wire::ROLE_AGENT) c.minds_sent = true;
-  live_.percept_bytes += frame->size();
-  ++live_.percepts_sent;
-  c.last_frame_sent = frame_;
-  c.awaiting_answer = isController(c);
-  deliverPercept(c, std::move(frame));
+  return p;
 }
 
 bool Simulation::gatesOpen(bool& timed_out) const {
@@ -550,7 +555,7 @@ void Simulation::advance() {
   ++frame_;
   std::vector<wire::WorldEvent> events;
   for (const auto& e : world_->takeEvents()) events.push_back(toWire(e));
-  std::map<std::uint64_t, std::shared_ptr<const std::string>> observer_frames;
+  ObserverFrames observer_frames;
   for (auto& [id, c] : clients_) {
     if (c->welcomed && isController(*c)) sendPercept(*c, events, &observer_frames);
   }

@@ -87,10 +87,17 @@ class Simulation : public FrameSource {
   void reply(const Client& client, std::uint64_t request_id, const CommandResult& result);
   void sendError(const Client& client, std::uint64_t request_id, wire::ErrorCode code,
                  const std::string& message, bool fatal);
-  // `shared`: observers' frames of this view, by their dropped count (the only
-  // field that differs between them), encoded once for all of them.
+  // Observers' percepts of one frame: one view for all of them but the dropped
+  // count, so it is built and serialized once (`percept`, without the count)
+  // and each count's frame is made from it (encodePerceptFrame).
+  struct ObserverFrames {
+    std::string percept;
+    std::map<std::uint64_t, std::shared_ptr<const std::string>> frames;
+  };
   void sendPercept(Client& client, const std::vector<wire::WorldEvent>& events,
-                   std::map<std::uint64_t, std::shared_ptr<const std::string>>* shared = nullptr);
+                   ObserverFrames* shared = nullptr);
+  wire::Percept buildPercept(Client& client, const std::vector<wire::WorldEvent>& events,
+                             std::uint64_t dropped);
   void advance();
   bool gatesOpen(bool& timed_out) const;
   bool isController(const Client& client) const;

@@ -27,7 +27,7 @@ class WebSocketLink : public ClientLink, public std::enable_shared_from_this<Web
   using Request = boost::beast::http::request<boost::beast::http::empty_body>;
   using EnvelopeHandler = std::function<void(std::uint64_t id, wire::Envelope&&)>;
   using ClosedHandler = std::function<void(std::uint64_t id)>;
-  static constexpr double kMaxPerceptRate = 60;
+  static constexpr double kMaxPerceptRate = 30;
 
   WebSocketLink(boost::beast::tcp_stream stream, std::uint64_t id, ConnectionLimits limits,
                 EnvelopeHandler on_envelope, ClosedHandler on_closed);

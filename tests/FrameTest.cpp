@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "common/Frame.h"
+#include "common/Version.h"
 
 using namespace fetchworld;
 
@@ -79,4 +80,28 @@ TEST_CASE("garbage bytes are reported as undecodable") {
 TEST_CASE("encoding refuses an envelope over the frame limit") {
   wire::Envelope e = sayEnvelope(1, std::string(kMaxFrameBytes + 1, 'x'));
   CHECK_THROWS_WITH(encodeFrame(e), Catch::Contains("exceeds the frame limit"));
+}
+
+TEST_CASE("a percept frame made from a serialized percept is the envelope's frame") {
+  wire::Envelope envelope;
+  envelope.set_protocol_major(kProtocolMajor);
+  wire::Percept& p = *envelope.mutable_percept();
+  p.set_frame(300);
+  p.set_time(30.5);
+  p.add_objects()->set_id("ball");
+  p.add_minds()->set_summary("thinking");
+  const std::string percept = p.SerializeAsString();
+  CHECK(encodePerceptFrame(percept, 0) == encodeFrame(envelope));
+  for (const std::uint64_t dropped : {1ull, 127ull, 128ull, 300000ull, ~0ull}) {
+    const std::string frame = encodePerceptFrame(percept, dropped);
+    FrameDecoder decoder;
+    decoder.feed(frame);
+    wire::Envelope back;
+    REQUIRE(decoder.next(back) == FrameDecoder::Status::kFrame);
+    CHECK(back.protocol_major() == kProtocolMajor);
+    CHECK(back.percept().frames_dropped() == dropped);
+    CHECK(back.percept().frame() == 300);
+    CHECK(back.percept().minds(0).summary() == "thinking");
+    CHECK(back.percept().objects(0).id() == "ball");
+  }
 }

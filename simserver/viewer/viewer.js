@@ -11,7 +11,15 @@ const PROTOCOL_MINOR = 1;
 
 // --- The scene ---------------------------------------------------------------
 const view = document.getElementById('view');
-const renderer = new THREE.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
+// Antialiasing unless the WebGL is software (SwiftShader, llvmpipe): there it
+// would cost more than half the frame rate (scripts/bench-viewer).
+function softwareWebGL() {
+  const gl = document.createElement('canvas').getContext('webgl');
+  const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+const renderer = new THREE.WebGLRenderer({antialias: params.get('aa') === '1' || !softwareWebGL()});
 renderer.setPixelRatio(window.devicePixelRatio || 1);
 view.appendChild(renderer.domElement);
 const scene = new THREE.Scene();
@@ -69,9 +77,9 @@ function shapeMesh(shape, size, colour) {
   const s = vec(size);
   let geometry;
   if (shape === 'sphere') {
-    geometry = new THREE.SphereGeometry(Math.max(s.x, 0.01) / 2, 24, 16);
+    geometry = new THREE.SphereGeometry(Math.max(s.x, 0.01) / 2, 20, 12);
   } else if (shape === 'cylinder') {
-    geometry = new THREE.CylinderGeometry(s.x / 2, s.x / 2, s.z, 24);
+    geometry = new THREE.CylinderGeometry(s.x / 2, s.x / 2, s.z, 20);
     geometry.rotateX(Math.PI / 2);  // three's cylinders stand along y; ours along z
   } else {
     geometry = new THREE.BoxGeometry(s.x || 0.1, s.y || 0.1, s.z || 0.1);
@@ -280,6 +288,7 @@ function handle(envelope) {
     const world = welcome.world || {};
     $('world').textContent = world.name || '?';
     buildRoom(world.roomSize || {});
+    changed();
     $('status').textContent = `${role === 'ROLE_TEACHER' ? 'teacher' : 'observer'} of '${world.name}'` +
                               (welcome.lockstep ? ' (lockstep)' : '');
     $('console-actions').hidden = role !== 'ROLE_TEACHER';
@@ -293,6 +302,7 @@ function handle(envelope) {
   } else if (envelope.percept) {
     const p = envelope.percept;
     percepts += 1;
+    changed();
     $('time').textContent = (p.time || 0).toFixed(1);
     if (welcome && welcome.replay && !seeking) $('replay-seek').value = p.time || 0;
     $('frame').textContent = p.frame || 0;
@@ -377,14 +387,24 @@ $('replay-seek').addEventListener('change', () => {
 $('replay-speed').addEventListener('change', () => control({speed: Number($('replay-speed').value)}));
 
 // --- The loop ------------------------------------------------------------------
-// Figures for benchmarks and tests (scripts/bench-viewer): frames drawn, percepts.
+// The scene is drawn when something changed (a percept, the camera, the
+// window, a flash), at most once a display frame: an idle page costs nothing.
+// ?continuous=1 draws every display frame, to measure how fast it can draw
+// (scripts/bench-viewer). Figures for benchmarks and tests: frames drawn, percepts.
 window.viewerStats = {framesDrawn: 0, percepts: 0, started: performance.now()};
+const continuous = params.get('continuous') === '1';
+let dirty = true;
+function changed() { dirty = true; }
+controls.addEventListener('change', changed);
+window.addEventListener('resize', changed);
 function draw() {
   requestAnimationFrame(draw);
+  window.viewerStats.percepts = percepts;
+  if (!dirty && !continuous) return;
+  dirty = false;
   updateFollow();
   renderer.render(scene, camera);
   window.viewerStats.framesDrawn += 1;
-  window.viewerStats.percepts = percepts;
 }
 draw();
 connect(params.get('token') || '');

@@ -7,7 +7,8 @@
 // percepts per second, its reply latencies, the server's peak memory and the
 // newcomers' worst welcome time.
 // Usage: bench-load [SECONDS=60] [GOOD=64] [HOSTILE=64]; BENCH_TRACE=1 prints
-// each reply slower than 2 ms with its time.
+// each reply slower than 2 ms with its time; BENCH_CROWD_NICE=N gives the
+// crowd's session the autogroup nice N (a diagnostic of CPU contention).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -125,6 +126,10 @@ int main(int argc, char** argv) {
   if (crowd < 0) return 1;
   if (crowd == 0) {
     setsid();
+    // A diagnostic: BENCH_CROWD_NICE=N weighs the crowd's session less (its
+    // autogroup's nice), as if its clients ran on other machines.
+    if (const char* nice = getenv("BENCH_CROWD_NICE"))
+      std::ofstream("/proc/self/autogroup") << nice;
     close(crowd_pipe[0]);
     const int reconnects = runCrowd(port, good - 1, hostile, end);
     const ssize_t ignored = write(crowd_pipe[1], &reconnects, sizeof reconnects);

@@ -1,12 +1,13 @@
 // Benchmark of the viewer (not a test; scripts/bench-viewer): the page's
 // frame rate in headless Chromium with the default world and with 100
-// objects, and what one viewer costs the simulation at --speed max, measured
+// objects (drawing every display frame, ?continuous=1), and what one viewer costs the simulation at --speed max, measured
 // with and without it in one run: once as the page in Chromium (whose
 // software WebGL shares this machine's cores), once as the page's WebSocket
 // stream alone (a JSON client that draws nothing).
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -62,7 +63,8 @@ double pageFps(const std::vector<std::string>& server_args, double seconds) {
   test::ServerProcess server(server_args);
   const std::uint16_t port = server.httpPort();
   test::HeadlessBrowser browser;
-  browser.open("http://127.0.0.1:" + std::to_string(port) + "/");
+  // Drawing every display frame: how fast it can draw, not how often it must.
+  browser.open("http://127.0.0.1:" + std::to_string(port) + "/?continuous=1");
   if (!browser.waitFor("window.viewerStats && window.viewerStats.percepts > 3", 30)) {
     throw std::runtime_error("the page drew no percepts");
   }
@@ -116,9 +118,18 @@ int main(int argc, char** argv) {
     Client observer;  // the meter, there in every phase
     observer.connect("127.0.0.1", server.port());
     observer.hello(wire::ROLE_OBSERVER, "meter");
-    const double alone = framesPerSecond(observer, seconds);
-    double with_stream = 0;
-    {
+    // Phases without and with the viewer alternate, so that the machine's
+    // drift falls on both alike; each cost is the median over the pairs.
+    constexpr int kPairs = 5;
+    const double phase = std::max(1.0, seconds / 3);
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    std::vector<double> stream_costs, page_costs, without;
+    for (int i = 0; i < kPairs; ++i) {
+      const double alone = framesPerSecond(observer, phase);
+      without.push_back(alone);
       // The page's stream without a page: a WebSocket observer reading JSON.
       std::atomic<bool> done{false};
       std::thread reader([&] {
@@ -137,35 +148,40 @@ int main(int argc, char** argv) {
           if (message.contains("error")) throw std::runtime_error(message.dump());
         }
       });
-      std::this_thread::sleep_for(500ms);
-      with_stream = framesPerSecond(observer, seconds);
+      std::this_thread::sleep_for(300ms);
+      stream_costs.push_back(1 - framesPerSecond(observer, phase) / alone);
       done = true;
       reader.join();
     }
-    double with_page = 0;
     {
       test::HeadlessBrowser browser;
-      browser.open("http://127.0.0.1:" + std::to_string(port) + "/");
-      if (!browser.waitFor("window.viewerStats && window.viewerStats.percepts > 3", 30)) {
-        throw std::runtime_error("the page drew no percepts");
+      const std::string page = "http://127.0.0.1:" + std::to_string(port) + "/";
+      browser.open("about:blank");
+      for (int i = 0; i < kPairs; ++i) {
+        const double alone = framesPerSecond(observer, phase);
+        without.push_back(alone);
+        browser.navigate(page);
+        if (!browser.waitFor("window.viewerStats && window.viewerStats.percepts > 3", 30)) {
+          throw std::runtime_error("the page drew no percepts");
+        }
+        page_costs.push_back(1 - framesPerSecond(observer, phase) / alone);
+        browser.navigate("about:blank");
+        std::this_thread::sleep_for(300ms);
       }
-      with_page = framesPerSecond(observer, seconds);
     }
-    const double again = framesPerSecond(observer, seconds);
     server.stop();
-    const double baseline = (alone + again) / 2;
     std::printf(
-        "simulation at --speed max, frames/s: without a viewer %.0f (before) and %.0f "
-        "(after)\n",
-        alone, again);
+        "simulation at --speed max without a viewer: %.0f frames/s (median of %d phases "
+        "of %.1f s)\n",
+        median(without), 2 * kPairs, phase);
     std::printf(
-        "  with the page's WebSocket stream (JSON, no drawing): %.0f, cost %.1f%% "
-        "(aim < 5%%)\n",
-        with_stream, 100 * (1 - with_stream / baseline));
+        "  cost of the page's WebSocket stream (JSON, no drawing): %.1f%% (aim < 5%%; "
+        "median of %d pairs)\n",
+        100 * median(stream_costs), kPairs);
     std::printf(
-        "  with the page in headless Chromium (software WebGL on the same cores): %.0f, "
-        "cost %.1f%%\n",
-        with_page, 100 * (1 - with_page / baseline));
+        "  cost of the page in headless Chromium (software WebGL on the same cores): "
+        "%.1f%%\n",
+        100 * median(page_costs));
   } catch (const std::exception& e) {
     std::cerr << "bench-viewer: " << e.what() << "\n";
     return 1;

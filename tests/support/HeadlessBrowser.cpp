@@ -87,6 +87,10 @@ void HeadlessBrowser::open(const std::string& url, int width, int height) {
   call("Emulation.setDeviceMetricsOverride",
        {{"width", width}, {"height", height}, {"deviceScaleFactor", 1}, {"mobile", false}});
   call("Page.enable", nlohmann::json::object());
+  navigate(url);
+}
+
+void HeadlessBrowser::navigate(const std::string& url) {
   call("Page.navigate", {{"url", url}});
 }
 

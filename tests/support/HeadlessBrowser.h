@@ -23,6 +23,8 @@ class HeadlessBrowser {
 
   // Opens a page of width x height CSS pixels.
   void open(const std::string& url, int width = 1200, int height = 700);
+  // Loads another address in the open page.
+  void navigate(const std::string& url);
   // The value of a JavaScript expression in the page; throws on a JavaScript error.
   nlohmann::json evaluate(const std::string& expression);
   // Evaluates until the expression is truthy; false after `seconds`.
