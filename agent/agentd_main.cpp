@@ -39,7 +39,11 @@ class MindPublisher {
     if (rate_ <= 0) return;
     const auto now = Clock::now();
     const double since = std::chrono::duration<double>(now - last_).count();
-    const std::string plan = mind.following() ? mind.lastPlan().toString() : "";
+    // The plan by its steps' ExecutionLinks (no text built every frame), and what remains.
+    std::vector<agent::Handle> plan;
+    if (mind.following()) {
+      for (const auto& step : mind.lastPlan().steps) plan.push_back(step.execution);
+    }
     const std::size_t remaining = mind.plan().steps.size();
     const bool changed = plan != last_plan_ || remaining != last_remaining_;
     if (since < 1.0 / rate_ && !(changed && since >= 0.1)) return;
@@ -55,7 +59,7 @@ class MindPublisher {
  private:
   double rate_;
   Clock::time_point last_{};
-  std::string last_plan_;
+  std::vector<agent::Handle> last_plan_;  // the steps' ExecutionLinks
   std::size_t last_remaining_ = 0;
 };
 

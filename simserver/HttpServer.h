@@ -17,7 +17,7 @@
 namespace fetchworld::sim {
 
 struct HttpOptions {
-  std::string bind = "127.0.0.1";
+  std::string bind;        // the Server sets it: ServerOptions::bind, for both sides
   std::uint16_t port = 0;  // 0 picks a free port; HttpServer::port() tells which
   std::string viewer_dir;  // the page's folder; empty: the installed one (dataFile("viewer"))
   std::string three_dir = "/usr/share/javascript/three";  // Debian's libjs-three

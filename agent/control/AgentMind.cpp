@@ -502,11 +502,7 @@ wire::Mind AgentMind::publicMind() const {
     mind.set_summary("exploring; no plan to " + goal + " yet");
   }
   if (following()) {
-    for (const auto& step : last_plan_.steps) {
-      std::string text = "try " + step.action;
-      for (const auto& a : step.arguments) text += " " + a;
-      mind.add_plan(text);
-    }
+    for (const auto& step : last_plan_.steps) mind.add_plan(step.toString());
     mind.set_running_step(static_cast<int>(last_plan_.steps.size() - plan_.steps.size()));
     if (const Handle implication = planImplication()) {
       mind.set_rests_on(pln::shorthand(space_, implication) + " " +

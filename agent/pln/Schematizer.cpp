@@ -72,13 +72,15 @@ Schema schematize(const AtomSpace& space, const ProofTree& proof,
   return schema;
 }
 
+std::string SchemaStep::toString() const {
+  std::string out = "try " + action;
+  for (const auto& a : arguments) out += " " + a;
+  return out;
+}
+
 std::string Schema::toString() const {
   std::string out;
-  for (const SchemaStep& s : steps) {
-    out += "try " + s.action;
-    for (const auto& a : s.arguments) out += " " + a;
-    out += "\n";
-  }
+  for (const SchemaStep& s : steps) out += s.toString() + "\n";
   return out;
 }
 

@@ -16,6 +16,8 @@ struct SchemaStep {
   Handle execution;    // (ExecutionLink (GroundedSchemaNode "goto") (ConceptNode "Ball"))
   std::string action;  // "goto"
   std::vector<std::string> arguments;  // {"Ball"}
+  // "try goto Ball", as the paper writes a step.
+  std::string toString() const;
 };
 
 struct Schema {
