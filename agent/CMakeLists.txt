@@ -29,6 +29,12 @@ fetchworld_agent_layer(control
   SOURCES control/AgentConfig.cpp control/AgentMind.cpp
   DEPENDS fetchworld_agent_perception fetchworld_agent_mining)
 
+# Baseline learners for comparisons, over the same perception and actions.
+fetchworld_agent_layer(baselines
+  SOURCES baselines/BaselineConfig.cpp baselines/StateAbstraction.cpp baselines/QLearner.cpp
+          baselines/RandomLearner.cpp baselines/BaselineAgent.cpp
+  DEPENDS fetchworld_agent_control)
+
 # The whole mind, for the executables and the tests.
 add_library(fetchworld_agent INTERFACE)
 target_link_libraries(fetchworld_agent INTERFACE fetchworld_agent_control)
@@ -39,4 +45,7 @@ target_link_libraries(pln-query PRIVATE fetchworld_agent fetchworld_warnings)
 add_executable(agentd agentd_main.cpp)
 target_link_libraries(agentd PRIVATE fetchworld_agent fetchworld_warnings)
 
-install(TARGETS agentd pln-query RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(baseline-agent baseline_main.cpp)
+target_link_libraries(baseline-agent PRIVATE fetchworld_agent_baselines fetchworld_warnings)
+
+install(TARGETS agentd pln-query baseline-agent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

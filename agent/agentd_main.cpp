@@ -13,6 +13,7 @@
 
 #include "agent/atoms/Atomese.h"
 #include "agent/control/AgentMind.h"
+#include "common/AgentLoop.h"
 #include "common/Client.h"
 #include "common/CommandLine.h"
 #include "common/ConfigReader.h"
@@ -125,68 +126,32 @@ int main(int argc, char** argv) {
     }
     MindPublisher publisher(mind_rate);
     auto last_save = Clock::now();
-    int status = kExitOk;
-    double last_time = 0;
-    std::vector<double> frame_ms;  // the agent's time per percept frame
-    while (!g_stop) {
-      std::optional<wire::Envelope> env;
-      try {
-        env = client.receive(std::chrono::milliseconds(500));
-      } catch (const ClientError& e) {
-        // The world went away under the agent: not a success.
-        if (!g_stop) {
-          FW_LOG(kError, "agentd") << "server gone: " << e.what();
-          status = kExitFailure;
-        }
-        break;
-      }
-      if (!env) continue;
-      if (env->has_reply()) {
-        if (!env->reply().accepted()) mind.rejected(env->request_id(), last_time);
-        continue;
-      }
-      if (env->has_error()) {
-        FW_LOG(kWarn, "agentd") << "server error: " << env->error().message();
-        if (env->error().fatal()) {
-          status = kExitFailure;
-          break;
-        }
-        continue;
-      }
-      if (!env->has_percept()) continue;
-      const wire::Percept& p = env->percept();
-      last_time = p.time();
-      const auto think_start = Clock::now();
-      auto intent = mind.onPercept(p);
-      frame_ms.push_back(
-          std::chrono::duration<double, std::milli>(Clock::now() - think_start).count());
-      if (intent) {
-        const std::uint64_t id = client.send(intent->command);
-        mind.sent(id, *intent, p.time());
-      } else {
-        wire::Command wait;
-        wait.mutable_wait();
-        client.send(wait);
-      }
+    std::optional<agent::Intent> intent;  // the decision of the latest percept
+    AgentLoopHooks hooks;
+    hooks.decide = [&](const wire::Percept& p) -> std::optional<wire::Command> {
+      intent = mind.onPercept(p);
+      if (!intent) return std::nullopt;
+      return intent->command;
+    };
+    hooks.sent = [&](std::uint64_t id, double time) { mind.sent(id, *intent, time); };
+    hooks.rejected = [&](std::uint64_t id, double time) { mind.rejected(id, time); };
+    hooks.after = [&] {
       // After the command: publishing never delays a decision.
       publisher.maybePublish(mind, client);
       if (!save.empty() && Clock::now() - last_save > std::chrono::duration<double>(save_period)) {
         mind.save(save);
         last_save = Clock::now();
       }
-    }
+    };
+    const AgentLoopResult result = runAgentLoop(client, g_stop, hooks, "agentd");
     if (!save.empty()) mind.save(save);
     if (vm.count("explain")) writeExplanation(mind, vm["explain"].as<std::string>());
-    if (!frame_ms.empty()) {
-      std::sort(frame_ms.begin(), frame_ms.end());
-      const nlohmann::json stats = {
-          {"frames", frame_ms.size()},
-          {"frame_ms_median", frame_ms[frame_ms.size() / 2]},
-          {"frame_ms_p99", frame_ms[std::min(frame_ms.size() - 1, frame_ms.size() * 99 / 100)]},
-          {"atoms", mind.space().size()}};
+    nlohmann::json stats = frameStatistics(result.decide_ms);
+    if (!stats.empty()) {
+      stats["atoms"] = mind.space().size();
       std::cout << stats.dump() << std::endl;
     }
-    return status;
+    return result.exit_code;
   } catch (const ConfigError& e) {
     FW_LOG(kError, "agentd") << e.what();
     return kExitUsage;

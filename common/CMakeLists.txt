@@ -9,6 +9,7 @@ add_library(fetchworld_common STATIC
   DataPaths.cpp
   TokenFile.cpp
   Footprint.cpp
+  AgentLoop.cpp
 )
 fetchworld_expose(fetchworld_common common)
 target_compile_definitions(fetchworld_common PUBLIC

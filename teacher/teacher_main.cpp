@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
   add("curriculum", po::value<std::string>()->default_value(dataFile("curricula/fetch.json")),
       "the curriculum (JSON): stages, throws, timeout, criterion");
   add("seed", po::value<std::uint64_t>(), "seed of the throws (default: the curriculum's)");
+  add("last-stage-episodes", po::value<int>(),
+      "the last stage runs at most this many episodes, not the curriculum's number (for "
+      "learners slower than its schedule)");
   add("log", po::value<std::string>(), "write a line of JSON per episode to this file");
   add("summary", po::value<std::string>(), "write the summary JSON to this file (also on stdout)");
   add("interactive", "be the teacher yourself: type throw, say, reward, reset, quit");
@@ -104,6 +107,15 @@ int main(int argc, char** argv) {
   try {
     teacher::Curriculum curriculum = teacher::Curriculum::load(vm["curriculum"].as<std::string>());
     if (vm.count("seed")) curriculum.seed = vm["seed"].as<std::uint64_t>();
+    if (vm.count("last-stage-episodes")) {
+      const int n = vm["last-stage-episodes"].as<int>();
+      if (n < 1 || n > 1000000) {
+        FW_LOG(kError, "teacher-bot")
+            << "--last-stage-episodes must be from 1 to 1000000, not " << n;
+        return kExitUsage;
+      }
+      curriculum.stages.back().episodes = n;
+    }
     Client client;
     client.connect(vm["host"].as<std::string>(), *port);
     wire::HelloOptions hello;

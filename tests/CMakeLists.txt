@@ -3,6 +3,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 "#pragma once
 #define FETCHWORLD_SIMSERVER_EXE \"$<TARGET_FILE:simserver>\"
 #define FETCHWORLD_AGENTD_EXE \"$<TARGET_FILE:agentd>\"
+#define FETCHWORLD_BASELINE_EXE \"$<TARGET_FILE:baseline-agent>\"
 #define FETCHWORLD_BUILD_DIR \"${PROJECT_BINARY_DIR}\"
 #define FETCHWORLD_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\"
 #define FETCHWORLD_WORLDS_DIR \"${PROJECT_SOURCE_DIR}/simserver/worlds\"
@@ -18,7 +19,7 @@ add_library(fetchworld_testsupport STATIC support/ServerProcess.cpp support/Chil
 target_include_directories(fetchworld_testsupport PUBLIC ${CMAKE_CURRENT_BINARY_DIR} support)
 target_link_libraries(fetchworld_testsupport PUBLIC fetchworld_simserver nlohmann_json::nlohmann_json
                       PRIVATE ZLIB::ZLIB fetchworld_warnings)
-add_dependencies(fetchworld_testsupport simserver agentd)
+add_dependencies(fetchworld_testsupport simserver agentd baseline-agent)
 
 add_executable(fetchworld_tests
   main.cpp
@@ -48,9 +49,10 @@ add_executable(fetchworld_tests
   ViewerTest.cpp
   RecordReplayTest.cpp
   PlotLearningTest.cpp
+  BaselineTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
-  fetchworld_testsupport fetchworld_teacher fetchworld_agent Catch2::Catch2 fetchworld_warnings)
+  fetchworld_testsupport fetchworld_teacher fetchworld_agent fetchworld_agent_baselines Catch2::Catch2 fetchworld_warnings)
 
 include(Catch)
 catch_discover_tests(fetchworld_tests)
