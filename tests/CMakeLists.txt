@@ -50,6 +50,7 @@ add_executable(fetchworld_tests
   RecordReplayTest.cpp
   PlotLearningTest.cpp
   BaselineTest.cpp
+  SweepTest.cpp
 )
 target_link_libraries(fetchworld_tests PRIVATE
   fetchworld_testsupport fetchworld_teacher fetchworld_agent fetchworld_agent_baselines Catch2::Catch2 fetchworld_warnings)

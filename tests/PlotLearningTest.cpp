@@ -54,9 +54,11 @@ TEST_CASE("plot-learning draws every run's curves and writes the table it plotte
     for (int e = 1; e <= 12; ++e) {
       const std::string stage = e <= 2 ? "stage 1" : "stage 2";
       const bool success = e <= 2 || e > 6;
-      a << "{\"episode\":" << e << ",\"stage\":\"" << stage
-        << "\",\"success\":" << (success ? "true" : "false")
-        << ",\"sim_time_to_return\":" << (success ? 10 + e : 60) << "}\n";
+      a << "{\"episode\":" << e << ",\"stage\":\"" << stage << "\",\"success\":"
+        << (success ? "true" : "false")
+        // As teacher-bot writes them: a failure has no time to return, and lasted the timeout.
+        << ",\"sim_time_to_return\":"
+        << (success ? std::to_string(10 + e) : std::string("null,\"sim_seconds\":60")) << "}\n";
       b << "{\"episode\":" << e << ",\"stage\":\"" << stage
         << "\",\"success\":true,\"sim_time_to_return\":" << 20 << "}\n";
     }
