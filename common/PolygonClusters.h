@@ -3,6 +3,7 @@
 // colour that share a corner belong to one body. Used by the agent's
 // recognizer and by the scripted clients.
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,6 +22,25 @@ struct PolygonCluster {
   double largest_area = 0;  // of the largest one
 };
 
+// Clusters frame after frame, keeping its working memory between frames: a
+// frame of 1,000 objects has some 30,000 corners, and fresh tables each frame
+// cost more in page faults than the clustering itself.
+class PolygonClusterer {
+ public:
+  PolygonClusterer();
+  ~PolygonClusterer();
+  PolygonClusterer(const PolygonClusterer&) = delete;
+  PolygonClusterer& operator=(const PolygonClusterer&) = delete;
+
+  // This frame's clusters; valid until the next call.
+  const std::vector<PolygonCluster>& cluster(const wire::Percept& percept);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One frame's clusters, with a clusterer of its own.
 std::vector<PolygonCluster> clusterPolygons(const wire::Percept& percept);
 
 // The cluster nearest `from` whose colour is within `tolerance` of `colour`

@@ -98,6 +98,36 @@ TEST_CASE("padded with distractors the chainer still picks the fetch plan") {
   CHECK_FALSE(chainer.stats().budget_exhausted);
 }
 
+TEST_CASE("a chain of 300 actions is planned whole, and the distractors are never explored") {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_AGENT_DATA_DIR "/action-axioms.scm");
+  const Handle reward = test::addActionChain(s, 300);
+  ChainerOptions o;
+  o.max_steps = 100000;
+  BackwardChainer chainer(s, o);
+  const ProofTree proof = chainer.prove(reward);
+  REQUIRE(proof.found);
+  const auto steps = schematize(s, proof).steps;
+  REQUIRE(steps.size() == 300);
+  CHECK(steps.front().arguments == std::vector<std::string>{"x1"});
+  CHECK(steps.back().arguments == std::vector<std::string>{"x300"});
+  // Each link of the chain once: its state, its SequentialAnd, its try and the try's axiom.
+  CHECK(chainer.stats().steps <= 4 * 300);
+
+  // With the fetch knowledge found first, branch and bound leaves the weaker
+  // distractors unexplored: the search takes no more steps than without them.
+  AtomSpace plain, padded;
+  loadAtomeseFile(plain, FETCHWORLD_TEST_DATA_DIR "/fetch-kb.scm");
+  loadAtomeseFile(padded, FETCHWORLD_TEST_DATA_DIR "/fetch-kb.scm");
+  test::addDistractors(padded, 1000, 2);
+  BackwardChainer alone(plain), among(padded);
+  REQUIRE(alone.prove(rewardGoal(plain)).found);
+  const ProofTree with = among.prove(rewardGoal(padded));
+  REQUIRE(with.found);
+  CHECK(plan(padded, with) == kFetchPlan);
+  CHECK(among.stats().steps == alone.stats().steps);
+}
+
 TEST_CASE("with the stage-1 knowledge alone the plan is goto Ball, lift Ball") {
   AtomSpace s;
   loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-stage1-kb.scm");

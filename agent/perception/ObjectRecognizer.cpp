@@ -5,7 +5,6 @@
 #include <unordered_map>
 
 #include "common/Log.h"
-#include "common/PolygonClusters.h"
 
 namespace fetchworld::agent {
 
@@ -38,7 +37,7 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     std::string kind;
   };
   std::vector<Observation> seen;
-  for (const PolygonCluster& c : clusterPolygons(percept)) {
+  for (const PolygonCluster& c : clusterer_.cluster(percept)) {
     const Eigen::Vector3d extent = c.max - c.min;
     ShapeFeatures f;
     f.size = extent.maxCoeff();

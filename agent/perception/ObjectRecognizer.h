@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "agent/perception/Prototypes.h"
+#include "common/PolygonClusters.h"
 #include "fetchworld.pb.h"
 
 namespace fetchworld::agent {
@@ -52,6 +53,7 @@ class ObjectRecognizer {
  private:
   PrototypeSet prototypes_;
   RecognizerOptions options_;
+  PolygonClusterer clusterer_;
   std::vector<PerceivedObject> objects_;
   std::vector<std::pair<std::string, int>> kind_counts_;
   int next_id_ = 1;

@@ -1,6 +1,7 @@
 #include "agent/pln/BackwardChainer.h"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 
 #include "agent/pln/Schematizer.h"
@@ -36,6 +37,7 @@ ProofTree BackwardChainer::prove(Handle target) {
   cuts_.clear();
   axiom_nodes_.clear();
   implication_nodes_.clear();
+  specialisations_.clear();
   collectQuantified();
   action_predicate_ = space_.findNode(AtomType::kPredicateNode, options_.action_predicate);
 
@@ -70,6 +72,17 @@ ProofTree BackwardChainer::prove(Handle target) {
 
 double BackwardChainer::score(const TruthValue& tv) const {
   return evidenceWeighted(tv, options_.evidence_prior);
+}
+
+double BackwardChainer::bestThrough(const TruthValue& implication) const {
+  const bool crisp =
+      implication.strength() >= 1.0 && implication.confidence() >= options_.rules.crisp_confidence;
+  // Rewriting passes the antecedent's value through: no bound short of a certain antecedent.
+  if (crisp) return std::numeric_limits<double>::infinity();
+  // Modus ponens' strength lies between d and sAB as sA goes from 0 to 1, its
+  // confidence is at most cAB, and the score grows with both.
+  const double d = options_.rules.modus_ponens_default;
+  return score(TruthValue(std::max(implication.strength(), d), implication.confidence()));
 }
 
 bool BackwardChainer::overBudget() {
@@ -144,34 +157,50 @@ std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
   return node;
 }
 
+std::size_t BackwardChainer::SequenceHash::operator()(const std::vector<Handle>& v) const {
+  std::size_t h = v.size();
+  for (Handle x : v) h = h * 0x9e3779b97f4a7c15ull + x.index();
+  return h;
+}
+
+const BackwardChainer::SpecialisationIndex& BackwardChainer::specialisations(Handle consequent) {
+  auto [it, inserted] = specialisations_.try_emplace(consequent);
+  if (!inserted) return it->second;
+  for (Handle s : space_.incoming(consequent)) {
+    if (!isImplication(space_.type(s)) || space_.outgoing(s, 1) != consequent) continue;
+    const Handle sa = space_.outgoing(s, 0);
+    if (space_.type(sa) != AtomType::kSequentialAndLink) continue;
+    const auto& more = space_.outgoing(sa);
+    if (more.size() < 2) continue;
+    for (std::size_t e = 0; e < more.size(); ++e) {
+      std::vector<Handle> less;
+      less.reserve(more.size() - 1);
+      for (std::size_t k = 0; k < more.size(); ++k) {
+        if (k != e) less.push_back(more[k]);
+      }
+      auto& list = it->second[std::move(less)];
+      // A repeated condition gives the same shorter sequence twice: one entry.
+      if (list.empty() || list.back().implication != s) list.push_back({s, more[e]});
+    }
+  }
+  return it->second;
+}
+
 std::optional<std::size_t> BackwardChainer::applicableNode(Handle l) {
   const std::size_t general = axiomNode(l);
   const Handle antecedent = space_.outgoing(l, 0), consequent = space_.outgoing(l, 1);
   const AtomType type = space_.type(l);
   std::vector<Handle> parts = {antecedent};
   if (space_.type(antecedent) == AtomType::kSequentialAndLink) parts = space_.outgoing(antecedent);
+  const SpecialisationIndex& index = specialisations(consequent);
+  const auto found = index.find(parts);
+  if (found == index.end()) return general;
   std::size_t best = general;
-  for (Handle s : space_.incoming(consequent)) {
-    if (s == l || space_.type(s) != type || space_.outgoing(s, 1) != consequent) continue;
-    const Handle sa = space_.outgoing(s, 0);
-    if (space_.type(sa) != AtomType::kSequentialAndLink) continue;
-    const auto& more = space_.outgoing(sa);
-    if (more.size() != parts.size() + 1) continue;
-    // `more` is `parts` in order with one extra condition.
-    Handle extra;
-    std::size_t i = 0;
-    for (Handle m : more) {
-      if (i < parts.size() && m == parts[i]) {
-        ++i;
-      } else if (!extra) {
-        extra = m;
-      } else {
-        extra = Handle();
-        break;
-      }
-    }
+  // Each implication whose antecedent is `parts` in order with one extra condition.
+  for (const auto& [s, extra] : found->second) {
+    if (s == l || space_.type(s) != type) continue;
     // (Not what an action leaves as it was: those cases are not among the first's.)
-    if (i != parts.size() || !extra || extra == consequent) continue;
+    if (extra == consequent) continue;
     const TruthValue& holds = tvOf(extra);
     if (!holds.isUnknown() && holds.strength() >= 0.5) continue;
     const std::size_t specific = axiomNode(s);
@@ -252,12 +281,14 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
       acted = acted || tree_.nodes[r.node].acts;
       tvs.push_back(r.tv);
       premises.push_back(r.node);
-      if (!sequential || !tree_.nodes[r.node].acts) continue;
+      // (The first conjunct has nothing before it to outlast its actions.)
+      if (!sequential || i == 0 || !tree_.nodes[r.node].acts) continue;
       // The tries that bring this conjunct about, each once.
       std::vector<Handle> tries;
+      std::unordered_set<Handle> seen;
       for (Handle x : triedActions(space_, tree_.nodes, r.node, action_predicate_)) {
         const Handle t = space_.findLink(AtomType::kEvaluationLink, {action_predicate_, x});
-        if (std::find(tries.begin(), tries.end(), t) == tries.end()) tries.push_back(t);
+        if (seen.insert(t).second) tries.push_back(t);
       }
       for (std::size_t j = 0; j < i; ++j) {
         for (Handle t : tries) {
@@ -280,7 +311,15 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
       consider(best, simpleAnd(tvs), rule, std::move(premises));
     }
   }
-  // Modus ponens (or rewriting) through ground implications with this consequent...
+  // Modus ponens (or rewriting) through ground implications with this consequent,
+  // the most promising first: one that cannot beat the best proof so far, whatever
+  // its antecedent's proof, is not explored (branch and bound).
+  struct Option {
+    std::size_t node;
+    Handle antecedent;
+    double bound;
+  };
+  std::vector<Option> options;
   for (Handle l : std::vector<Handle>(space_.incoming(goal))) {
     if (!isImplication(space_.type(l)) || space_.outgoing(l, 1) != goal) continue;
     if (tvOf(l).isUnknown()) continue;
@@ -291,7 +330,15 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
         std::find(parts.begin(), parts.end(), goal) != parts.end()) {
       continue;
     }
-    if (const auto node = implicationNode(l)) tryImplication(*node, space_.outgoing(l, 0), best);
+    if (const auto node = implicationNode(l)) {
+      options.push_back({*node, antecedent, bestThrough(tree_.nodes[*node].tv)});
+    }
+  }
+  std::stable_sort(options.begin(), options.end(),
+                   [](const Option& a, const Option& b) { return a.bound > b.bound; });
+  for (const Option& o : options) {
+    if (best.ok && o.bound <= score(best.tv)) break;
+    tryImplication(o.node, o.antecedent, best);
   }
   // ...and through quantified ones, instantiated by CrispUnification.
   for (Handle l : quantified_implications_) {

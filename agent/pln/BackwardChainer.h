@@ -79,6 +79,8 @@ class BackwardChainer {
 
   const ChainerStats& stats() const { return stats_; }
   double score(const TruthValue& tv) const;
+  // The best score a proof through an implication of this value can have.
+  double bestThrough(const TruthValue& implication) const;
 
  private:
   struct Result {
@@ -112,6 +114,20 @@ class BackwardChainer {
   // None when its evidence all had a condition that does not hold now.
   std::optional<std::size_t> implicationNode(Handle l);
   std::optional<std::size_t> applicableNode(Handle l);
+  // The implications to `consequent` whose antecedent is a SequentialAnd, by
+  // that sequence less one of its conditions: (the implication, the
+  // condition). Built once per search and consequent, so that finding the
+  // ExceptionRule's more specific implications costs a lookup, not a scan.
+  struct Specialisation {
+    Handle implication;
+    Handle extra;
+  };
+  struct SequenceHash {
+    std::size_t operator()(const std::vector<Handle>& v) const;
+  };
+  using SpecialisationIndex =
+      std::unordered_map<std::vector<Handle>, std::vector<Specialisation>, SequenceHash>;
+  const SpecialisationIndex& specialisations(Handle consequent);
   bool overBudget();
   void collectQuantified();
 
@@ -128,7 +144,8 @@ class BackwardChainer {
   std::vector<Handle> cuts_;  // goals on the path that cycles below the current goal cut
   std::unordered_map<Handle, std::size_t> axiom_nodes_;
   std::unordered_map<Handle, std::optional<std::size_t>> implication_nodes_;
-  std::vector<Handle> quantified_facts_;         // known atoms with variables
+  std::unordered_map<Handle, SpecialisationIndex> specialisations_;  // by consequent
+  std::vector<Handle> quantified_facts_;                             // known atoms with variables
   std::vector<Handle> quantified_implications_;  // known implications with a variable consequent
   std::chrono::steady_clock::time_point deadline_;
   Handle action_predicate_;

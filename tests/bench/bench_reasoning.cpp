@@ -51,6 +51,25 @@ void planIn(const char* label, int irrelevant, int distractors) {
               s.size(), times[times.size() / 2], times.back(), steps, right ? "right" : "WRONG");
 }
 
+// Backward chaining to Reward through a chain of `length` actions
+// (test::addActionChain) must find all `length` steps.
+void chainOf(int length) {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_AGENT_DATA_DIR "/action-axioms.scm");
+  const Handle reward = test::addActionChain(s, length);
+  pln::ChainerOptions options;
+  options.max_steps = 100000000;
+  options.max_seconds = 1e9;
+  pln::BackwardChainer chainer(s, options);
+  const auto start = Clock::now();
+  const pln::ProofTree proof = chainer.prove(reward);
+  const pln::Schema plan = pln::schematize(s, proof);
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  std::printf("chain of %5d actions %10.3f ms  %8.4f ms per action  %7zu steps  plan %s\n", length,
+              ms, ms / length, chainer.stats().steps,
+              static_cast<int>(plan.steps.size()) == length ? "right" : "WRONG");
+}
+
 }  // namespace
 
 int main() {
@@ -59,5 +78,7 @@ int main() {
   planIn("fetch plan, paper's knowledge base", 0, 0);
   planIn("+ 10^4 irrelevant atoms, 10^3 distractors", 10000, 1000);
   planIn("+ 10^5 irrelevant atoms, 10^3 distractors", 100000, 1000);
+  // Linear in the chain's length: the time per action stays the same.
+  for (int length : {256, 1024, 3072}) chainOf(length);
   return 0;
 }

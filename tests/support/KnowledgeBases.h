@@ -80,4 +80,33 @@ inline void addDistractors(agent::AtomSpace& s, int count, std::uint64_t seed) {
   s.setTruthValue(s.addLink(AtomType::kPredictiveImplicationLink, {reward, holding}), {0.5, 0.01});
 }
 
+// A chain of `length` actions over the action semantics already in `s`: s0
+// holds; PredImp(SeqAnd(s(i-1), try step xi), si) for each i, and
+// PredImp(s(length), Reward). Returns the Reward goal.
+inline agent::Handle addActionChain(agent::AtomSpace& s, int length) {
+  using agent::AtomType;
+  const auto state = s.addNode(AtomType::kPredicateNode, "state");
+  const auto tries = s.addNode(AtomType::kPredicateNode, "try");
+  const auto step = s.addNode(AtomType::kGroundedSchemaNode, "step");
+  auto stateNumber = [&](int i) {
+    return s.addLink(AtomType::kEvaluationLink,
+                     {state, s.addNode(AtomType::kConceptNode, "s" + std::to_string(i))});
+  };
+  s.setTruthValue(stateNumber(0), {1.0, 0.9});
+  for (int i = 1; i <= length; ++i) {
+    const auto act = s.addLink(
+        AtomType::kEvaluationLink,
+        {tries, s.addLink(AtomType::kExecutionLink,
+                          {step, s.addNode(AtomType::kConceptNode, "x" + std::to_string(i))})});
+    const auto seq = s.addLink(AtomType::kSequentialAndLink, {stateNumber(i - 1), act});
+    s.setTruthValue(s.addLink(AtomType::kPredictiveImplicationLink, {seq, stateNumber(i)}),
+                    {0.999, 0.9});
+  }
+  const auto reward =
+      s.addLink(AtomType::kEvaluationLink, {s.addNode(AtomType::kPredicateNode, "Reward")});
+  s.setTruthValue(s.addLink(AtomType::kPredictiveImplicationLink, {stateNumber(length), reward}),
+                  {0.999, 0.9});
+  return reward;
+}
+
 }  // namespace fetchworld::test
