@@ -32,10 +32,18 @@ void onSignal(int) {
 }
 
 // Publishes the agent's Mind at most `rate` times a wall second, and when the
-// plan changes, with a tenth of a second between publications at least.
+// plan changes, with a tenth of a second between publications at least; with
+// the median and 99th percentile of its last 1,000 frames' decision times.
 class MindPublisher {
  public:
   explicit MindPublisher(double rate) : rate_(rate) {}
+  void frameTook(double ms) {
+    if (recent_ms_.size() < kWindow) {
+      recent_ms_.push_back(ms);
+    } else {
+      recent_ms_[next_++ % kWindow] = ms;
+    }
+  }
   void maybePublish(const agent::AgentMind& mind, Client& client) {
     if (rate_ <= 0) return;
     const auto now = Clock::now();
@@ -51,6 +59,13 @@ class MindPublisher {
     wire::Envelope envelope;
     envelope.set_protocol_major(kProtocolMajor);
     *envelope.mutable_mind() = mind.publicMind();
+    if (!recent_ms_.empty()) {
+      std::vector<double> sorted = recent_ms_;
+      std::sort(sorted.begin(), sorted.end());
+      auto& counters = *envelope.mutable_mind()->mutable_counters();
+      counters["frame_ms_median"] = sorted[sorted.size() / 2];
+      counters["frame_ms_p99"] = sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)];
+    }
     client.sendEnvelope(envelope);
     last_ = now;
     last_plan_ = plan;
@@ -62,6 +77,9 @@ class MindPublisher {
   Clock::time_point last_{};
   std::vector<agent::Handle> last_plan_;  // the steps' ExecutionLinks
   std::size_t last_remaining_ = 0;
+  static constexpr std::size_t kWindow = 1000;
+  std::vector<double> recent_ms_;
+  std::size_t next_ = 0;
 };
 
 void writeExplanation(const agent::AgentMind& mind, const std::string& path) {
@@ -135,8 +153,9 @@ int main(int argc, char** argv) {
     };
     hooks.sent = [&](std::uint64_t id, double time) { mind.sent(id, *intent, time); };
     hooks.rejected = [&](std::uint64_t id, double time) { mind.rejected(id, time); };
-    hooks.after = [&] {
+    hooks.after = [&](double decide_ms) {
       // After the command: publishing never delays a decision.
+      publisher.frameTook(decide_ms);
       publisher.maybePublish(mind, client);
       if (!save.empty() && Clock::now() - last_save > std::chrono::duration<double>(save_period)) {
         mind.save(save);

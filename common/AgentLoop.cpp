@@ -44,8 +44,9 @@ AgentLoopResult runAgentLoop(Client& client, const std::atomic<bool>& stop,
     last_time = p.time();
     const auto start = Clock::now();
     const std::optional<wire::Command> command = hooks.decide(p);
-    result.decide_ms.push_back(
-        std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    const double decide_ms =
+        std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    result.decide_ms.push_back(decide_ms);
     if (command) {
       hooks.sent(client.send(*command), p.time());
     } else {
@@ -53,7 +54,7 @@ AgentLoopResult runAgentLoop(Client& client, const std::atomic<bool>& stop,
       wait.mutable_wait();
       client.send(wait);
     }
-    if (hooks.after) hooks.after();
+    if (hooks.after) hooks.after(decide_ms);
   }
   return result;
 }

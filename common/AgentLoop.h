@@ -26,8 +26,9 @@ struct AgentLoopHooks {
   std::function<void(std::uint64_t request_id, double time)> sent;
   // The server refused the command of this request id.
   std::function<void(std::uint64_t request_id, double time)> rejected;
-  // After each percept's command: publishing, saving. May be empty.
-  std::function<void()> after;
+  // After each percept's command, with the time the decision took: publishing,
+  // saving. May be empty.
+  std::function<void(double decide_ms)> after;
 };
 
 struct AgentLoopResult {

@@ -217,10 +217,11 @@ void TeacherBot::endEpisode(bool success, double now) {
   ++stage_episodes_;
   const bool last = stage_index_ + 1 == curriculum_.stages.size();
   // The criterion: in the last stage, enough successes among the latest episodes.
-  if (last && metOver(curriculum_.criterion.successes, curriculum_.criterion.of_last)) {
+  if (last && !criterion_met_ &&
+      metOver(curriculum_.criterion.successes, curriculum_.criterion.of_last)) {
     criterion_met_ = true;
     episodes_to_criterion_ = r.episode;
-    finished_ = true;
+    if (stop_at_criterion_) finished_ = true;
   }
   const bool done = stage_episodes_ >= stage().episodes ||
                     (stage().until && metOver(stage().until->successes, stage().until->of_last));

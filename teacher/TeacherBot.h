@@ -45,6 +45,9 @@ class TeacherBot {
   // Returns the record of an episode that ended in this frame, if any.
   std::optional<EpisodeRecord> onPercept(const wire::Percept& percept, Client& client);
 
+  // Whether teaching ends when the criterion is met (the default) or goes on
+  // through the last stage's episodes (a soak, a long demonstration).
+  void setStopAtCriterion(bool stop) { stop_at_criterion_ = stop; }
   bool finished() const { return finished_; }
   bool criterionMet() const { return criterion_met_; }
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
@@ -59,6 +62,7 @@ class TeacherBot {
 
  private:
   enum class State { kReset, kSetup, kScript, kWatching, kPause };
+  bool stop_at_criterion_ = true;
   const Stage& stage() const { return curriculum_.stages[stage_index_]; }
   // The episode's set-up as commands at times from its start.
   void planSetup(const wire::Percept& p);

@@ -76,6 +76,9 @@ add_test(NAME "install: the installed binaries play fetch on their installed dat
 add_executable(bench-viewer bench/bench_viewer.cpp)
 target_link_libraries(bench-viewer PRIVATE fetchworld_testsupport fetchworld_warnings)
 
+add_executable(bench-soak bench/bench_soak.cpp)
+target_link_libraries(bench-soak PRIVATE fetchworld_testsupport fetchworld_teacher fetchworld_warnings)
+
 add_executable(bench-load bench/bench_load.cpp)
 target_link_libraries(bench-load PRIVATE fetchworld_testsupport fetchworld_warnings)
 

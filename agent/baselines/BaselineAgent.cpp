@@ -1,9 +1,8 @@
 #include "agent/baselines/BaselineAgent.h"
 
-#include <cassert>
-
 #include "agent/baselines/QLearner.h"
 #include "agent/baselines/RandomLearner.h"
+#include "agent/control/ActionCommand.h"
 #include "common/Commands.h"
 #include "common/Log.h"
 
@@ -57,17 +56,8 @@ std::vector<std::string> BaselineAgent::keys(const std::vector<Choice>& choices)
 }
 
 std::optional<wire::Command> BaselineAgent::commandFor(const Choice& choice) {
-  const CommandInfo* info = findCommand(choice.action->command);
-  assert(info);  // AgentConfig admits only the table's commands
-  double number = 0;
-  // Turns and steps by a random amount, as agentd explores them.
-  if (info->argument == CommandInfo::Argument::kAngle) {
-    number = std::uniform_real_distribution<double>(-3, 3)(rng_);
-  } else if (info->argument == CommandInfo::Argument::kDistance) {
-    number = std::uniform_real_distribution<double>(-1, 1)(rng_);
-  }
-  const Eigen::Vector3d point = choice.object ? choice.object->position : Eigen::Vector3d::Zero();
-  return makeCommand(*info, point, number);
+  return actionCommand(*choice.action,
+                       choice.object ? choice.object->position : Eigen::Vector3d::Zero(), rng_);
 }
 
 std::optional<wire::Command> BaselineAgent::onPercept(const wire::Percept& p) {

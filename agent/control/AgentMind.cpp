@@ -1,15 +1,14 @@
 #include "agent/control/AgentMind.h"
 
 #include <algorithm>
-#include <cassert>
 #include <ostream>
 #include <sstream>
 
 #include "agent/atoms/Atomese.h"
+#include "agent/control/ActionCommand.h"
 #include "agent/pln/BackwardChainer.h"
 #include "agent/pln/Formulas.h"
 #include "agent/pln/TrajectoryPrinter.h"
-#include "common/Commands.h"
 #include "common/Log.h"
 #include "common/WireGeometry.h"
 
@@ -69,16 +68,7 @@ std::optional<Intent> AgentMind::intentFor(const ActionDefinition& action,
     arguments.push_back(object->name);
   }
   intent.execution = executionLink(action.name, arguments);
-  const CommandInfo* info = findCommand(action.command);
-  assert(info);  // AgentConfig admits only the table's commands
-  double number = 0;
-  // Turns and steps are exploratory: by a random amount.
-  if (info->argument == CommandInfo::Argument::kAngle) {
-    number = std::uniform_real_distribution<double>(-3, 3)(rng_);
-  } else if (info->argument == CommandInfo::Argument::kDistance) {
-    number = std::uniform_real_distribution<double>(-1, 1)(rng_);
-  }
-  auto command = makeCommand(*info, object ? object->position : Eigen::Vector3d::Zero(), number);
+  auto command = actionCommand(action, object ? object->position : Eigen::Vector3d::Zero(), rng_);
   if (!command) return std::nullopt;
   intent.command = std::move(*command);
   return intent;
@@ -534,6 +524,7 @@ wire::Mind AgentMind::publicMind() const {
   for (auto it = salient_.rbegin(); it != salient_.rend(); ++it) mind.add_attending(*it);
   (*mind.mutable_counters())["atoms"] = static_cast<double>(space_.size());
   (*mind.mutable_counters())["implications"] = static_cast<double>(implications.size());
+  (*mind.mutable_counters())["events"] = static_cast<double>(events_.events().size());
   return mind;
 }
 
