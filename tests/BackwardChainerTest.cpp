@@ -128,6 +128,48 @@ TEST_CASE("a chain of 300 actions is planned whole, and the distractors are neve
   CHECK(among.stats().steps == alone.stats().steps);
 }
 
+TEST_CASE("OpenCog's forms: a one-argument ListLink is the argument, and AndLink is unordered") {
+  // Every evaluation's argument in a ListLink, as OpenCog users write them: the same plan.
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-kb-listlinks.scm");
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == kFetchPlan);
+  CHECK(proof.rootNode().tv.strength() == Approx(0.80));
+  const auto tries = readAtomese(
+      s, R"((EvaluationLink (PredicateNode "try") (ListLink (ConceptNode "x"))))", "test");
+  CHECK(
+      tries.at(0) ==
+      readAtomese(s, R"((EvaluationLink (PredicateNode "try") (ConceptNode "x")))", "test").at(0));
+  // Two arguments keep their ListLink.
+  const auto two = readAtomese(
+      s,
+      R"((EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "a") (ConceptNode "b"))))",
+      "test");
+  CHECK(s.type(s.outgoing(two.at(0), 1)) == AtomType::kListLink);
+
+  // A stored (AndLink A B) is (AndLink B A): its truth value proves either.
+  AtomSpace t;
+  readAtomese(t, R"((AndLink (stv 0.7 0.5) (ConceptNode "A") (ConceptNode "B")))", "test");
+  const Handle ba =
+      readAtomese(t, R"((AndLink (ConceptNode "B") (ConceptNode "A")))", "test").at(0);
+  CHECK(t.truthValue(ba).strength() == Approx(0.7));
+  const Handle goal =
+      t.addLink(AtomType::kImplicationLink,
+                {t.addNode(AtomType::kConceptNode, "C"),
+                 t.addLink(AtomType::kAndLink, {t.addNode(AtomType::kConceptNode, "B"),
+                                                t.addNode(AtomType::kConceptNode, "A")})});
+  CHECK(goal ==
+        t.findLink(AtomType::kImplicationLink, {t.addNode(AtomType::kConceptNode, "C"), ba}));
+  // A SequentialAnd keeps its order.
+  const Handle ab =
+      t.addLink(AtomType::kSequentialAndLink,
+                {t.findNode(AtomType::kConceptNode, "A"), t.findNode(AtomType::kConceptNode, "B")});
+  CHECK(ab != t.addLink(AtomType::kSequentialAndLink, {t.findNode(AtomType::kConceptNode, "B"),
+                                                       t.findNode(AtomType::kConceptNode, "A")}));
+}
+
 TEST_CASE("with the stage-1 knowledge alone the plan is goto Ball, lift Ball") {
   AtomSpace s;
   loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-stage1-kb.scm");

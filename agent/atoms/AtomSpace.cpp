@@ -1,5 +1,6 @@
 #include "agent/atoms/AtomSpace.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace fetchworld::agent {
@@ -33,6 +34,23 @@ Handle AtomSpace::addNode(AtomType type, std::string_view name) {
   return h;
 }
 
+void AtomSpace::canonicalize(AtomType type, std::vector<Handle>& outgoing) const {
+  // An unordered link is the same link whatever the order it is written in.
+  if (isUnordered(type)) std::sort(outgoing.begin(), outgoing.end());
+  // One argument is written without a ListLink here, as OpenCog users may
+  // write it with one: (EvaluationLink P (ListLink X)) is (EvaluationLink P X).
+  if (type == AtomType::kEvaluationLink && outgoing.size() == 2 &&
+      atoms_[outgoing[1].index()].type == AtomType::kListLink &&
+      atoms_[outgoing[1].index()].outgoing.size() == 1) {
+    outgoing[1] = atoms_[outgoing[1].index()].outgoing[0];
+  }
+}
+
+bool AtomSpace::needsCanonical(AtomType type, const std::vector<Handle>& outgoing) const {
+  return isUnordered(type) || (type == AtomType::kEvaluationLink && outgoing.size() == 2 &&
+                               atoms_[outgoing[1].index()].type == AtomType::kListLink);
+}
+
 Handle AtomSpace::addLink(AtomType type, std::vector<Handle> outgoing) {
   if (agent::isNode(type)) throw std::invalid_argument("addLink needs a link type");
   for (Handle o : outgoing) {
@@ -40,6 +58,7 @@ Handle AtomSpace::addLink(AtomType type, std::vector<Handle> outgoing) {
       throw std::invalid_argument("addLink: invalid outgoing handle");
     }
   }
+  canonicalize(type, outgoing);
   LinkKey key{type, std::move(outgoing)};
   if (auto it = links_.find(key); it != links_.end()) return it->second;
   const Handle h(static_cast<std::uint32_t>(atoms_.size()));
@@ -64,6 +83,15 @@ Handle AtomSpace::findNode(AtomType type, std::string_view name) const {
 }
 
 Handle AtomSpace::findLink(AtomType type, const std::vector<Handle>& outgoing) const {
+  for (Handle o : outgoing) {
+    if (!o.valid() || o.index() >= atoms_.size()) return Handle();
+  }
+  if (needsCanonical(type, outgoing)) {
+    std::vector<Handle> canonical = outgoing;
+    canonicalize(type, canonical);
+    auto it = links_.find(LinkKey{type, std::move(canonical)});
+    return it == links_.end() ? Handle() : it->second;
+  }
   auto it = links_.find(LinkKey{type, outgoing});
   return it == links_.end() ? Handle() : it->second;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // The agent's knowledge store: typed nodes, unique by type and name, and typed
-// links, unique by type and ordered outgoing set; each atom has a truth value
-// and an incoming set. Atoms are never removed during a run, so a Handle stays
-// valid for the AtomSpace's lifetime.
+// links, unique by type and outgoing set (ordered, except for the unordered
+// types: AndLink, OrLink); each atom has a truth value and an incoming set.
+// A one-argument evaluation is stored without a ListLink around the argument. Atoms are never
+// removed during a run, so a Handle stays valid for the AtomSpace's lifetime.
 
 #include <cstdint>
 #include <deque>
@@ -73,6 +74,10 @@ class AtomSpace {
   std::vector<Handle> all() const;
 
  private:
+  // The one form a link is stored in (see the top of this file).
+  void canonicalize(AtomType type, std::vector<Handle>& outgoing) const;
+  bool needsCanonical(AtomType type, const std::vector<Handle>& outgoing) const;
+
   struct Atom {
     AtomType type;
     std::string name;

@@ -31,6 +31,10 @@ bool isImplication(AtomType type) {
   return type == AtomType::kImplicationLink || type == AtomType::kPredictiveImplicationLink;
 }
 
+bool isUnordered(AtomType type) {
+  return type == AtomType::kAndLink || type == AtomType::kOrLink;
+}
+
 bool isConjunction(AtomType type) {
   return type == AtomType::kAndLink || type == AtomType::kSequentialAndLink ||
          type == AtomType::kSimultaneousAndLink;

@@ -37,6 +37,8 @@ inline bool isLink(AtomType type) {
 }
 // Implication-like links: outgoing = (antecedent, consequent).
 bool isImplication(AtomType type);
+// Links whose outgoing set has no order (OpenCog's UnorderedLink): AndLink, OrLink.
+bool isUnordered(AtomType type);
 // Conjunctions the SimpleAND rule builds.
 bool isConjunction(AtomType type);
 
