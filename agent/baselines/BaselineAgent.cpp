@@ -77,7 +77,7 @@ std::optional<wire::Command> BaselineAgent::onPercept(const wire::Percept& p) {
     running_.reset();
     states_.forgetWord();
   }
-  const std::string state = states_.observe(p, objects_);
+  states_.hear(p);
   if (running_ && now - running_->started > config_.action_timeout) running_.reset();
   if (running_) {
     if (running_->object.empty() || running_->request_id == 0) return std::nullopt;
@@ -91,6 +91,7 @@ std::optional<wire::Command> BaselineAgent::onPercept(const wire::Percept& p) {
     return go ? makeCommand(*go, target->position, 0) : std::nullopt;
   }
   if (now - last_decision_time_ < config_.decision_period) return std::nullopt;
+  const std::string state = states_.observe(p, objects_);
   const std::vector<Choice> choices = applicable();
   if (choices.empty()) return std::nullopt;
   const std::vector<std::string> names = keys(choices);

@@ -14,12 +14,15 @@ StateAbstraction::StateAbstraction(const PredicateSet& predicates, double word_m
   }
 }
 
-std::string StateAbstraction::observe(const wire::Percept& p, const ObjectRecognizer& objects) {
+void StateAbstraction::hear(const wire::Percept& p) {
   for (const auto& h : p.heard()) {
     word_ = h.text();
     word_time_ = p.time();
   }
   if (!word_.empty() && p.time() - word_time_ > word_memory_) word_.clear();
+}
+
+std::string StateAbstraction::observe(const wire::Percept& p, const ObjectRecognizer& objects) {
   const Eigen::Vector3d me = toEigen(p.self().position());
   const PerceivedObject* held = objects.held();
   const Eigen::Vector3d hand = held && p.self().has_hand() ? toEigen(p.self().hand()) : me;

@@ -17,7 +17,9 @@ class StateAbstraction {
  public:
   StateAbstraction(const PredicateSet& predicates, double word_memory);
 
-  // The state after this frame (whose objects `objects` has already seen).
+  // Every frame: the words heard, which the state remembers for word_memory seconds.
+  void hear(const wire::Percept& percept);
+  // The state now, when a decision is due (after hear() and the objects saw this frame).
   std::string observe(const wire::Percept& percept, const ObjectRecognizer& objects);
   // A new episode: the last word no longer holds.
   void forgetWord() { word_.clear(); }
