@@ -4,10 +4,13 @@
 #include <iostream>
 
 #include "agent/atoms/Atomese.h"
+#include "agent/perception/Prototypes.h"
 #include "agent/pln/BackwardChainer.h"
+#include "agent/pln/KindAbstraction.h"
 #include "agent/pln/Schematizer.h"
 #include "agent/pln/TrajectoryPrinter.h"
 #include "common/CommandLine.h"
+#include "common/DataPaths.h"
 #include "common/Log.h"
 
 namespace po = boost::program_options;
@@ -24,7 +27,13 @@ int main(int argc, char** argv) {
       "action sequence that fills it")("max-steps", po::value<std::size_t>()->default_value(20000),
                                        "chainer step budget")(
       "max-seconds", po::value<double>()->default_value(1.0), "chainer time budget")(
-      "dot", po::value<std::string>(), "also write the trajectory as Graphviz DOT to this file");
+      "dot", po::value<std::string>(), "also write the trajectory as Graphviz DOT to this file")(
+      "at-hand", po::value<std::vector<std::string>>()->composing(),
+      "an object at hand (repeatable): plan with kind-level knowledge, generalised from the "
+      "instance implications, for these objects, and leave out actions on known objects not at "
+      "hand, as agentd does")(
+      "prototypes", po::value<std::string>()->default_value(dataFile("agent/prototypes.json")),
+      "the kinds and their properties, with --at-hand");
   po::variables_map vm;
   if (auto exit = parseCommandLine(argc, argv, "pln-query",
                                    "Backward chaining with PLN over Atomese knowledge files.",
@@ -46,6 +55,27 @@ int main(int argc, char** argv) {
     pln::ChainerOptions o;
     o.max_steps = vm["max-steps"].as<std::size_t>();
     o.max_seconds = vm["max-seconds"].as<double>();
+    if (vm.count("at-hand")) {
+      const PrototypeSet prototypes = PrototypeSet::load(vm["prototypes"].as<std::string>());
+      addKindProperties(space, prototypes);
+      pln::KindAbstraction kinds(prototypes.kinds());
+      kinds.update(space);
+      std::vector<Handle> at_hand;
+      for (const auto& name : vm["at-hand"].as<std::vector<std::string>>()) {
+        const Handle x = space.findNode(AtomType::kConceptNode, name);
+        if (!x || !kinds.kindOf(space, x)) {
+          std::cerr << "pln-query: --at-hand " << name
+                    << ": no such object (a ConceptNode with an InheritanceLink to a kind)\n";
+          return kExitUsage;
+        }
+        at_hand.push_back(x);
+      }
+      const std::size_t applied = kinds.instantiate(space, at_hand, {targets[0]}, o.context);
+      kinds.leaveOutAbsent(space, at_hand, o.action_predicate, o.context);
+      std::cout << "kinds: " << kinds.implications().size() << " kind-level implications, "
+                << applied << " applied to the objects at hand\n";
+      o.require_action = true;
+    }
     pln::BackwardChainer chainer(space, o);
     const pln::ProofTree proof = chainer.prove(targets[0]);
     const auto& st = chainer.stats();

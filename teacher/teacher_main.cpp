@@ -93,6 +93,9 @@ int main(int argc, char** argv) {
   add("last-stage-episodes", po::value<int>(),
       "the last stage runs at most this many episodes, not the curriculum's number (for "
       "learners slower than its schedule)");
+  add("start-stage", po::value<int>(),
+      "begin at this stage (1 = the first), leaving out those before it (for a learner that "
+      "comes with knowledge)");
   add("log", po::value<std::string>(), "write a line of JSON per episode to this file");
   add("summary", po::value<std::string>(), "write the summary JSON to this file (also on stdout)");
   add("interactive", "be the teacher yourself: type throw, say, reward, reset, quit");
@@ -115,6 +118,16 @@ int main(int argc, char** argv) {
         return kExitUsage;
       }
       curriculum.stages.back().episodes = n;
+    }
+    if (vm.count("start-stage")) {
+      const int first = vm["start-stage"].as<int>();
+      const int stages = static_cast<int>(curriculum.stages.size());
+      if (first < 1 || first > stages) {
+        FW_LOG(kError, "teacher-bot") << "--start-stage must be from 1 to " << stages << " (the "
+                                      << curriculum.source << "'s stages), not " << first;
+        return kExitUsage;
+      }
+      curriculum.stages.erase(curriculum.stages.begin(), curriculum.stages.begin() + first - 1);
     }
     Client client;
     client.connect(vm["host"].as<std::string>(), *port);

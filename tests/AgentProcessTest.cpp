@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -24,6 +25,19 @@ int exitWithin(test::ChildProcess& child, double seconds) {
   return -1000;
 }
 }  // namespace
+
+TEST_CASE("teacher-bot exits 2 for a --start-stage the curriculum does not have", "[integration]") {
+  test::ServerProcess server;
+  for (const char* stage : {"0", "3", "-1"}) {
+    INFO(stage);
+    test::ChildProcess teacher(
+        {FETCHWORLD_TEACHER_EXE, "--port", std::to_string(server.port()), "--start-stage", stage});
+    CHECK(exitWithin(teacher, 20) == 2);
+    std::ifstream log(teacher.logPath());
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    CHECK(text.find("--start-stage must be from 1 to 2") != std::string::npos);
+  }
+}
 
 TEST_CASE("agentd exits 2 for a bad --load file and 1 when the server dies under it",
           "[integration]") {

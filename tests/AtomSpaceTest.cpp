@@ -89,7 +89,9 @@ TEST_CASE("Atomese parse errors name the line and column") {
                     "deep.scm:1:10002: atoms nested deeper than 1000 levels");
 }
 
-TEST_CASE("dumping and reloading 10,000 atoms gives the same atoms and truth values") {
+TEST_CASE(
+    "dumping and reloading 10,000 atoms gives the same atoms and truth values, less those that say "
+    "nothing") {
   AtomSpace s;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -117,7 +119,25 @@ TEST_CASE("dumping and reloading 10,000 atoms gives the same atoms and truth val
   AtomSpace t;
   loadAtomeseFile(t, path);
   std::remove(path.c_str());
-  REQUIRE(t.size() == s.size());
+  // Every atom comes back but those with no truth value in them, nor above
+  // them in another that has one: they say nothing and are not written.
+  std::vector<char> says(s.size(), 0);
+  std::function<bool(Handle)> hasValue = [&](Handle a) {
+    bool any = !s.truthValue(a).isUnknown();
+    for (Handle o : s.outgoing(a)) any = hasValue(o) || any;
+    return any;
+  };
+  std::function<void(Handle)> mark = [&](Handle a) {
+    says[a.index()] = 1;
+    for (Handle o : s.outgoing(a)) mark(o);
+  };
+  std::size_t silent = 0;
+  for (Handle h : s.all()) {
+    if (s.incoming(h).empty() && hasValue(h)) mark(h);
+  }
+  for (Handle h : s.all()) silent += !says[h.index()];
+  CHECK(silent > 0);  // (the test makes some)
+  REQUIRE(t.size() == s.size() - silent);
   for (Handle h : s.all()) {
     // Find the same atom in t by structure, then compare truth values exactly.
     std::function<Handle(Handle)> find = [&](Handle a) -> Handle {
@@ -127,7 +147,7 @@ TEST_CASE("dumping and reloading 10,000 atoms gives the same atoms and truth val
       return t.findLink(s.type(a), out);
     };
     const Handle same = find(h);
-    REQUIRE(same.valid());
-    CHECK(t.truthValue(same) == s.truthValue(h));
+    REQUIRE(same.valid() == (says[h.index()] == 1));
+    if (same.valid()) CHECK(t.truthValue(same) == s.truthValue(h));
   }
 }

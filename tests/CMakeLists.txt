@@ -4,6 +4,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 #define FETCHWORLD_SIMSERVER_EXE \"$<TARGET_FILE:simserver>\"
 #define FETCHWORLD_AGENTD_EXE \"$<TARGET_FILE:agentd>\"
 #define FETCHWORLD_BASELINE_EXE \"$<TARGET_FILE:baseline-agent>\"
+#define FETCHWORLD_TEACHER_EXE \"$<TARGET_FILE:teacher-bot>\"
 #define FETCHWORLD_BUILD_DIR \"${PROJECT_BINARY_DIR}\"
 #define FETCHWORLD_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\"
 #define FETCHWORLD_WORLDS_DIR \"${PROJECT_SOURCE_DIR}/simserver/worlds\"
@@ -36,6 +37,7 @@ add_executable(fetchworld_tests
   TruthFormulasTest.cpp
   AtomSpaceTest.cpp
   BackwardChainerTest.cpp
+  KindAbstractionTest.cpp
   RecognitionTest.cpp
   EventStoreTest.cpp
   SchematicMinerTest.cpp

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -295,6 +297,38 @@ TEST_CASE("acceptance: an agent reloaded after training fetches in its first sta
   CHECK(agent.stop() == 0);
   std::remove(kb.c_str());
   std::remove((kb + ".after").c_str());
+}
+
+TEST_CASE(
+    "acceptance: an agent reloaded after fetch fetches a new ball, never seen, in its first "
+    "episode",
+    "[acceptance][learning]") {
+  // Another colour, size and place: the agent names it anew (ball-2) and has
+  // no knowledge of it but what it knows of balls.
+  const Setting new_ball{FETCHWORLD_WORLDS_DIR "/new-ball-room.json"};
+  const std::string kb = tempPath("kinds.scm");
+  const std::string explained = tempPath("kinds-explain.txt");
+  train({}, 1, kb);
+  auto server = startServer(new_ball, 1);
+  test::ChildProcess agent(
+      agentArgs(server, 1, kb + ".after", {"--load", kb, "--explain", explained}));
+  teacher::Curriculum c = curriculumFor(new_ball, 1);
+  c.stages.erase(c.stages.begin());  // stage 2 only
+  c.stages[0].episodes = 1;
+  Teacher teacher(server, c);
+  teacher.runToEnd();
+  REQUIRE(agent.stop() == 0);
+  REQUIRE(teacher.bot->episodes().size() == 1);
+  CHECK(teacher.bot->episodes()[0].success);
+  std::ifstream in(explained);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  INFO(text);
+  // The kind-level implication it planned with, and the plan for the new ball.
+  CHECK(text.find("PredImp(SeqAnd(holding $ball, near(me, $person), try drop $ball), Reward)") !=
+        std::string::npos);
+  CHECK(text.find("try lift ball-2") != std::string::npos);
+  CHECK(text.find("try drop ball-2") != std::string::npos);
+  for (const auto& f : {kb, kb + ".after", explained}) std::remove(f.c_str());
 }
 
 TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",

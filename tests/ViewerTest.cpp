@@ -363,10 +363,11 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
   // The agent's mind: published by agentd, relayed by the server, shown by the page.
   CHECK(browser.waitFor("document.getElementById('mind-agent').textContent.includes('dog:')", 10));
   CHECK(browser.waitFor("document.getElementById('beliefs').textContent.includes('Reward')", 10));
-  // It sees the ball and plans a fetch: the page shows the plan, its running
-  // step, the implication it rests on and its proof tree.
+  // It sees the ball (named anew, ball-2: nothing says it is the ball-1 of
+  // the saved knowledge) and plans from what it knows of balls: the page
+  // shows the plan, its running step, the implication it rests on and its proof tree.
   const bool planned = browser.waitFor(
-      "document.getElementById('plan').textContent.includes('try drop ball-1')", 20);
+      "document.getElementById('plan').textContent.includes('try lift ball-2')", 20);
   INFO(browser.evaluate("document.getElementById('side').innerText").get<std::string>());
   CHECK(planned);
   CHECK(browser.waitFor("document.querySelector('#plan li.running') !== null", 5));
@@ -375,7 +376,7 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
             .find("Reward") != std::string::npos);
   CHECK(browser.evaluate("document.getElementById('proof').textContent")
             .get<std::string>()
-            .find("ModusPonensRule") != std::string::npos);
+            .find("KindInstantiationRule") != std::string::npos);
   // The page as a person sees it now (the README's picture is one of these).
   std::ofstream(std::string(FETCHWORLD_BUILD_DIR) + "/viewer-screenshot.png", std::ios::binary)
       << browser.screenshot();

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace fetchworld::agent {
@@ -261,9 +262,21 @@ std::string toAtomese(const AtomSpace& space, Handle h, int indent) {
 }
 
 void writeAtomese(const AtomSpace& space, std::ostream& out) {
+  // An atom with no truth value anywhere in it says nothing (the chainer's
+  // instantiations, the kind-level forms): not written.
+  std::vector<signed char> says(space.size(), -1);  // -1 not yet known
+  std::function<bool(Handle)> saysSomething = [&](Handle h) {
+    signed char& known = says[h.index()];
+    if (known < 0) {
+      bool any = !space.truthValue(h).isUnknown();
+      for (Handle o : space.outgoing(h)) any = any || saysSomething(o);
+      known = any ? 1 : 0;
+    }
+    return known == 1;
+  };
   std::string line;
   for (Handle h : space.all()) {
-    if (!space.incoming(h).empty()) continue;
+    if (!space.incoming(h).empty() || !saysSomething(h)) continue;
     line.clear();
     write(space, h, -1, line);
     out << line << '\n';

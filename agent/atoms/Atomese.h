@@ -33,7 +33,7 @@ class AtomeseError : public std::runtime_error {
 std::string toAtomese(const AtomSpace& space, Handle h, int indent = -1);
 
 // Writes every atom that is no other atom's subatom (subatoms appear inside
-// them), one top-level expression per line.
+// them) and has a truth value in it somewhere, one top-level expression per line.
 void writeAtomese(const AtomSpace& space, std::ostream& out);
 
 // Parses expressions into `space`, setting the truth values given; returns

@@ -18,8 +18,14 @@ AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
       rng_(seed),
       objects_(config_.prototypes),
       predicates_(config_.predicates, space_, events_),
-      miner_(space_, events_, config_.miner) {
+      miner_(space_, events_, config_.miner),
+      kinds_(config_.prototypes.kinds()) {
   loadAtomeseFile(space_, config_.axioms_path);
+  objects_.setNameTaken([this](const std::string& name) {
+    const Handle node = space_.findNode(AtomType::kConceptNode, name);
+    return node && kinds_.kindOf(space_, node);
+  });
+  addKindProperties(space_, config_.prototypes);
   const auto goal = readAtomese(space_, config_.goal, "goal");
   goal_ = goal.at(0);
   if (!config_.avoid.empty()) avoid_ = readAtomese(space_, config_.avoid, "avoid").at(0);
@@ -99,6 +105,16 @@ pln::Overlay AgentMind::currentContext(double now) {
   }
   for (const auto& f : failed_) context.unavailable.insert(f.first);
   context.disappointments = recentDisappointments();
+  // Kind-level knowledge, for the objects remembered now.
+  kinds_.update(space_);
+  std::vector<Handle> instances;
+  for (const auto& o : objects_.objects()) instances.push_back(predicates_.objectNode(o.name));
+  std::vector<Handle> outcomes = {goal_};
+  if (avoid_) outcomes.push_back(avoid_);
+  kinds_.instantiate(space_, instances, outcomes, context);
+  // What is known only from before (a loaded AtomSpace) and not seen since
+  // cannot be acted on: where is it, if it is here at all?
+  kinds_.leaveOutAbsent(space_, instances, actionPredicate(), context);
   return context;
 }
 
@@ -346,6 +362,7 @@ void AgentMind::disappointed(Handle implication, double now, const char* why) {
                           << pln::shorthand(space_, implication);
   disappointments_.emplace_back(implication, now);
   disappointment_totals_[implication] += 1.0;
+  kinds_.disappointed(implication);
 }
 
 std::unordered_map<Handle, double> AgentMind::recentDisappointments() const {
@@ -445,6 +462,18 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
     if (tv.isUnknown() || space_.hasVariables(h)) continue;
     out << "  " << pln::shorthand(space_, h) << " " << tv.toString() << "\n";
   }
+  if (!kinds_.implications().empty()) {
+    out << "\nKind-level implications, generalised from instances (strength, confidence):\n";
+    for (const auto& k : kinds_.implications()) {
+      out << "  " << pln::shorthand(space_, k.atom) << " " << k.tv.toString() << " for ";
+      for (std::size_t v = 0; v < k.variables.size(); ++v) {
+        out << (v ? ", " : "") << space_.name(k.variables[v]) << " a " << space_.name(k.kinds[v]);
+      }
+      out << "; from " << k.instances.size() << " instance" << (k.instances.size() == 1 ? "" : "s");
+      if (k.failures > 0) out << ", " << k.failures << " failed applications";
+      out << "\n";
+    }
+  }
   if (!disappointment_totals_.empty()) {
     out << "\nFollowed, and the consequent did not come (times):\n";
     for (const auto& [h, n] : disappointment_totals_) {
@@ -495,8 +524,10 @@ wire::Mind AgentMind::publicMind() const {
     for (const auto& step : last_plan_.steps) mind.add_plan(step.toString());
     mind.set_running_step(static_cast<int>(last_plan_.steps.size() - plan_.steps.size()));
     if (const Handle implication = planImplication()) {
+      // (Its value in the proof: a kind-level one applied here has none stored.)
+      const auto& root = last_proof_.rootNode();
       mind.set_rests_on(pln::shorthand(space_, implication) + " " +
-                        space_.truthValue(implication).toString());
+                        last_proof_.nodes[root.premises.front()].tv.toString());
     }
     std::ostringstream proof;
     pln::writeTrajectory(space_, last_proof_, proof);

@@ -22,6 +22,7 @@
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "agent/pln/BackwardChainer.h"
+#include "agent/pln/KindAbstraction.h"
 #include "agent/pln/Overlay.h"
 #include "agent/pln/ProofTree.h"
 #include "agent/pln/Schematizer.h"
@@ -99,6 +100,8 @@ class AgentMind {
   ObjectRecognizer objects_;
   PredicateEvaluator predicates_;
   SchematicMiner miner_;
+  // What is known of instances, generalised to their kinds and applied to the objects at hand.
+  pln::KindAbstraction kinds_;
   Handle goal_;
   Handle avoid_;  // none when the configuration names nothing to avoid
   // Tried actions, (EvaluationLink try X), that begin the likeliest ways to

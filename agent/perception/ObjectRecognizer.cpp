@@ -143,7 +143,9 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
       auto it = std::find_if(kind_counts_.begin(), kind_counts_.end(),
                              [&](const auto& k) { return k.first == o.kind; });
       if (it == kind_counts_.end()) it = kind_counts_.insert(kind_counts_.end(), {o.kind, 0});
-      o.name = o.kind + "-" + std::to_string(++it->second);
+      do {
+        o.name = o.kind + "-" + std::to_string(++it->second);
+      } while (taken_ && taken_(o.name));
       o.position = s.position;
       o.first_seen = now;
       FW_LOG(kDebug, "recognizer") << "t=" << now << " new object " << o.name << " at "

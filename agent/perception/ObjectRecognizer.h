@@ -5,6 +5,7 @@
 // that a thrown, bouncing ball stays one object and an object out of sight
 // for a while keeps its identity when it comes back (object permanence).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ class ObjectRecognizer {
  public:
   explicit ObjectRecognizer(PrototypeSet prototypes, RecognizerOptions options = {});
 
+  // Names a new object is not to be given: those of objects known from
+  // before (a loaded AtomSpace), which this one is not known to be.
+  void setNameTaken(std::function<bool(const std::string&)> taken) { taken_ = std::move(taken); }
+
   // Updates the objects from one percept frame.
   void update(const wire::Percept& percept);
 
@@ -56,6 +61,7 @@ class ObjectRecognizer {
   PolygonClusterer clusterer_;
   std::vector<PerceivedObject> objects_;
   std::vector<std::pair<std::string, int>> kind_counts_;
+  std::function<bool(const std::string&)> taken_;
   int next_id_ = 1;
   int held_ = -1;
   double last_time_ = 0;

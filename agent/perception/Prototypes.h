@@ -1,6 +1,8 @@
 #pragma once
 // Innate object prototypes, read from a data file: ranges of shape features
-// (roundness, facets, size, height) and optionally a colour, each naming a kind.
+// (roundness, facets, size, height) and optionally a colour, each naming a
+// kind, with the kind's properties (round, liftable, ...): what kinds share,
+// by which evidence about one kind counts for another (KindAbstraction).
 
 #include <optional>
 #include <string>
@@ -29,6 +31,7 @@ struct Prototype {
   Range roundness, facets, size, height;
   std::optional<Eigen::Vector3f> colour;
   float colour_tolerance = 0.15f;
+  std::vector<std::string> properties;
 
   bool matches(const ShapeFeatures& f) const;
 };
@@ -39,10 +42,16 @@ struct PrototypeSet {
 
   // The kind of the first matching prototype, or "" when none matches.
   std::string classify(const ShapeFeatures& f) const;
+  std::vector<std::string> kinds() const;
 
   // Throws ConfigError naming the file and field.
   static PrototypeSet load(const std::string& path);
   static PrototypeSet parse(const std::string& json_text, const std::string& source);
 };
+
+class AtomSpace;
+// What each kind is: InheritanceLink(kind, property) <1, 0.9> for each
+// prototype's properties, the knowledge by which kinds are alike.
+void addKindProperties(AtomSpace& space, const PrototypeSet& prototypes);
 
 }  // namespace fetchworld::agent

@@ -116,7 +116,21 @@ std::size_t BackwardChainer::axiomNode(Handle atom) {
         d != options_.context.disappointments.end()) {
       tv = withFailures(tv, d->second);
     }
-    it->second = addNode(atom, tv, Rule::kAxiom, {});
+    const auto derived = options_.context.instantiations.find(atom);
+    if (derived == options_.context.instantiations.end()) {
+      it->second = addNode(atom, tv, Rule::kAxiom, {});
+    } else {
+      // Shown as derived: from the instances to the kind, and back to these instances.
+      const auto& d = derived->second;
+      std::vector<std::size_t> instances;
+      for (Handle i : d.instances) instances.push_back(axiomNode(i));
+      std::vector<std::size_t> premises = {
+          addNode(d.kind_level, d.kind_tv, Rule::kGeneralisation, std::move(instances))};
+      for (Handle m : d.memberships) premises.push_back(axiomNode(m));
+      const std::size_t node = addNode(atom, tv, Rule::kKindInstantiation, std::move(premises));
+      axiom_nodes_[atom] = node;  // (the map may have grown: `it` is stale)
+      return node;
+    }
   }
   return it->second;
 }

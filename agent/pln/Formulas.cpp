@@ -73,4 +73,29 @@ TruthValue remainder(const TruthValue& general, const TruthValue& specific) {
   return TruthValue::fromCount(std::clamp(positive / n, 0.0, 1.0), n);
 }
 
+TruthValue generalisation(std::span<const TruthValue> instances, double prior) {
+  double n = 0, positive = 0, m = 0;
+  for (const TruthValue& t : instances) {
+    if (t.isUnknown()) continue;
+    n += t.count();
+    positive += t.count() * t.strength();
+    ++m;
+  }
+  if (n <= 0) return TruthValue::unknown();
+  return TruthValue::fromCount(positive / n, n * m / (m + prior));
+}
+
+double intensionalInheritance(std::span<const std::string> a, std::span<const std::string> b) {
+  if (b.empty()) return 0.0;
+  std::size_t shared = 0;
+  for (const auto& p : b) shared += std::find(a.begin(), a.end(), p) != a.end();
+  return static_cast<double>(shared) / static_cast<double>(b.size());
+}
+
+TruthValue kindInstantiation(const TruthValue& kind_level, double w) {
+  if (w <= 0 || kind_level.isUnknown()) return TruthValue::unknown();
+  w = std::min(w, 1.0);
+  return TruthValue::fromCount(kind_level.strength() * w, kind_level.count() * w);
+}
+
 }  // namespace fetchworld::agent::pln

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 
 #include "agent/atoms/TruthValue.h"
 
@@ -59,6 +60,29 @@ TruthValue remainder(const TruthValue& general, const TruthValue& specific);
 // seen too: s n / (n + prior), n the truth value's count. Proofs are ranked
 // by it, and what is to be avoided must reach min_strength by it.
 double evidenceWeighted(const TruthValue& tv, double prior);
+
+// Generalisation over instances (OpenCog's implication-scope direct
+// evaluation, PLN's ImplicationScope from its instances): the kind-level
+// implication's strength is the instances' pooled frequency,
+// s = sum(n_i s_i) / sum(n_i), and its count their pooled count discounted
+// for generalising from few instances, n = sum(n_i) m / (m + prior), with m
+// the number of distinct instances: one ball is weak evidence about all balls,
+// so that a kind-level implication never outranks its own instances. (The
+// discount is this project's choice; PLN leaves the instance count open.)
+TruthValue generalisation(std::span<const TruthValue> instances, double prior);
+
+// Intensional inheritance of kinds by their properties (PLN book, ch. 12):
+// how much of kind B's properties kind A has, |props(A) & props(B)| /
+// |props(B)|; 1 for the same kind, 0 when B has no properties.
+double intensionalInheritance(std::span<const std::string> a, std::span<const std::string> b);
+
+// A kind-level implication applied to an instance whose kind inherits from
+// the variable's kind to degree w (CrispUnification when w = 1): as deduction
+// through Inheritance(instance's kind, variable's kind) <w> with nothing known
+// of the consequent without the inheritance (taken as 0, the cautious end),
+// s = w s_kind, and the count scaled by w: evidence about balls counts fully
+// for a new ball and partly for a stick.
+TruthValue kindInstantiation(const TruthValue& kind_level, double w);
 
 // Rewriting: AND then modus ponens through a crisp implication; the truth
 // value passes through unchanged.

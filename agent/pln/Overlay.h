@@ -8,6 +8,7 @@
 
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 #include "agent/atoms/AtomSpace.h"
 
@@ -23,6 +24,18 @@ struct Overlay {
   // Implications followed without their consequent coming, and how often:
   // failed observations revised into the implication's truth value.
   std::unordered_map<Handle, double> disappointments;
+
+  // Kind-level knowledge applied to the instances at hand: for each ground
+  // implication so derived (its truth value is in `facts`), the kind-level
+  // implication with its truth value and the InheritanceLinks of the bound
+  // instances, which the proof shows as its premises.
+  struct Instantiation {
+    Handle kind_level;
+    TruthValue kind_tv;
+    std::vector<Handle> instances;  // the instance implications it generalises
+    std::vector<Handle> memberships;
+  };
+  std::unordered_map<Handle, Instantiation> instantiations;
 
   // The truth value of `h` in this context: the overlay's fact, else the space's.
   const TruthValue& truthValue(const AtomSpace& space, Handle h) const {

@@ -24,6 +24,10 @@ const char* ruleName(Rule rule) {
       return "ExceptionRule";
     case Rule::kActionSequenceFill:
       return "ActionSequenceFill";
+    case Rule::kGeneralisation:
+      return "GeneralisationRule";
+    case Rule::kKindInstantiation:
+      return "KindInstantiationRule";
   }
   return "?";
 }

@@ -23,6 +23,8 @@ enum class Rule : std::uint8_t {
   kDeduction,           // Implication A B, Implication B C |- Implication A C
   kException,           // an implication as it applies when a known extra condition is false
   kActionSequenceFill,  // PredictiveImplication($X, C) with $X the tried actions of C's proof
+  kGeneralisation,      // a kind-level implication from its instances
+  kKindInstantiation,   // a kind-level implication applied to instances of (similar) kinds
 };
 
 // "ModusPonensRule", "SimpleANDRule", ... ("axiom" for kAxiom): the names the

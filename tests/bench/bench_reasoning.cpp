@@ -1,7 +1,9 @@
 // bench-reasoning: speed of the AtomSpace and the backward chainer. Prints
 // atoms inserted per second, and the time and chainer steps to find the fetch
 // plan in the paper's knowledge base alone and padded with irrelevant atoms
-// and distractor implications.
+// and distractor implications; and a decision with knowledge agentd learned
+// in the default room (tests/data/fetch-learned-kb.scm), for the objects it
+// learned about and, with kind-level knowledge, for new ones.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,7 +12,9 @@
 #include "KnowledgeBases.h"
 #include "TestPaths.h"
 #include "agent/atoms/Atomese.h"
+#include "agent/perception/Prototypes.h"
 #include "agent/pln/BackwardChainer.h"
+#include "agent/pln/KindAbstraction.h"
 #include "agent/pln/Schematizer.h"
 
 using namespace fetchworld;
@@ -70,6 +74,46 @@ void chainOf(int length) {
               static_cast<int>(plan.steps.size()) == length ? "right" : "WRONG");
 }
 
+// One decision as agentd makes it: kind-level knowledge re-derived and
+// applied to the objects at hand, then the chainer and the schematizer.
+void decide(const char* label, const std::string& suffix) {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_AGENT_DATA_DIR "/action-axioms.scm");
+  loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-learned-kb.scm");
+  const PrototypeSet prototypes = PrototypeSet::load(FETCHWORLD_AGENT_DATA_DIR "/prototypes.json");
+  addKindProperties(s, prototypes);
+  std::vector<Handle> at_hand;
+  for (const char* kind : {"ball", "person", "crate", "block", "can"}) {
+    const Handle x = s.addNode(AtomType::kConceptNode, std::string(kind) + suffix);
+    const Handle is =
+        s.addLink(AtomType::kInheritanceLink, {x, s.addNode(AtomType::kConceptNode, kind)});
+    s.setTruthValue(is, {1.0, 0.9});
+    at_hand.push_back(x);
+  }
+  const Handle reward =
+      s.addLink(AtomType::kEvaluationLink, {s.addNode(AtomType::kPredicateNode, "Reward")});
+  pln::KindAbstraction kinds(prototypes.kinds());
+  std::vector<double> times;
+  std::string plan;
+  std::size_t applied = 0;
+  for (int run = 0; run < 21; ++run) {
+    const auto start = Clock::now();
+    pln::ChainerOptions o;
+    o.require_action = true;
+    kinds.update(s);
+    applied = kinds.instantiate(s, at_hand, {reward}, o.context);
+    kinds.leaveOutAbsent(s, at_hand, o.action_predicate, o.context);
+    pln::BackwardChainer chainer(s, o);
+    plan = pln::schematize(s, chainer.prove(reward)).toString();
+    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  std::sort(times.begin(), times.end());
+  // The plan, on one line: which it is depends on near ties of evidence.
+  std::replace(plan.begin(), plan.end(), '\n', ';');
+  std::printf("%-44s %9zu atoms %10.3f ms (median of 21, max %.3f) %4zu applied  plan %s\n", label,
+              s.size(), times[times.size() / 2], times.back(), applied, plan.c_str());
+}
+
 }  // namespace
 
 int main() {
@@ -78,6 +122,8 @@ int main() {
   planIn("fetch plan, paper's knowledge base", 0, 0);
   planIn("+ 10^4 irrelevant atoms, 10^3 distractors", 10000, 1000);
   planIn("+ 10^5 irrelevant atoms, 10^3 distractors", 100000, 1000);
+  decide("decision, learned objects (instance case)", "-1");
+  decide("decision, new objects (kind-level case)", "-9");
   // Linear in the chain's length: the time per action stays the same.
   for (int length : {256, 1024, 3072}) chainOf(length);
   return 0;

@@ -1,0 +1,283 @@
+#include "agent/pln/KindAbstraction.h"
+
+#include <algorithm>
+#include <functional>
+
+#include "agent/pln/Formulas.h"
+
+namespace fetchworld::agent::pln {
+namespace {
+
+// `h` with each atom of `map` replaced by its value, added to the space.
+Handle replaced(AtomSpace& space, Handle h, const std::unordered_map<Handle, Handle>& map) {
+  if (auto it = map.find(h); it != map.end()) return it->second;
+  if (space.isNode(h)) return h;
+  std::vector<Handle> out;
+  bool changed = false;
+  for (Handle o : space.outgoing(h)) {
+    out.push_back(replaced(space, o, map));
+    changed = changed || out.back() != o;
+  }
+  return changed ? space.addLink(space.type(h), std::move(out)) : h;
+}
+
+}  // namespace
+
+KindAbstraction::KindAbstraction(std::vector<std::string> kinds, AbstractionParameters parameters)
+    : kinds_(kinds.begin(), kinds.end()), parameters_(parameters) {}
+
+bool KindAbstraction::isKind(const AtomSpace& space, Handle h) const {
+  return space.type(h) == AtomType::kConceptNode && kinds_.count(space.name(h)) > 0;
+}
+
+Handle KindAbstraction::kindOf(const AtomSpace& space, Handle instance) const {
+  if (space.type(instance) != AtomType::kConceptNode || isKind(space, instance)) return Handle();
+  const auto& in = space.incoming(instance);
+  for (auto it = in.rbegin(); it != in.rend(); ++it) {
+    if (space.type(*it) != AtomType::kInheritanceLink) continue;
+    const auto& out = space.outgoing(*it);
+    if (out.size() != 2 || out[0] != instance || !isKind(space, out[1])) continue;
+    const TruthValue& tv = space.truthValue(*it);
+    if (!tv.isUnknown() && tv.strength() >= 0.5) return out[1];
+  }
+  return Handle();
+}
+
+double KindAbstraction::inheritance(const AtomSpace& space, Handle a, Handle b) const {
+  if (a == b) return 1.0;
+  const auto properties = [&](Handle kind) {
+    std::vector<std::string> out;
+    for (Handle l : space.incoming(kind)) {
+      if (space.type(l) != AtomType::kInheritanceLink) continue;
+      const auto& o = space.outgoing(l);
+      const TruthValue& tv = space.truthValue(l);
+      if (o.size() == 2 && o[0] == kind && !isKind(space, o[1]) && !tv.isUnknown() &&
+          tv.strength() >= 0.5 && space.isNode(o[1])) {
+        out.push_back(space.name(o[1]));
+      }
+    }
+    return out;
+  };
+  return intensionalInheritance(properties(a), properties(b));
+}
+
+const KindAbstraction::Form& KindAbstraction::formOf(AtomSpace& space, Handle implication) {
+  if (auto it = forms_.find(implication); it != forms_.end()) return it->second;
+  Form form;
+  std::unordered_map<Handle, Handle> variable_of;
+  std::unordered_map<Handle, int> per_kind;
+  std::function<void(Handle)> walk = [&](Handle h) {
+    if (space.isNode(h)) {
+      if (variable_of.count(h)) return;
+      const Handle kind = kindOf(space, h);
+      if (!kind) return;
+      // $ball, then $ball2 for a second ball in the same implication.
+      const int n = ++per_kind[kind];
+      const std::string name = "$" + space.name(kind) + (n > 1 ? std::to_string(n) : "");
+      const Handle v = space.addNode(AtomType::kVariableNode, name);
+      variable_of.emplace(h, v);
+      form.variables.push_back(v);
+      form.kinds.push_back(kind);
+      return;
+    }
+    for (Handle o : space.outgoing(h)) walk(o);
+  };
+  walk(implication);
+  if (!form.variables.empty()) form.atom = replaced(space, implication, variable_of);
+  return forms_.emplace(implication, std::move(form)).first->second;
+}
+
+void KindAbstraction::update(AtomSpace& space) {
+  implications_.clear();
+  by_atom_.clear();
+  std::vector<std::vector<TruthValue>> evidence;
+  for (AtomType type : {AtomType::kPredictiveImplicationLink, AtomType::kImplicationLink}) {
+    // (formOf adds atoms of this type: only those there before are instances.)
+    const std::size_t count = space.ofType(type).size();
+    for (std::size_t i = 0; i < count; ++i) {
+      const Handle h = space.ofType(type)[i];
+      const TruthValue& tv = space.truthValue(h);
+      if (tv.isUnknown() || space.hasVariables(h)) continue;
+      const Form& form = formOf(space, h);
+      if (!form.atom) continue;
+      auto [it, inserted] = by_atom_.try_emplace(form.atom, implications_.size());
+      if (inserted) {
+        implications_.push_back({form.atom, form.variables, form.kinds, {}, {}, 0});
+        evidence.emplace_back();
+      }
+      implications_[it->second].instances.push_back(h);
+      evidence[it->second].push_back(tv);
+    }
+  }
+  for (std::size_t i = 0; i < implications_.size(); ++i) {
+    KindImplication& k = implications_[i];
+    k.tv = generalisation(evidence[i], parameters_.generalisation_prior);
+    if (auto f = failures_.find(k.atom); f != failures_.end()) {
+      k.failures = f->second;
+      k.tv = withFailures(k.tv, k.failures);
+    }
+  }
+}
+
+std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Handle>& instances,
+                                         const std::vector<Handle>& outcomes, Overlay& context) {
+  instantiated_from_.clear();
+  // The instances at hand, each with its kind and InheritanceLink.
+  struct At {
+    Handle node, kind, membership;
+  };
+  std::vector<At> at;
+  for (Handle x : instances) {
+    const Handle kind = kindOf(space, x);
+    if (kind) at.push_back({x, kind, space.findLink(AtomType::kInheritanceLink, {x, kind})});
+  }
+  // What each instance is known to lead to: the outcomes of the implications
+  // with a truth value it is in. A kind whose instances at hand lead to
+  // different outcomes is one the world tells apart (a red ball rewarded, a
+  // blue one punished): what is known of its instances stays with them.
+  std::vector<std::vector<Handle>> leads_to(at.size());
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    std::vector<Handle> frontier = {at[i].node};
+    std::unordered_set<Handle> seen = {at[i].node};
+    while (!frontier.empty()) {
+      const Handle h = frontier.back();
+      frontier.pop_back();
+      for (Handle up : space.incoming(h)) {
+        if (!seen.insert(up).second) continue;
+        frontier.push_back(up);
+        if (!isImplication(space.type(up)) || space.truthValue(up).isUnknown() ||
+            space.hasVariables(up)) {
+          continue;
+        }
+        const Handle outcome = space.outgoing(up, 1);
+        auto& mine = leads_to[i];
+        if (std::find(outcomes.begin(), outcomes.end(), outcome) != outcomes.end() &&
+            std::find(mine.begin(), mine.end(), outcome) == mine.end()) {
+          mine.push_back(outcome);
+        }
+      }
+    }
+    std::sort(leads_to[i].begin(), leads_to[i].end());
+  }
+  std::unordered_set<Handle> told_apart;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    for (std::size_t j = i + 1; j < at.size(); ++j) {
+      if (at[i].kind == at[j].kind && !leads_to[i].empty() && !leads_to[j].empty() &&
+          leads_to[i] != leads_to[j]) {
+        told_apart.insert(at[i].kind);
+      }
+    }
+  }
+  std::unordered_set<Handle> experienced;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    if (!leads_to[i].empty() && told_apart.count(at[i].kind)) experienced.insert(at[i].node);
+  }
+  std::size_t made = 0;
+  for (const KindImplication& k : implications_) {
+    if (k.tv.isUnknown()) continue;
+    // Each variable's candidates, with how much of its kind theirs inherits.
+    std::vector<std::vector<std::pair<std::size_t, double>>> candidates(k.variables.size());
+    bool none = false;
+    for (std::size_t v = 0; v < k.variables.size() && !none; ++v) {
+      // By analogy only where the kind itself is not at hand (a stick where
+      // there is no ball; not a can beside a ball).
+      // (An instance of the kind learned about already is at hand too.)
+      const bool own_kind =
+          std::any_of(at.begin(), at.end(), [&](const At& x) { return x.kind == k.kinds[v]; });
+      for (std::size_t i = 0; i < at.size(); ++i) {
+        if (experienced.count(at[i].node) || (own_kind && at[i].kind != k.kinds[v])) continue;
+        const double w = inheritance(space, at[i].kind, k.kinds[v]);
+        if (w >= parameters_.min_inheritance) candidates[v].push_back({i, w});
+      }
+      none = candidates[v].empty();
+    }
+    if (none) continue;
+    // Distinct instances for distinct variables, as in the instances generalised.
+    std::vector<std::size_t> chosen;
+    std::size_t bindings = 0;
+    std::function<void(std::size_t, double)> bind = [&](std::size_t v, double w) {
+      if (bindings >= parameters_.max_bindings) return;
+      if (v == k.variables.size()) {
+        ++bindings;
+        std::unordered_map<Handle, Handle> map;
+        Overlay::Instantiation why{k.atom, k.tv, {}, {}};
+        for (std::size_t j = 0; j < chosen.size(); ++j) {
+          map.emplace(k.variables[j], at[chosen[j]].node);
+          why.memberships.push_back(at[chosen[j]].membership);
+        }
+        const Handle ground = replaced(space, k.atom, map);
+        // What is known of these instances themselves is not overridden.
+        if (!space.truthValue(ground).isUnknown()) return;
+        TruthValue tv = kindInstantiation(k.tv, w);
+        if (tv.isUnknown()) return;
+        // Where it was followed for these very instances and disappointed.
+        if (auto f = ground_failures_.find(ground); f != ground_failures_.end()) {
+          tv = withFailures(tv, f->second);
+        }
+        // Of two kind-level implications with this instance, the better evidenced.
+        auto [f, inserted] = context.facts.try_emplace(ground, tv);
+        if (!inserted) {
+          if (!context.instantiations.count(ground) || f->second.count() >= tv.count()) return;
+          f->second = tv;
+        }
+        constexpr std::size_t kShownInstances = 4;  // in proofs: enough to see where it came from
+        why.instances.assign(k.instances.begin(),
+                             k.instances.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                                       k.instances.size(), kShownInstances)));
+        context.instantiations[ground] = std::move(why);
+        instantiated_from_[ground] = k.atom;
+        ++made;
+        return;
+      }
+      for (const auto& [i, wi] : candidates[v]) {
+        if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) continue;
+        chosen.push_back(i);
+        bind(v + 1, w * wi);
+        chosen.pop_back();
+      }
+    };
+    bind(0, 1.0);
+  }
+  return made;
+}
+
+std::size_t KindAbstraction::leaveOutAbsent(const AtomSpace& space,
+                                            const std::vector<Handle>& at_hand,
+                                            const std::string& action_predicate,
+                                            Overlay& context) const {
+  const Handle tries = space.findNode(AtomType::kPredicateNode, action_predicate);
+  if (!tries) return 0;
+  const std::unordered_set<Handle> here(at_hand.begin(), at_hand.end());
+  std::size_t left_out = 0;
+  for (const auto& name : kinds_) {
+    const Handle kind = space.findNode(AtomType::kConceptNode, name);
+    if (!kind) continue;
+    for (Handle is : space.incoming(kind)) {
+      if (space.type(is) != AtomType::kInheritanceLink) continue;
+      const Handle x = space.outgoing(is, 0);
+      if (space.outgoing(is, 1) != kind || here.count(x) || kindOf(space, x) != kind) continue;
+      for (Handle e : space.incoming(x)) {
+        if (space.type(e) != AtomType::kExecutionLink) continue;
+        const Handle t = space.findLink(AtomType::kEvaluationLink, {tries, e});
+        if (t && context.unavailable.insert(t).second) ++left_out;
+      }
+    }
+  }
+  return left_out;
+}
+
+const KindImplication* KindAbstraction::sourceOf(Handle ground) const {
+  auto it = instantiated_from_.find(ground);
+  if (it == instantiated_from_.end()) return nullptr;
+  auto k = by_atom_.find(it->second);
+  return k == by_atom_.end() ? nullptr : &implications_[k->second];
+}
+
+void KindAbstraction::disappointed(Handle ground) {
+  auto it = instantiated_from_.find(ground);
+  if (it == instantiated_from_.end()) return;
+  failures_[it->second] += 1.0;
+  ground_failures_[ground] += 1.0;
+}
+
+}  // namespace fetchworld::agent::pln

@@ -1,0 +1,114 @@
+#pragma once
+// Knowledge about kinds, drawn from knowledge about instances, and applied
+// back to instances never seen before (transfer).
+//
+// An instance is a node with an InheritanceLink to a kind (ball-1 to ball):
+// perception writes those. Each instance implication, e.g.
+//   PredImp(SeqAnd(holding ball-1, near(me, person-1), try drop ball-1), Reward),
+// is generalised by putting a variable in place of each instance, one per
+// instance, typed by its kind:
+//   PredImp(SeqAnd(holding $ball, near(me, $person), try drop $ball), Reward)
+//   for $ball a ball and $person a person,
+// whose truth value pools the evidence of all the instance implications of
+// that form (Formulas.h: generalisation). Its own trials count too: when an
+// application of it is followed and disappoints, that is a failure of the
+// kind-level implication, and of that application (so that, of a can and a
+// stick that both resemble a ball, the other is tried next).
+//
+// Applied to the instances at hand, each variable bound to a distinct
+// instance of the variable's kind or, where there is none, of any kind that
+// inherits from it intensionally (by the kinds' properties:
+// InheritanceLink(ball, round)) at least min_inheritance, the kind-level truth value
+// is discounted by that inheritance (Formulas.h: kindInstantiation) and put
+// in the planner's Overlay, for ground implications that have no evidence of
+// their own: what is known of an instance itself is never overridden by what
+// is known of its kind. Nor is it applied, where instances of one kind at
+// hand are known to lead to different outcomes (a red ball rewarded, a blue
+// one punished), to those instances: the world tells them apart, and the
+// absence of an implication about one of them is experience, not ignorance.
+// The chainer shows such an implication as derived,
+// GeneralisationRule from the instances, then KindInstantiationRule.
+//
+// The kind-level implications live here, not in the AtomSpace: they are
+// re-derived from the instance implications (which are saved), so that there
+// is one source of truth, and a quantified implication in the AtomSpace would
+// be matched by the chainer without regard to kinds.
+
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "agent/atoms/AtomSpace.h"
+#include "agent/pln/Overlay.h"
+
+namespace fetchworld::agent::pln {
+
+struct AbstractionParameters {
+  double generalisation_prior = 1.0;  // the instance-count discount (Formulas.h: generalisation)
+  // An instance of a kind inheriting less than this from a variable's kind is
+  // not bound to it: too little is shared for the evidence to say anything.
+  double min_inheritance = 0.3;
+  // Bindings tried per kind-level implication, at most (the instances at
+  // hand can make many).
+  std::size_t max_bindings = 32;
+};
+
+struct KindImplication {
+  Handle atom;                    // the implication with VariableNodes (in the AtomSpace, no TV)
+  std::vector<Handle> variables;  // in order of first appearance
+  std::vector<Handle> kinds;      // of each variable
+  std::vector<Handle> instances;  // the instance implications of this form
+  TruthValue tv;                  // generalised from them, less its own failures
+  double failures = 0;            // applications followed that disappointed
+};
+
+class KindAbstraction {
+ public:
+  // `kinds`: the kind nodes' names (a node inheriting from one is an instance).
+  explicit KindAbstraction(std::vector<std::string> kinds, AbstractionParameters parameters = {});
+
+  // Re-derives the kind-level implications from the instance implications
+  // with a truth value now in `space`.
+  void update(AtomSpace& space);
+  const std::vector<KindImplication>& implications() const { return implications_; }
+
+  // Puts into `context` the kind-level implications applied to `instances`
+  // (the instance nodes at hand), each ground implication with no evidence
+  // of its own in `space`; `outcomes` (the goal, what is to be avoided) are
+  // what instances of one kind are told apart by (see the top). Returns how many.
+  std::size_t instantiate(AtomSpace& space, const std::vector<Handle>& instances,
+                          const std::vector<Handle>& outcomes, Overlay& context);
+  // Leaves out of `context` the tried actions, (EvaluationLink try X), on the
+  // instances known (from a loaded AtomSpace) that are not at hand. Returns how many.
+  std::size_t leaveOutAbsent(const AtomSpace& space, const std::vector<Handle>& at_hand,
+                             const std::string& action_predicate, Overlay& context) const;
+  // The kind-level implication `ground` was last instantiated from, if any.
+  const KindImplication* sourceOf(Handle ground) const;
+  // An application of a kind-level implication was followed, and its consequent did not come.
+  void disappointed(Handle ground);
+
+  // The kind of an instance node: its latest InheritanceLink to a kind; none when it has none.
+  Handle kindOf(const AtomSpace& space, Handle instance) const;
+  // How much of kind b's properties kind a has (Formulas.h: intensionalInheritance).
+  double inheritance(const AtomSpace& space, Handle a, Handle b) const;
+
+ private:
+  struct Form {
+    Handle atom;  // none when the implication names no instance
+    std::vector<Handle> variables, kinds;
+  };
+  const Form& formOf(AtomSpace& space, Handle implication);
+  bool isKind(const AtomSpace& space, Handle h) const;
+
+  std::unordered_set<std::string> kinds_;
+  AbstractionParameters parameters_;
+  std::unordered_map<Handle, Form> forms_;  // of instance implications, by implication
+  std::vector<KindImplication> implications_;
+  std::unordered_map<Handle, std::size_t> by_atom_;       // kind-level atom -> index
+  std::unordered_map<Handle, double> failures_;           // by kind-level atom, kept across updates
+  std::unordered_map<Handle, Handle> instantiated_from_;  // ground -> kind-level atom
+  std::unordered_map<Handle, double> ground_failures_;    // by application
+};
+
+}  // namespace fetchworld::agent::pln
