@@ -224,6 +224,28 @@ TEST_CASE("deduction chains implications when the node probabilities are known")
   CHECK(proof.rootNode().tv.strength() == Approx(0.6333333333));
 }
 
+TEST_CASE("deduction chains inheritance too, with the same formula") {
+  AtomSpace s;
+  // As an OpenCog user writes it: ball-1 is a ball, a ball is a toy, with node probabilities.
+  readAtomese(s, R"(
+    (ConceptNode "ball-1" (stv 0.5 0.5))
+    (ConceptNode "ball" (stv 0.4 0.5))
+    (ConceptNode "toy" (stv 0.6 0.5))
+    (InheritanceLink (stv 0.6 0.2) (ConceptNode "ball-1") (ConceptNode "ball"))
+    (InheritanceLink (stv 0.7 0.1) (ConceptNode "ball") (ConceptNode "toy")))",
+              "inheritance.scm");
+  const Handle goal =
+      readAtomese(s, R"((InheritanceLink (ConceptNode "ball-1") (ConceptNode "toy")))", "goal")
+          .at(0);
+  BackwardChainer chainer(s);
+  const ProofTree proof = chainer.prove(goal);
+  REQUIRE(proof.found);
+  CHECK(proof.rootNode().rule == pln::Rule::kDeduction);
+  // sAC = sAB sBC + (1 - sAB)(sC - sB sBC) / (1 - sB) = 0.42 + 0.4 (0.6 - 0.28) / 0.6.
+  CHECK(proof.rootNode().tv.strength() == Approx(0.42 + 0.4 * 0.32 / 0.6));
+  CHECK(proof.rootNode().tv.confidence() == Approx(0.9 * 0.1));
+}
+
 TEST_CASE("schematization removes the redundancy of the paper's stage-1 plan") {
   AtomSpace s;
   auto exec = [&](const char* action) {

@@ -363,7 +363,10 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
         addNode(instance, crispUnification(tvOf(l)), Rule::kCrispUnification, {axiomNode(l)});
     tryImplication(node, space_.outgoing(instance, 0), best);
   }
-  if (isImplication(type) && !space_.hasVariables(goal)) tryDeduction(goal, best);
+  // Deduction over implications and over inheritance (ball-1 -> ball -> toy) alike.
+  if ((isImplication(type) || type == AtomType::kInheritanceLink) && !space_.hasVariables(goal)) {
+    tryDeduction(goal, best);
+  }
 
   path_.erase(goal);
   std::erase(cuts_, goal);
