@@ -107,9 +107,11 @@ TEST_CASE(
       h = s.addNode(node_types[rng() % 4], "n \"quoted\" \\ " + std::to_string(rng() % 5000));
     } else {
       std::vector<Handle> out;
-      for (std::size_t k = 0, n = 1 + rng() % 3; k < n; ++k)
-        out.push_back(pool[rng() % pool.size()]);
-      h = s.addLink(link_types[rng() % 5], out);
+      const AtomType type = link_types[rng() % 5];
+      // (An implication has two sides: the reader refuses another arity.)
+      const std::size_t n = type == AtomType::kPredictiveImplicationLink ? 2 : 1 + rng() % 3;
+      for (std::size_t k = 0; k < n; ++k) out.push_back(pool[rng() % pool.size()]);
+      h = s.addLink(type, out);
     }
     if (unit(rng) < 0.7) s.setTruthValue(h, {unit(rng), unit(rng) * 0.99});
     pool.push_back(h);

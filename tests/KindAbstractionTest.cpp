@@ -247,3 +247,79 @@ TEST_CASE("the chainer plans fetch for a new ball and a new person from kind-lev
   BackwardChainer alone(s, options);
   CHECK(!alone.prove(atom(s, kReward)).found);
 }
+
+TEST_CASE("kind-level knowledge in OpenCog's forms is read, and planned with") {
+  AtomSpace s;
+  loadAtomeseFile(s, FETCHWORLD_AGENT_DATA_DIR "/action-axioms.scm");
+  loadAtomeseFile(s, FETCHWORLD_TEST_DATA_DIR "/fetch-kb-opencog.scm");
+  KindAbstraction kinds(kKinds);
+  kinds.update(s);
+  REQUIRE(kinds.implications().size() == 2);
+  CHECK(shorthand(s, kinds.implications()[0].atom) ==
+        "PredImp(try goto $person, near(me, $person))");
+  CHECK(shorthand(s, kinds.implications()[1].atom) ==
+        "Imp(SeqAnd(holding $ball, near(me, $person), try drop $ball), Reward)");
+  CHECK(kinds.implications()[1].tv.strength() == Approx(0.9));
+  ChainerOptions options;
+  options.require_action = true;
+  const Handle ball = s.findNode(AtomType::kConceptNode, "ball-7");
+  const Handle person = s.findNode(AtomType::kConceptNode, "person-7");
+  CHECK(kinds.instantiate(s, {ball, person}, {}, options.context) == 2);
+  BackwardChainer chainer(s, options);
+  const ProofTree proof = chainer.prove(atom(s, kReward));
+  REQUIRE(proof.found);
+  CHECK(schematize(s, proof).toString() == "try goto person-7\ntry drop ball-7\n");
+  // The SetLink is unordered, the AtTimeLink kept as written.
+  CHECK(s.findLink(AtomType::kSetLink, {s.findNode(AtomType::kConceptNode, "red things"),
+                                        s.findNode(AtomType::kConceptNode, "toys")}));
+  CHECK(!s.ofType(AtomType::kAtTimeLink).empty());
+}
+
+TEST_CASE("a kind-level implication written in OpenCog's form reads back the same") {
+  AtomSpace s;
+  readAtomese(s,
+              std::string(kKindProperties) + isA("ball-1", "ball") + isA("person-1", "person") +
+                  predImp(TruthValue::fromCount(0.8, 20),
+                          "(SequentialAndLink " + holding("ball-1") + nearMe("person-1") +
+                              tryAction("drop", "ball-1") + ")",
+                          kReward),
+              "kb");
+  KindAbstraction kinds(kKinds);
+  kinds.update(s);
+  REQUIRE(kinds.implications().size() == 1);
+  const std::string text = KindAbstraction::scopedAtomese(s, kinds.implications().front());
+  INFO(text);
+  CHECK(text.rfind("(PredictiveImplicationScopeLink (stv 0.8 ", 0) == 0);
+  AtomSpace t;
+  readAtomese(t, text, "scoped");
+  KindAbstraction again(kKinds);
+  again.update(t);
+  REQUIRE(again.implications().size() == 1);
+  CHECK(shorthand(t, again.implications().front().atom) ==
+        shorthand(s, kinds.implications().front().atom));
+  CHECK(again.implications().front().tv == kinds.implications().front().tv);
+}
+
+TEST_CASE("the forms that are not supported are refused, naming the form and where") {
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"(TypedVariableLink (VariableNode \"$X\"))",
+       "bad.scm:1:2: TypedVariableLink takes a VariableNode and a TypeNode"},
+      {"(ImplicationScopeLink (VariableList (VariableNode \"$X\")) (ConceptNode \"a\"))",
+       "bad.scm:1:2: ImplicationScopeLink takes variables (a VariableList), then P and Q"},
+      {"(PredictiveImplicationScopeLink (VariableNode \"$X\") (ConceptNode \"a\") (ConceptNode "
+       "\"b\") (ConceptNode \"c\"))",
+       "bad.scm:1:2: PredictiveImplicationScopeLink takes variables (a VariableList), a "
+       "TimeNode lag, then P and Q"},
+      {"(AtTimeLink (ConceptNode \"a\") (ConceptNode \"b\"))",
+       "bad.scm:1:2: AtTimeLink takes a TimeNode, then the atom"},
+      {"  (VariableList (ConceptNode \"a\"))",
+       "bad.scm:1:4: VariableList takes VariableNodes and TypedVariableLinks"},
+      {"(ImplicationLink (ConceptNode \"a\"))", "bad.scm:1:2: ImplicationLink takes two atoms"},
+      {"(LambdaLink (VariableNode \"$X\") (ConceptNode \"a\"))",
+       "bad.scm:1:2: unknown atom type 'LambdaLink'"},
+  };
+  for (const auto& [text, error] : refused) {
+    AtomSpace s;
+    CHECK_THROWS_WITH(readAtomese(s, text, "bad.scm"), error);
+  }
+}

@@ -2,7 +2,9 @@
 // The atom types of the AtomSpace and their Atomese names.
 
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace fetchworld::agent {
 
@@ -13,6 +15,8 @@ enum class AtomType : unsigned char {
   kGroundedSchemaNode,
   kVariableNode,
   kNumberNode,
+  kTypeNode,  // an atom type's name, as in (TypedVariableLink $X (TypeNode "ConceptNode"))
+  kTimeNode,
   // Links
   kEvaluationLink,
   kExecutionLink,
@@ -26,6 +30,15 @@ enum class AtomType : unsigned char {
   kPredictiveImplicationLink,
   kInheritanceLink,
   kMemberLink,
+  kSetLink,
+  kAtTimeLink,
+  // OpenCog's scoped forms: (ImplicationScopeLink VARIABLES P Q) and
+  // (PredictiveImplicationScopeLink VARIABLES LAG P Q), VARIABLES a VariableList of
+  // VariableNodes or TypedVariableLinks (or one of those alone).
+  kVariableList,
+  kTypedVariableLink,
+  kImplicationScopeLink,
+  kPredictiveImplicationScopeLink,
   kCount  // not a type: the number of types
 };
 
@@ -37,10 +50,15 @@ inline bool isLink(AtomType type) {
 }
 // Implication-like links: outgoing = (antecedent, consequent).
 bool isImplication(AtomType type);
-// Links whose outgoing set has no order (OpenCog's UnorderedLink): AndLink, OrLink.
+// Links whose outgoing set has no order (OpenCog's UnorderedLink): AndLink, OrLink, SetLink.
 bool isUnordered(AtomType type);
 // Conjunctions the SimpleAND rule builds.
 bool isConjunction(AtomType type);
+
+// What is wrong with a link of this type and outgoing set in Atomese, or
+// nothing: the forms with a fixed shape (TypedVariableLink, the scope links,
+// AtTimeLink, ...) are checked as they are read.
+std::optional<std::string> formError(AtomType type, const std::vector<AtomType>& outgoing);
 
 // "ConceptNode", "PredictiveImplicationLink", ...
 std::string_view typeName(AtomType type);

@@ -36,9 +36,13 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+}  // namespace
+
 std::string tvText(const TruthValue& tv) {
   return "(stv " + number(tv.strength()) + " " + number(tv.confidence()) + ")";
 }
+
+namespace {
 
 void write(const AtomSpace& space, Handle h, int indent, std::string& out) {
   const TruthValue& tv = space.truthValue(h);
@@ -236,6 +240,9 @@ class Parser {
       if (outgoing.empty()) {
         throw AtomeseError(source_, line, column, "a link needs at least one outgoing atom");
       }
+      std::vector<AtomType> types;
+      for (Handle o : outgoing) types.push_back(space_.type(o));
+      if (auto error = formError(*type, types)) throw AtomeseError(source_, line, column, *error);
       h = space_.addLink(*type, std::move(outgoing));
     }
     if (tv) space_.setTruthValue(h, *tv);

@@ -29,6 +29,9 @@ class AtomeseError : public std::runtime_error {
   int line_, column_;
 };
 
+// "(stv s c)", each number the shortest text that reads back the same.
+std::string tvText(const TruthValue& tv);
+
 // One atom with its subatoms, on one line when `indent` < 0, else pretty-printed.
 std::string toAtomese(const AtomSpace& space, Handle h, int indent = -1);
 

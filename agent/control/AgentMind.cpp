@@ -473,6 +473,10 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
       if (k.failures > 0) out << ", " << k.failures << " failed applications";
       out << "\n";
     }
+    out << "\nThe same in OpenCog's form:\n";
+    for (const auto& k : kinds_.implications()) {
+      out << pln::KindAbstraction::scopedAtomese(space_, k);
+    }
   }
   if (!disappointment_totals_.empty()) {
     out << "\nFollowed, and the consequent did not come (times):\n";

@@ -124,8 +124,10 @@ std::size_t BackwardChainer::axiomNode(Handle atom) {
       const auto& d = derived->second;
       std::vector<std::size_t> instances;
       for (Handle i : d.instances) instances.push_back(axiomNode(i));
+      // (Stated, not generalised here: an axiom.)
+      const Rule from = instances.empty() ? Rule::kAxiom : Rule::kGeneralisation;
       std::vector<std::size_t> premises = {
-          addNode(d.kind_level, d.kind_tv, Rule::kGeneralisation, std::move(instances))};
+          addNode(d.kind_level, d.kind_tv, from, std::move(instances))};
       for (Handle m : d.memberships) premises.push_back(axiomNode(m));
       const std::size_t node = addNode(atom, tv, Rule::kKindInstantiation, std::move(premises));
       axiom_nodes_[atom] = node;  // (the map may have grown: `it` is stale)

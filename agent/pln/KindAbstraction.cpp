@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <functional>
+#include <sstream>
 
+#include "agent/atoms/Atomese.h"
 #include "agent/pln/Formulas.h"
 
 namespace fetchworld::agent::pln {
@@ -110,13 +112,99 @@ void KindAbstraction::update(AtomSpace& space) {
     }
   }
   for (std::size_t i = 0; i < implications_.size(); ++i) {
-    KindImplication& k = implications_[i];
-    k.tv = generalisation(evidence[i], parameters_.generalisation_prior);
+    implications_[i].tv = generalisation(evidence[i], parameters_.generalisation_prior);
+  }
+  // Kind-level knowledge as OpenCog writes it, revised with what was derived.
+  for (AtomType type :
+       {AtomType::kPredictiveImplicationScopeLink, AtomType::kImplicationScopeLink}) {
+    const std::size_t count = space.ofType(type).size();
+    for (std::size_t i = 0; i < count; ++i) {
+      const Handle h = space.ofType(type)[i];
+      if (space.truthValue(h).isUnknown()) continue;
+      KindImplication stated;
+      if (!readScoped(space, h, stated)) continue;
+      auto [it, inserted] = by_atom_.try_emplace(stated.atom, implications_.size());
+      if (inserted) {
+        implications_.push_back(std::move(stated));
+      } else {
+        auto& k = implications_[it->second];
+        k.tv = revision(k.tv, stated.tv);
+      }
+    }
+  }
+  for (KindImplication& k : implications_) {
     if (auto f = failures_.find(k.atom); f != failures_.end()) {
       k.failures = f->second;
       k.tv = withFailures(k.tv, k.failures);
     }
   }
+}
+
+bool KindAbstraction::readScoped(AtomSpace& space, Handle scope, KindImplication& out) const {
+  const auto& o = space.outgoing(scope);
+  std::vector<Handle> variables;
+  const Handle declared = o.front();
+  const auto declare = [&](Handle d) {
+    if (space.type(d) == AtomType::kVariableNode) {
+      variables.push_back(d);
+      return true;
+    }
+    // Typed: only instances, ConceptNodes, are bound to kinds.
+    if (space.type(d) != AtomType::kTypedVariableLink ||
+        space.name(space.outgoing(d, 1)) != "ConceptNode") {
+      return false;
+    }
+    variables.push_back(space.outgoing(d, 0));
+    return true;
+  };
+  if (space.type(declared) == AtomType::kVariableList) {
+    for (Handle d : space.outgoing(declared)) {
+      if (!declare(d)) return false;
+    }
+  } else if (!declare(declared)) {
+    return false;
+  }
+  // P is an AndLink of an InheritanceLink to a kind for each variable and the rest.
+  const Handle p = o[o.size() - 2], q = o.back();
+  if (space.type(p) != AtomType::kAndLink) return false;
+  std::vector<Handle> kinds(variables.size()), rest;
+  for (Handle c : space.outgoing(p)) {
+    const auto& io = space.outgoing(c);
+    const auto v = std::find(variables.begin(), variables.end(),
+                             space.type(c) == AtomType::kInheritanceLink ? io[0] : Handle());
+    if (v != variables.end() && isKind(space, io[1])) {
+      kinds[static_cast<std::size_t>(v - variables.begin())] = io[1];
+    } else {
+      rest.push_back(c);
+    }
+  }
+  if (rest.empty() || std::find(kinds.begin(), kinds.end(), Handle()) != kinds.end()) return false;
+  const Handle body = rest.size() == 1 ? rest.front() : space.addLink(AtomType::kAndLink, rest);
+  const AtomType type = space.type(scope) == AtomType::kImplicationScopeLink
+                            ? AtomType::kImplicationLink
+                            : AtomType::kPredictiveImplicationLink;
+  out = {space.addLink(type, {body, q}), variables, kinds, {}, space.truthValue(scope), 0};
+  return true;
+}
+
+std::string KindAbstraction::scopedAtomese(const AtomSpace& space, const KindImplication& k) {
+  const bool predictive = space.type(k.atom) == AtomType::kPredictiveImplicationLink;
+  std::ostringstream out;
+  out << (predictive ? "(PredictiveImplicationScopeLink " : "(ImplicationScopeLink ")
+      << tvText(k.tv) << "\n  (VariableList";
+  for (Handle v : k.variables) {
+    out << " (TypedVariableLink " << toAtomese(space, v) << " (TypeNode \"ConceptNode\"))";
+  }
+  out << ")\n";
+  if (predictive) out << "  (TimeNode \"0\")\n";
+  out << "  (AndLink";
+  for (std::size_t i = 0; i < k.variables.size(); ++i) {
+    out << "\n    (InheritanceLink " << toAtomese(space, k.variables[i]) << " "
+        << toAtomese(space, k.kinds[i]) << ")";
+  }
+  out << "\n    " << toAtomese(space, space.outgoing(k.atom, 0)) << ")\n  "
+      << toAtomese(space, space.outgoing(k.atom, 1)) << ")\n";
+  return out.str();
 }
 
 std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Handle>& instances,

@@ -22,7 +22,9 @@
 // is discounted by that inheritance (Formulas.h: kindInstantiation) and put
 // in the planner's Overlay, for ground implications that have no evidence of
 // their own: what is known of an instance itself is never overridden by what
-// is known of its kind. Nor is it applied, where instances of one kind at
+// is known of its kind. (Kind-level knowledge written in OpenCog's form,
+// ImplicationScopeLink, is read too, and revised with what was derived: see
+// scopedAtomese.) Nor is it applied, where instances of one kind at
 // hand are known to lead to different outcomes (a red ball rewarded, a blue
 // one punished), to those instances: the world tells them apart, and the
 // absence of an implication about one of them is experience, not ignorance.
@@ -88,6 +90,18 @@ class KindAbstraction {
   // An application of a kind-level implication was followed, and its consequent did not come.
   void disappointed(Handle ground);
 
+  // A kind-level implication in OpenCog's form:
+  //   (PredictiveImplicationScopeLink (stv s c)
+  //     (VariableList (TypedVariableLink (VariableNode "$ball") (TypeNode "ConceptNode")) ...)
+  //     (TimeNode "0")
+  //     (AndLink (InheritanceLink (VariableNode "$ball") (ConceptNode "ball")) ... P)
+  //     Q)
+  // (ImplicationScopeLink, without the lag, for an ImplicationLink). The lag is
+  // written 0 and not read: a PredictiveImplication here weighs the wait
+  // (TemporalFormulas.h) rather than naming one. update() reads this form back
+  // from the AtomSpace, as knowledge stated by whoever wrote it.
+  static std::string scopedAtomese(const AtomSpace& space, const KindImplication& k);
+
   // The kind of an instance node: its latest InheritanceLink to a kind; none when it has none.
   Handle kindOf(const AtomSpace& space, Handle instance) const;
   // How much of kind b's properties kind a has (Formulas.h: intensionalInheritance).
@@ -100,6 +114,9 @@ class KindAbstraction {
   };
   const Form& formOf(AtomSpace& space, Handle implication);
   bool isKind(const AtomSpace& space, Handle h) const;
+  // `scope` as a kind-level implication: false when it is not one (a variable
+  // without an InheritanceLink to a kind in P, or typed otherwise than ConceptNode).
+  bool readScoped(AtomSpace& space, Handle scope, KindImplication& out) const;
 
   std::unordered_set<std::string> kinds_;
   AbstractionParameters parameters_;
