@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <sstream>
 
 #include "agent/atoms/Atomese.h"
@@ -260,6 +261,8 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
   for (std::size_t i = 0; i < at.size(); ++i) {
     if (!leads_to[i].empty() && told_apart.count(at[i].kind)) experienced.insert(at[i].node);
   }
+  // How much each kind at hand inherits from each variable's kind, once a call.
+  std::map<std::pair<Handle, Handle>, double> inherits;
   std::size_t made = 0;
   for (const KindImplication& k : implications_) {
     if (k.tv.isUnknown()) continue;
@@ -274,7 +277,9 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
           std::any_of(at.begin(), at.end(), [&](const At& x) { return x.kind == k.kinds[v]; });
       for (std::size_t i = 0; i < at.size(); ++i) {
         if (experienced.count(at[i].node) || (own_kind && at[i].kind != k.kinds[v])) continue;
-        const double w = inheritance(space, at[i].kind, k.kinds[v]);
+        auto [known, fresh] = inherits.try_emplace({at[i].kind, k.kinds[v]}, 0.0);
+        if (fresh) known->second = inheritance(space, at[i].kind, k.kinds[v]);
+        const double w = known->second;
         if (w >= parameters_.min_inheritance) candidates[v].push_back({i, w});
       }
       none = candidates[v].empty();
@@ -287,13 +292,22 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       if (bindings >= parameters_.max_bindings) return;
       if (v == k.variables.size()) {
         ++bindings;
-        std::unordered_map<Handle, Handle> map;
         Overlay::Instantiation why{k.atom, k.tv, {}, {}};
+        std::vector<Handle> key = {k.atom};
         for (std::size_t j = 0; j < chosen.size(); ++j) {
-          map.emplace(k.variables[j], at[chosen[j]].node);
+          key.push_back(at[chosen[j]].node);
           why.memberships.push_back(at[chosen[j]].membership);
         }
-        const Handle ground = replaced(space, k.atom, map);
+        // The same binding gives the same atom: built once, not every planning.
+        auto [cached, fresh] = grounds_.try_emplace(std::move(key), Handle());
+        if (fresh) {
+          std::unordered_map<Handle, Handle> map;
+          for (std::size_t j = 0; j < chosen.size(); ++j) {
+            map.emplace(k.variables[j], at[chosen[j]].node);
+          }
+          cached->second = replaced(space, k.atom, map);
+        }
+        const Handle ground = cached->second;
         // What is known of these instances themselves is not overridden.
         if (!space.truthValue(ground).isUnknown()) return;
         TruthValue tv = kindInstantiation(k.tv, w);

@@ -36,6 +36,7 @@
 // is one source of truth, and a quantified implication in the AtomSpace would
 // be matched by the chainer without regard to kinds.
 
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -126,6 +127,7 @@ class KindAbstraction {
   std::unordered_map<Handle, double> failures_;           // by kind-level atom, kept across updates
   std::unordered_map<Handle, Handle> instantiated_from_;  // ground -> kind-level atom
   std::unordered_map<Handle, double> ground_failures_;    // by application
+  std::map<std::vector<Handle>, Handle> grounds_;  // (kind-level atom, instances...) -> ground
 };
 
 }  // namespace fetchworld::agent::pln
