@@ -70,6 +70,14 @@ std::string predImp(const TruthValue& tv, const std::string& a, const std::strin
   return s.str();
 }
 
+// PredImp(SeqAnd(holding ball-1, near(me, person-1), try drop ball-1), Reward) <0.8, n 20>.
+std::string fetchRewarded() {
+  return predImp(TruthValue::fromCount(0.8, 20),
+                 "(SequentialAndLink " + holding("ball-1") + nearMe("person-1") +
+                     tryAction("drop", "ball-1") + ")",
+                 kReward);
+}
+
 Handle atom(AtomSpace& s, const std::string& text) {
   return readAtomese(s, text, "test").at(0);
 }
@@ -208,10 +216,7 @@ TEST_CASE("the chainer plans fetch for a new ball and a new person from kind-lev
           predImp(seen,
                   "(SequentialAndLink " + holding("ball-1") + tryAction("goto", "person-1") + ")",
                   holding("ball-1")) +
-          predImp(TruthValue::fromCount(0.8, 20),
-                  "(SequentialAndLink " + holding("ball-1") + nearMe("person-1") +
-                      tryAction("drop", "ball-1") + ")",
-                  kReward),
+          fetchRewarded(),
       "kb");
   KindAbstraction kinds(kKinds);
   kinds.update(s);
@@ -279,10 +284,7 @@ TEST_CASE("a kind-level implication written in OpenCog's form reads back the sam
   AtomSpace s;
   readAtomese(s,
               std::string(kKindProperties) + isA("ball-1", "ball") + isA("person-1", "person") +
-                  predImp(TruthValue::fromCount(0.8, 20),
-                          "(SequentialAndLink " + holding("ball-1") + nearMe("person-1") +
-                              tryAction("drop", "ball-1") + ")",
-                          kReward),
+                  fetchRewarded(),
               "kb");
   KindAbstraction kinds(kKinds);
   kinds.update(s);
