@@ -7,11 +7,13 @@
 
 #include "agent/atoms/Atomese.h"
 #include "agent/pln/Formulas.h"
+#include "agent/pln/Unifier.h"
 
 namespace fetchworld::agent::pln {
 namespace {
 
-// `h` with each atom of `map` replaced by its value, added to the space.
+// `h` with each atom of `map` replaced by its value, added to the space: the
+// instances by variables (substitute() goes the other way, variables by values).
 Handle replaced(AtomSpace& space, Handle h, const std::unordered_map<Handle, Handle>& map) {
   if (auto it = map.find(h); it != map.end()) return it->second;
   if (space.isNode(h)) return h;
@@ -301,11 +303,11 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
         // The same binding gives the same atom: built once, not every planning.
         auto [cached, fresh] = grounds_.try_emplace(std::move(key), Handle());
         if (fresh) {
-          std::unordered_map<Handle, Handle> map;
+          Bindings values;
           for (std::size_t j = 0; j < chosen.size(); ++j) {
-            map.emplace(k.variables[j], at[chosen[j]].node);
+            values.emplace(k.variables[j], at[chosen[j]].node);
           }
-          cached->second = replaced(space, k.atom, map);
+          cached->second = substitute(space, k.atom, values);
         }
         const Handle ground = cached->second;
         // What is known of these instances themselves is not overridden.
