@@ -21,7 +21,7 @@ fetchworld_agent_layer(events
   DEPENDS fetchworld_agent_atoms)
 fetchworld_agent_layer(perception
   SOURCES perception/Prototypes.cpp perception/ObjectRecognizer.cpp
-          perception/PerceptualPredicates.cpp
+          perception/PerceptualPredicates.cpp perception/ObjectSearch.cpp
   DEPENDS fetchworld_agent_events)
 fetchworld_agent_layer(mining
   SOURCES mining/MinerOptions.cpp mining/SchematicMiner.cpp

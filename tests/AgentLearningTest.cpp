@@ -78,10 +78,11 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
     }
   }
   INFO("learned about holding:\n" << learned);
-  // Measured for seed 1: 0.21 alone, 0.52 near the ball ('near', 1.2 m, is not
-  // always within reach, 0.8 m).
+  // Measured for seed 1: 0.51 alone, 0.68 near the ball ('near', 1.2 m, is not
+  // always within reach, 0.8 m; a goto to the ball not in view looks for it,
+  // so that lifts alone come near it more often than they did, 0.21).
   CHECK(lift_alone >= 0);
-  CHECK(lift_in_context > lift_alone + 0.2);
+  CHECK(lift_in_context > lift_alone + 0.1);
   CHECK(holding_to_reward);
   std::ifstream in(explain);
   std::stringstream text;

@@ -38,6 +38,7 @@ add_executable(fetchworld_tests
   AtomSpaceTest.cpp
   BackwardChainerTest.cpp
   KindAbstractionTest.cpp
+  ObjectSearchTest.cpp
   RecognitionTest.cpp
   EventStoreTest.cpp
   SchematicMinerTest.cpp

@@ -1,6 +1,7 @@
 #include "agent/control/AgentMind.h"
 
 #include <algorithm>
+#include <cassert>
 #include <ostream>
 #include <sstream>
 
@@ -13,6 +14,13 @@
 #include "common/WireGeometry.h"
 
 namespace fetchworld::agent {
+namespace {
+
+// m/s: an object seen faster than this moves (it catches attention).
+constexpr double kMovingSpeed = 0.3;
+
+}  // namespace
+
 AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
     : config_(std::move(config)),
       rng_(seed),
@@ -248,19 +256,15 @@ std::optional<Intent> AgentMind::exploratoryIntent(
 
 std::optional<Intent> AgentMind::next(double now) {
   if (running_) {
-    // A goto follows its moving target.
+    // A goto follows its moving target; one searched for, once it is in view again.
     if (!running_->object.empty()) {
       const PerceivedObject* target = objects_.find(running_->object);
-      if (target && (target->position - running_->sent_at).norm() > 0.5) {
-        const ActionDefinition* go = nullptr;
-        for (const auto& a : config_.actions) {
-          if (a.command == "goto") go = &a;
-        }
-        if (!go) return std::nullopt;
-        auto intent = intentFor(*go, target);
-        if (intent) intent->continues = true;
-        return intent;
+      if (!target) return std::nullopt;
+      if (search_.searching(target->name)) {
+        if (!target->visible) return std::nullopt;
+        search_.end();
       }
+      if ((target->position - running_->sent_at).norm() > 0.5) return gotoOn(target->position);
     }
     return std::nullopt;
   }
@@ -288,11 +292,48 @@ std::optional<Intent> AgentMind::next(double now) {
   return explore(now);
 }
 
+std::optional<Intent> AgentMind::gotoOn(const Eigen::Vector3d& point) {
+  assert(running_);
+  const ActionDefinition* go = nullptr;
+  for (const auto& a : config_.actions) {
+    if (a.command == "goto") go = &a;
+  }
+  if (!go) return std::nullopt;
+  auto command = actionCommand(*go, point, rng_);
+  if (!command) return std::nullopt;
+  Intent intent;
+  intent.command = std::move(*command);
+  intent.execution = running_->execution;
+  intent.continues = true;
+  return intent;
+}
+
+AgentMind::SearchStep AgentMind::searchOn(const wire::ActionStatus& status) {
+  const PerceivedObject* target =
+      running_->object.empty() ? nullptr : objects_.find(running_->object);
+  if (!target || target == objects_.held()) return {};
+  const bool searching = search_.searching(target->name);
+  // A goto that failed on its own way fails as before; a search's leg that
+  // was blocked goes on to the next place.
+  if (status.state() != wire::ACTION_DONE && !searching) return {};
+  if (target->visible) {
+    if (!searching) return {};
+    search_.end();
+    return {gotoOn(target->position), false};
+  }
+  const auto point = search_.next(*target, objects_.objects(), objects_.held(), self_);
+  if (!point) return {std::nullopt, true};
+  FW_LOG(kDebug, "agent") << "t=" << status.time() << " looking for " << target->name << " behind "
+                          << search_.hider() << " at " << point->transpose();
+  return {gotoOn(*point), false};
+}
+
 std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
   const double now = p.time();
   objects_.update(p);
+  self_ = toEigen(p.self().position());
   for (const auto* o : objects_.visible()) {
-    if (o->velocity.norm() > 0.3 && o != objects_.held()) noticed(o->name);
+    if (o->velocity.norm() > kMovingSpeed && o != objects_.held()) noticed(o->name);
   }
   for (const auto& h : p.heard()) {
     // The sound's source: the remembered object nearest to where it came from.
@@ -313,14 +354,20 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
   miner_.advance(now);
   events_.forget(now);
   bool finished = false;
+  std::optional<Intent> search_leg;
   for (const auto& s : p.statuses()) {
     if (!running_ || s.request_id() != running_->request_id || s.state() == wire::ACTION_STARTED) {
+      continue;
+    }
+    SearchStep search = searchOn(s);
+    if (search.leg) {
+      search_leg = std::move(search.leg);
       continue;
     }
     const Running done = *running_;
     running_.reset();
     finished = true;
-    if (s.state() == wire::ACTION_DONE) {
+    if (s.state() == wire::ACTION_DONE && !search.not_found) {
       if (done.from_plan && !plan_.steps.empty()) {
         plan_.steps.erase(plan_.steps.begin());
         if (plan_.steps.empty()) awaitGoal(now);
@@ -338,6 +385,7 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
     running_.reset();
     finished = true;
   }
+  if (search_leg && running_) return search_leg;
   // A reaction time of one frame: what an action brought about is perceived
   // before the next action starts, so that it is not taken for the next one's.
   if (finished) return std::nullopt;
@@ -434,6 +482,7 @@ void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time
     predicates_.actionContinued(running_->request_id, request_id);
     r.from_plan = running_->from_plan;
   } else {
+    search_.end();
     predicates_.actionSent(request_id, intent.execution, time);
     r.from_plan = !plan_.steps.empty();
   }

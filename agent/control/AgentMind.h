@@ -20,6 +20,7 @@
 #include "agent/events/EventStore.h"
 #include "agent/mining/SchematicMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
+#include "agent/perception/ObjectSearch.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "agent/pln/BackwardChainer.h"
 #include "agent/pln/KindAbstraction.h"
@@ -72,6 +73,15 @@ class AgentMind {
   Handle executionLink(const std::string& action, const std::vector<std::string>& arguments);
   std::optional<Intent> intentFor(const ActionDefinition& action, const PerceivedObject* object);
   std::optional<Intent> explore(double now);
+  // The running goto, on to another point (its target moved, or is searched for).
+  std::optional<Intent> gotoOn(const Eigen::Vector3d& point);
+  // What a status of the running goto means for its search: go on to the
+  // next place, fail (nowhere left to look), or nothing (as usual).
+  struct SearchStep {
+    std::optional<Intent> leg;
+    bool not_found = false;
+  };
+  SearchStep searchOn(const wire::ActionStatus& status);
   // One random applicable action, aimed as exploration aims.
   std::optional<Intent> exploratoryIntent(const std::vector<const ActionDefinition*>& applicable,
                                           const std::vector<const PerceivedObject*>& candidates);
@@ -151,6 +161,9 @@ class AgentMind {
   Handle planImplication() const;
   void disappointed(Handle implication, double now, const char* why);
   bool running_failed_ = false;
+  // A goto's target that was not where it was believed, being looked for.
+  ObjectSearch search_;
+  Eigen::Vector3d self_ = Eigen::Vector3d::Zero();  // the avatar's position, latest percept
   // Objects that caught attention (moved, or were where a sound came from), latest last.
   std::vector<std::string> salient_;
   void noticed(const std::string& name);

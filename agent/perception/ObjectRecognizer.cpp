@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "common/Log.h"
+#include "common/WireGeometry.h"
 
 namespace fetchworld::agent {
 
@@ -166,6 +167,7 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
       o.features = s.features;
     }
     o.last_seen = now;
+    o.seen_from = toEigen(percept.self().position());
     o.visible = true;
     ++o.frames_seen;
   }

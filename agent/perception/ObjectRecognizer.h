@@ -33,7 +33,8 @@ struct PerceivedObject {
   ShapeFeatures features;
   double first_seen = 0;
   double last_seen = 0;
-  bool visible = false;  // seen in the latest frame
+  Eigen::Vector3d seen_from = Eigen::Vector3d::Zero();  // where the agent was at the last sighting
+  bool visible = false;                                 // seen in the latest frame
   int frames_seen = 0;
 };
 
