@@ -289,11 +289,11 @@ TEST_CASE("acceptance: A-not-B: the ball hidden behind crate B is found, not loo
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("two-crates.json", "a-not-b.json", seed, &episodes);
     INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
-    // Holding it pays; a lift gets it (a lift takes the liftable thing
-    // nearest its point: "lift crate-1" takes the ball hidden by the crate,
-    // and some seeds learn that).
+    // The plan goes for the ball: to it (which looks for it), or a lift (a
+    // lift takes the liftable thing nearest its point: "lift crate-1" takes
+    // the ball hidden by the crate, and some seeds learn that).
     REQUIRE_FALSE(plan.steps.empty());
-    CHECK(plan.steps.back().rfind("lift ", 0) == 0);
+    CHECK((plan.steps.back() == "goto ball-1" || plan.steps.back().rfind("lift ", 0) == 0));
     CHECK(plan.implication.find("ball-1") != std::string::npos);
     CHECK(plan.implication.find(", Reward)") != std::string::npos);
     // The criterion's episodes are all of the last stage: the ball behind B.

@@ -292,6 +292,23 @@ TEST_CASE("perceptual predicates turn frames into events on the timeline") {
   REQUIRE(world.drop(dog, 10).accepted());
   tick();
   CHECK_FALSE(events.isOpen(predicates.evaluation("holding", {ball_node})));
+  // The word heard last holds, as a state, until another word is heard.
+  const Handle told_fetch = predicates.evaluation("Told", {predicates.objectNode("fetch")});
+  CHECK(events.isOpen(told_fetch));
+  for (int i = 0; i < 20; ++i) tick();
+  CHECK(events.isOpen(told_fetch));
+  world.say(teacher, "sit", 11);
+  tick();
+  CHECK_FALSE(events.isOpen(told_fetch));
+  const Handle told_sit = predicates.evaluation("Told", {predicates.objectNode("sit")});
+  CHECK(events.isOpen(told_sit));
+  // ...or until the episode is over.
+  world.advancePercept();
+  wire::Percept reset = frame(world, builder, dog);
+  reset.set_episode_reset(true);
+  recognizer.update(reset);
+  predicates.update(reset, recognizer);
+  CHECK_FALSE(events.isOpen(told_sit));
 }
 
 TEST_CASE("predicate files with mistakes name the file and the field") {

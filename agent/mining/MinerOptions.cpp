@@ -26,6 +26,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
                "base_sample_period",
                "max_patterns",
                "min_improvement",
+               "max_precondition_share",
                "evidence_half_life",
                "latency"});
   MinerOptions o;
@@ -65,6 +66,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   o.min_z = r.number("min_z", o.min_z);
   o.min_lift = r.number("min_lift", o.min_lift);
   o.min_improvement = r.number("min_improvement", o.min_improvement);
+  o.max_precondition_share = positive("max_precondition_share", o.max_precondition_share);
   o.evidence_half_life = r.number("evidence_half_life", o.evidence_half_life);
   o.latency = r.number("latency", o.latency);
   if (o.latency < 0) r.fail("latency", "expected a number of at least 0");

@@ -348,6 +348,16 @@ void SchematicMiner::propose(Handle target, double start) {
   replay(created, target);
 }
 
+double SchematicMiner::holdingShare(Handle element, double span) const {
+  const EventSummary& s = events_.summary(element);
+  double held = s.duration;
+  // The open event counts up to now.
+  if (const Event* e = events_.latest(element); e && e->open) {
+    held += events_.lastTime() - e->start;
+  }
+  return std::min(1.0, held / span);
+}
+
 void SchematicMiner::evaluate(Pattern& p) {
   if (p.resolved == 0 || p.rejected) return;
   const double strength = p.weight_sum / static_cast<double>(p.resolved);
@@ -381,9 +391,13 @@ void SchematicMiner::evaluate(Pattern& p) {
         rest_occurrences = static_cast<double>(part.occurrences);
         // Without this element it predicts as well: the element adds nothing;
         // unless the rest was never seen without it (a precondition, as far
-        // as experience goes: an object is only ever dropped while held).
-        if (static_cast<int>(part.resolved) >= options_.min_count &&
-            part.occurrences > p.occurrences &&
+        // as experience goes: an object is only ever dropped while held). An
+        // element that holds nearly all the time (the word of a teacher who
+        // says one word) is no precondition: the rest is seldom without it by chance.
+        const bool precondition =
+            part.occurrences <= p.occurrences &&
+            holdingShare(p.elements[i], span) <= options_.max_precondition_share;
+        if (static_cast<int>(part.resolved) >= options_.min_count && !precondition &&
             strength - part.weight_sum / static_cast<double>(part.resolved) <
                 options_.min_improvement) {
           p.redundant = true;

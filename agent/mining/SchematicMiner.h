@@ -120,6 +120,8 @@ class SchematicMiner {
   // cutOff for every pattern that awaits its target.
   void cutOffPending(double action_end);
   void evaluate(Pattern& p);
+  // The share of `span` seconds in which `element` (a state) held.
+  double holdingShare(Handle element, double span) const;
   void propose(Handle target, double start);
   // A new pattern, or null when it is known already or the cap is reached.
   Pattern* create(std::vector<Handle> elements, Handle target);

@@ -17,6 +17,7 @@ constexpr SourceName kSources[] = {
     {"holding", PredicateSource::kHolding},
     {"moving", PredicateSource::kMoving},
     {"heard", PredicateSource::kHeard},
+    {"heard_last", PredicateSource::kHeardLast},
     {"reward", PredicateSource::kReward},
     {"punishment", PredicateSource::kPunishment},
     {"action_tried", PredicateSource::kActionTried},
@@ -137,6 +138,15 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kHeard)) {
     for (const auto& h : p.heard()) events_.instant(evaluation(d->name, {objectNode(h.text())}), t);
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kHeardLast)) {
+    // What was said stays the context of what follows, as a command does,
+    // until something else is said or the episode is over.
+    if (p.episode_reset()) last_heard_ = Handle();
+    for (const auto& h : p.heard()) last_heard_ = evaluation(d->name, {objectNode(h.text())});
+    std::unordered_set<Handle> now;
+    if (last_heard_) now.insert(last_heard_);
+    settle(PredicateSource::kHeardLast, now, t);
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kReward)) {
     for (const auto& r : p.rewards()) {

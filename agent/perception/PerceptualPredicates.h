@@ -1,8 +1,8 @@
 #pragma once
 // Perceptual predicates (section 4 of the paper), declared in a data file and
 // evaluated each frame into events on the timeline: near(me, X), holding(X),
-// moving(X) and running actions are persistent; speech, reward, tried and
-// finished actions are instantaneous. The names come from the data file; the
+// moving(X), the word heard last and running actions are persistent; speech,
+// reward, tried and finished actions are instantaneous. The names come from the data file; the
 // code only knows the kinds of sensor that ground them.
 
 #include <cstdint>
@@ -23,6 +23,7 @@ enum class PredicateSource {
   kHolding,        // persistent: the object at the hand while holding
   kMoving,         // persistent: an object faster than `speed`
   kHeard,          // instantaneous: a word heard
+  kHeardLast,      // persistent: the word heard last, until another or a new episode
   kReward,         // instantaneous: a reward percept of positive value
   kPunishment,     // instantaneous: a reward percept of negative value
   kActionTried,    // instantaneous: an action was sent
@@ -74,6 +75,7 @@ class PredicateEvaluator {
   EventStore& events_;
   Handle self_;
   std::unordered_map<int, std::unordered_set<Handle>> true_;  // by source
+  Handle last_heard_;                                         // of kHeardLast, while it holds
   struct Sent {
     Handle execution;
     Handle running;  // the open action_running event's atom, if that predicate exists
