@@ -168,53 +168,50 @@ TEST_CASE("a condition the action was never seen without is kept") {
   CHECK(full->surviving);
 }
 
+// Six episodes of a teacher who says one word at the start of each: it holds
+// throughout, and a drop near T is rewarded. The patterns with and without
+// the word, mined with `o`.
+struct OneWordTeacher {
+  Timeline w;
+  const MinedPattern* with = nullptr;
+  const MinedPattern* without = nullptr;
+
+  explicit OneWordTeacher(MinerOptions o) : w(std::move(o)) {
+    const Handle told = w.state("Told", "fetch"), near = w.state("near", "T");
+    const Handle drop = w.tryOf("drop", "X");
+    const Handle reward = w.reward();
+    double t = 0;
+    for (int i = 0; i < 6; ++i, t += 30) {
+      w.begin(told, t);
+      w.begin(near, t + 1);
+      w.act(drop, t + 2);
+      w.instant(reward, t + 2.2);
+      w.end(near, t + 5);
+      w.end(told, t + 29.9);
+    }
+    w.miner.advance(t + 1);
+    with = w.pattern({told, near, drop}, reward);
+    without = w.pattern({near, drop}, reward);
+  }
+};
+
 TEST_CASE("a state that holds nearly all the time is no precondition: it adds nothing") {
   MinerOptions o = schematic();
   o.antecedents = {"try", "holding", "near", "Told"};
-  Timeline w(o);
-  // A teacher who says one word at the start of every episode: it holds throughout.
-  const Handle told = w.state("Told", "fetch"), near = w.state("near", "T");
-  const Handle drop = w.tryOf("drop", "X");
-  const Handle reward = w.reward();
-  double t = 0;
-  for (int i = 0; i < 6; ++i, t += 30) {
-    w.begin(told, t);
-    w.begin(near, t + 1);
-    w.act(drop, t + 2);
-    w.instant(reward, t + 2.2);
-    w.end(near, t + 5);
-    w.end(told, t + 29.9);
-  }
-  w.miner.advance(t + 1);
-  INFO(w.implications());
-  const MinedPattern* with = w.pattern({told, near, drop}, reward);
-  const MinedPattern* without = w.pattern({near, drop}, reward);
-  REQUIRE(with);
-  REQUIRE(without);
-  CHECK(without->surviving);
+  OneWordTeacher one(o);
+  INFO(one.w.implications());
+  REQUIRE(one.with);
+  REQUIRE(one.without);
+  CHECK(one.without->surviving);
   // The rest was never seen without the word, but the word always held:
   // the longer pattern says nothing more and is not written.
-  CHECK(with->redundant);
-  CHECK_FALSE(with->surviving);
+  CHECK(one.with->redundant);
+  CHECK_FALSE(one.with->surviving);
   // With a share above 1, the word counts as a precondition again.
   o.max_precondition_share = 1.5;
-  Timeline again(o);
-  const Handle told2 = again.state("Told", "fetch"), near2 = again.state("near", "T");
-  const Handle drop2 = again.tryOf("drop", "X");
-  const Handle reward2 = again.reward();
-  t = 0;
-  for (int i = 0; i < 6; ++i, t += 30) {
-    again.begin(told2, t);
-    again.begin(near2, t + 1);
-    again.act(drop2, t + 2);
-    again.instant(reward2, t + 2.2);
-    again.end(near2, t + 5);
-    again.end(told2, t + 29.9);
-  }
-  again.miner.advance(t + 1);
-  const MinedPattern* kept = again.pattern({told2, near2, drop2}, reward2);
-  REQUIRE(kept);
-  CHECK_FALSE(kept->redundant);
+  OneWordTeacher again(o);
+  REQUIRE(again.with);
+  CHECK_FALSE(again.with->redundant);
 }
 
 TEST_CASE("what an action leaves as it was is learned") {
