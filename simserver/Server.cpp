@@ -17,6 +17,8 @@ namespace {
 // How long observers' percepts wait after the controllers': an agent's reply
 // to its percept then goes out before the crowd's copies (scripts/bench-load).
 constexpr std::chrono::milliseconds kObserverDelay{2};
+// Observers' copies written in one turn of the I/O thread.
+constexpr std::size_t kObserverTurn = 8;
 }  // namespace
 
 struct Server::Impl {
@@ -54,8 +56,10 @@ struct Server::Impl {
       if (unsent.empty()) return;
       asio::post(io, [this, batch = std::move(unsent)]() mutable {
         auto timer = std::make_shared<asio::steady_timer>(io, kObserverDelay);
-        timer->async_wait([this, timer, batch = std::move(batch)](
-                              const boost::system::error_code&) mutable { deliver(batch); });
+        timer->async_wait(
+            [this, timer, batch = std::move(batch)](const boost::system::error_code&) mutable {
+              deliverInTurns(std::make_shared<std::vector<Unsent>>(std::move(batch)), 0);
+            });
       });
       unsent = {};
     };
@@ -98,10 +102,20 @@ struct Server::Impl {
 
   // On the I/O thread.
   void deliver(std::vector<Unsent>& batch) {
-    for (auto& item : batch) {
-      auto it = connections.find(item.client);
-      if (it != connections.end()) it->second->send(std::move(item.frame), item.is_percept);
-    }
+    for (auto& item : batch) deliver(item);
+  }
+  void deliver(Unsent& item) {
+    auto it = connections.find(item.client);
+    if (it != connections.end()) it->second->send(std::move(item.frame), item.is_percept);
+  }
+
+  // Observers' copies go out a few at a time, each turn posted: between two
+  // turns the I/O thread reads what came in, so a command that arrives during
+  // the crowd's copies (which take milliseconds) waits for one turn, not all.
+  void deliverInTurns(std::shared_ptr<std::vector<Unsent>> batch, std::size_t from) {
+    const std::size_t to = std::min(batch->size(), from + kObserverTurn);
+    for (std::size_t i = from; i < to; ++i) deliver((*batch)[i]);
+    if (to < batch->size()) asio::post(io, [this, batch, to] { deliverInTurns(batch, to); });
   }
 
   void accept() {

@@ -5,7 +5,10 @@
 // nearly whole frames (of 64 KiB, or of 1 MB, refused at its prefix), and reconnect whenever the
 // server drops them; a newcomer connects every 2 s and times its Welcome. Prints the agent's
 // percepts per second, its reply latencies, the server's peak memory and the
-// newcomers' worst welcome time.
+// newcomers' worst welcome time. Beside them, a byte echoed over loopback
+// TCP between this process and one of its own, ten times a second, gives the
+// machine's floor under the same load: the reply time of a server that does
+// nothing at all.
 // Usage: bench-load [SECONDS=60] [GOOD=64] [HOSTILE=64]; BENCH_TRACE=1 prints
 // each reply slower than 2 ms with its time; BENCH_CROWD_NICE=N gives the
 // crowd's session the autogroup nice N (a diagnostic of CPU contention).
@@ -19,6 +22,9 @@
 #include <thread>
 #include <vector>
 
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -105,6 +111,39 @@ int runCrowd(std::uint16_t port, int observers, int hostile, Clock::time_point e
   return reconnects.load();
 }
 
+// A process of its own session that echoes every byte on a loopback
+// connection; returns the connected socket, or -1.
+int startEcho(pid_t& echo_pid) {
+  const int listener = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  if (listener < 0 || bind(listener, reinterpret_cast<sockaddr*>(&address), length) != 0 ||
+      listen(listener, 1) != 0 ||
+      getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+    return -1;
+  }
+  echo_pid = fork();
+  if (echo_pid < 0) return -1;
+  if (echo_pid == 0) {
+    setsid();
+    const int s = socket(AF_INET, SOCK_STREAM, 0);
+    if (connect(s, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) _exit(1);
+    const int one = 1;
+    setsockopt(s, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    char byte;
+    while (read(s, &byte, 1) == 1 && write(s, &byte, 1) == 1) {
+    }
+    _exit(0);
+  }
+  const int s = accept(listener, nullptr, nullptr);
+  close(listener);
+  const int one = 1;
+  if (s >= 0) setsockopt(s, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -164,6 +203,22 @@ int main(int argc, char** argv) {
     agent_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   });
 
+  // The floor: a loopback echo, at the agent's pace, half a frame after it.
+  std::vector<double> echo_ms;
+  pid_t echo_pid = -1;
+  const int echo = startEcho(echo_pid);
+  std::thread echoer([&] {
+    if (echo < 0) return;
+    std::this_thread::sleep_for(50ms);
+    while (Clock::now() < end) {
+      const auto sent = Clock::now();
+      char byte = 'x';
+      if (write(echo, &byte, 1) != 1 || read(echo, &byte, 1) != 1) return;
+      echo_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
+      std::this_thread::sleep_for(100ms);
+    }
+  });
+
   // Newcomers, and the server's memory.
   std::vector<double> welcome_ms;
   long peak_rss = 0;
@@ -184,6 +239,9 @@ int main(int argc, char** argv) {
     }
   }
   agent.join();
+  echoer.join();
+  if (echo >= 0) close(echo);  // the echo process reads end of file and exits
+  if (echo_pid > 0) waitpid(echo_pid, nullptr, 0);
   // A flood may still be blocked in a send the server reads slowly; it ends
   // when the server does.
   server.stop();
@@ -197,6 +255,10 @@ int main(int argc, char** argv) {
   std::printf("agent percepts/s %.2f; command replies p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
               static_cast<double>(percepts) / std::max(agent_seconds, 1e-9),
               percentile(reply_ms, 0.5), percentile(reply_ms, 0.99), percentile(reply_ms, 1.0));
+  std::printf(
+      "loopback echo in the same run (the machine's floor, no server): p50 %.2f ms, p99 %.2f ms, "
+      "max %.2f ms\n",
+      percentile(echo_ms, 0.5), percentile(echo_ms, 0.99), percentile(echo_ms, 1.0));
   std::printf(
       "server peak RSS %.1f MB; newcomers welcomed %zu, refused %d, worst %.1f ms; "
       "hostile reconnects %d\n",
