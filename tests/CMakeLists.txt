@@ -44,6 +44,7 @@ add_executable(fetchworld_tests
   SchematicMinerTest.cpp
   AgentConfigTest.cpp
   AgentPlanningTest.cpp
+  TryCountsTest.cpp
   CurriculumTest.cpp
   RewardJudgeTest.cpp
   AgentLearningTest.cpp

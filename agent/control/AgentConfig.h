@@ -46,7 +46,10 @@ struct AgentConfig {
   double action_period = 1.0;  // seconds between exploratory actions
   double salience = 0.6;       // chance to aim at the object that moved last
   double weak_plan_chance = 0.3;  // chance, per exploratory action, to follow a weak plan instead
-  double save_period = 30.0;      // wall seconds between saves of the knowledge
+  // An exploratory action's object, when not the salient one, is drawn with
+  // weight (1 + its tries in the present context)^-novelty (0: uniformly).
+  double novelty = 0.0;
+  double save_period = 30.0;  // wall seconds between saves of the knowledge
 
   // Throws ConfigError naming the file and field.
   static AgentConfig load(const std::string& path);

@@ -231,6 +231,34 @@ std::optional<Intent> AgentMind::explore(double now) {
   return std::nullopt;
 }
 
+std::vector<Handle> AgentMind::tryContext() const {
+  const auto& antecedents = config_.miner.antecedents;
+  const std::string& action = actionPredicate();
+  std::vector<Handle> context;
+  for (const Event& e : events_.events()) {
+    if (!e.open) continue;
+    const auto& outgoing = space_.outgoing(e.atom);
+    if (outgoing.empty()) continue;
+    const std::string& predicate = space_.name(outgoing.front());
+    if (predicate == action) continue;
+    if (antecedents.empty() ||
+        std::find(antecedents.begin(), antecedents.end(), predicate) != antecedents.end()) {
+      context.push_back(e.atom);
+    }
+  }
+  return context;
+}
+
+Handle AgentMind::findExecution(const std::string& action,
+                                const std::vector<std::string>& arguments) const {
+  std::vector<Handle> out = {space_.findNode(AtomType::kGroundedSchemaNode, action)};
+  for (const auto& a : arguments) out.push_back(space_.findNode(AtomType::kConceptNode, a));
+  for (Handle h : out) {
+    if (!h) return Handle();
+  }
+  return space_.findLink(AtomType::kExecutionLink, out);
+}
+
 std::optional<Intent> AgentMind::exploratoryIntent(
     const std::vector<const ActionDefinition*>& applicable,
     const std::vector<const PerceivedObject*>& candidates) {
@@ -239,7 +267,19 @@ std::optional<Intent> AgentMind::exploratoryIntent(
   if (action.argument == ActionDefinition::Argument::kHeld) {
     object = objects_.held();
   } else if (action.argument == ActionDefinition::Argument::kObject) {
-    object = candidates[rng_() % candidates.size()];
+    if (config_.novelty == 0) {
+      object = candidates[rng_() % candidates.size()];
+    } else {
+      // What was tried least here weighs most.
+      const std::vector<Handle> context = tryContext();
+      std::vector<double> weights;
+      for (const PerceivedObject* o : candidates) {
+        const Handle h = findExecution(action.name, {o->name});
+        weights.push_back(h ? tries_.novelty(context, h, config_.novelty) : 1.0);
+      }
+      object =
+          candidates[std::discrete_distribution<std::size_t>(weights.begin(), weights.end())(rng_)];
+    }
     // Attention goes to what moved or made a sound last, unless it is in hand.
     if (std::uniform_real_distribution<double>(0, 1)(rng_) < config_.salience) {
       for (auto it = salient_.rbegin(); it != salient_.rend(); ++it) {
@@ -289,7 +329,12 @@ std::optional<Intent> AgentMind::next(double now) {
     }
     return intent;
   }
-  return explore(now);
+  auto intent = explore(now);
+  if (intent) {
+    FW_LOG(kDebug, "agent") << "t=" << now << " explore "
+                            << pln::shorthand(space_, intent->execution);
+  }
+  return intent;
 }
 
 std::optional<Intent> AgentMind::gotoOn(const Eigen::Vector3d& point) {
@@ -483,6 +528,7 @@ void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time
     r.from_plan = running_->from_plan;
   } else {
     search_.end();
+    if (config_.novelty > 0) tries_.tried(tryContext(), intent.execution);
     predicates_.actionSent(request_id, intent.execution, time);
     r.from_plan = !plan_.steps.empty();
   }

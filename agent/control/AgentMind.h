@@ -17,6 +17,7 @@
 
 #include "agent/atoms/AtomSpace.h"
 #include "agent/control/AgentConfig.h"
+#include "agent/control/TryCounts.h"
 #include "agent/events/EventStore.h"
 #include "agent/mining/SchematicMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
@@ -164,6 +165,12 @@ class AgentMind {
   // A goto's target that was not where it was believed, being looked for.
   ObjectSearch search_;
   Eigen::Vector3d self_ = Eigen::Vector3d::Zero();  // the avatar's position, latest percept
+  // What was tried where, for exploration to favour the untried.
+  TryCounts tries_;
+  // The open states of the miner's context predicates (not the actions'): where the agent is now.
+  std::vector<Handle> tryContext() const;
+  // The ExecutionLink of this action on these arguments if it is in the space; none otherwise.
+  Handle findExecution(const std::string& action, const std::vector<std::string>& arguments) const;
   // Objects that caught attention (moved, or were where a sound came from), latest last.
   std::vector<std::string> salient_;
   void noticed(const std::string& name);
