@@ -21,6 +21,10 @@ struct SchematicMiner::Instance {
 struct SchematicMiner::Pattern : MinedPattern {
   std::vector<Instance> pending;
   bool awaiting = false;  // listed in awaiting_
+  // For each context element, the known pattern without it (null: none yet),
+  // looked up again only when patterns were added since (patterns_seen).
+  std::vector<const Pattern*> parts;
+  std::size_t patterns_seen = 0;
 };
 
 SchematicMiner::SchematicMiner(AtomSpace& space, EventStore& events, MinerOptions options)
@@ -382,12 +386,28 @@ void SchematicMiner::evaluate(Pattern& p) {
     p.redundant = false;
     // The action stays: only the context is split.
     const std::size_t splittable = p.elements.size() - 1;
+    if (p.parts.size() != splittable) p.parts.assign(splittable, nullptr);
+    const bool look_up = p.patterns_seen != patterns_.size();
+    p.patterns_seen = patterns_.size();
+    // The elements but the i-th.
+    auto rest = [&](std::size_t i) {
+      std::vector<Handle> r = p.elements;
+      r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
+      return r;
+    };
     for (std::size_t i = 0; i < splittable; ++i) {
-      std::vector<Handle> rest = p.elements;
-      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+      if (!p.parts[i] && look_up) {
+        if (auto it = known_.find(keyOf(p.target, rest(i))); it != known_.end()) {
+          p.parts[i] = it->second;
+        }
+      }
+      // The first element of the rest, and how many the rest has.
+      const std::size_t first = i == 0 ? 1 : 0;
+      const Handle rest_first = p.elements[first];
+      const std::size_t rest_size = p.elements.size() - 1;
       double rest_occurrences;
-      if (auto it = known_.find(keyOf(p.target, rest)); it != known_.end()) {
-        const Pattern& part = *it->second;
+      if (p.parts[i]) {
+        const Pattern& part = *p.parts[i];
         rest_occurrences = static_cast<double>(part.occurrences);
         // Without this element it predicts as well: the element adds nothing;
         // unless the rest was never seen without it (a precondition, as far
@@ -402,12 +422,14 @@ void SchematicMiner::evaluate(Pattern& p) {
                 options_.min_improvement) {
           p.redundant = true;
         }
-      } else if (rest.size() == 1) {
-        rest_occurrences = static_cast<double>(events_.summary(rest[0]).count);
+      } else if (rest_size == 1) {
+        rest_occurrences = static_cast<double>(events_.summary(rest_first).count);
       } else {
         // Not followed: its parts taken as independent.
-        rest_occurrences = static_cast<double>(events_.summary(rest[0]).count);
-        for (std::size_t j = 1; j < rest.size(); ++j) rest_occurrences *= chance(rest[j]);
+        rest_occurrences = static_cast<double>(events_.summary(rest_first).count);
+        for (std::size_t j = 0; j < p.elements.size(); ++j) {
+          if (j != i && j != first) rest_occurrences *= chance(p.elements[j]);
+        }
       }
       const double expected = std::max(rest_occurrences * chance(p.elements[i]), 1e-9);
       p.lift = std::min(p.lift, static_cast<double>(p.occurrences) / expected);
