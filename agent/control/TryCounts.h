@@ -1,9 +1,9 @@
 #pragma once
 // How often each action was tried in each context: the states (of the
 // predicates the miner takes as context) that held as it began. Exploration
-// weighs each choice by 1 / (1 + tries here), so what was tried least where
-// the agent is now gets its turn: a target that neither moves nor speaks,
-// or an action in a situation new to it (a reversal's new place to drop).
+// can weigh each object by (1 + tries here)^-e (AgentConfig's novelty), so
+// what was tried least where the agent is now gets its turn: a target that
+// neither moves nor speaks, or a reversal's new place to drop.
 
 #include <map>
 #include <utility>

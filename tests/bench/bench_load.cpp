@@ -122,10 +122,14 @@ int startEcho(pid_t& echo_pid) {
   if (listener < 0 || bind(listener, reinterpret_cast<sockaddr*>(&address), length) != 0 ||
       listen(listener, 1) != 0 ||
       getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+    if (listener >= 0) close(listener);
     return -1;
   }
   echo_pid = fork();
-  if (echo_pid < 0) return -1;
+  if (echo_pid < 0) {
+    close(listener);
+    return -1;
+  }
   if (echo_pid == 0) {
     setsid();
     const int s = socket(AF_INET, SOCK_STREAM, 0);
