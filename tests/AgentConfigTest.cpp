@@ -17,6 +17,7 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   CHECK(c.evidence_prior == Approx(4.0));
   CHECK(c.disappointment_memory == Approx(20.0));
   CHECK(c.weak_plan_chance == Approx(0.3));
+  CHECK(c.novelty == 0.0);  // exploration draws objects uniformly unless told otherwise
   CHECK(c.miner.actions == std::vector<std::string>{"try"});
   CHECK(c.avoid == "(EvaluationLink (PredicateNode \"Punishment\"))");
   CHECK(c.avoid_paths == 3);
@@ -43,6 +44,11 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   with("exploration", "weak_plan_chance", 2);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": exploration.weak_plan_chance: expected a probability, from 0 to 1");
+  with("exploration", "novelty", -1);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": exploration.novelty: expected a number from 0 to 4");
+  with("exploration", "novelty", 0.5);
+  CHECK(AgentConfig::load(path).novelty == Approx(0.5));
   with("planning", "max_steps", 2.5);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": planning.max_steps: expected a whole number from 1 to 100000000");
