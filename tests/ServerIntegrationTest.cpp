@@ -204,6 +204,28 @@ TEST_CASE("observers see the same frames, each world event once", "[integration]
   CHECK(in_a == in_b);
 }
 
+TEST_CASE("a crowd of observers, written a few at a time, each gets every frame in order",
+          "[integration]") {
+  // More observers than one turn of the I/O thread writes (Server.cpp's kObserverTurn).
+  ServerProcess server({"--speed", "realtime"});
+  std::vector<Client> crowd(20);
+  for (std::size_t i = 0; i < crowd.size(); ++i) {
+    join(crowd[i], server, wire::ROLE_OBSERVER, "observer-" + std::to_string(i));
+  }
+  // From a frame every observer had joined by, ten frames in a row.
+  std::uint64_t start = 0;
+  for (auto& c : crowd) start = std::max(start, nextPercept(c).frame());
+  start += 2;
+  for (auto& c : crowd) {
+    std::vector<std::uint64_t> frames;
+    while (frames.size() < 10) {
+      const std::uint64_t f = nextPercept(c).frame();
+      if (f >= start) frames.push_back(f);
+    }
+    for (std::size_t k = 0; k < frames.size(); ++k) CHECK(frames[k] == start + k);
+  }
+}
+
 TEST_CASE("a teacher throws the ball and grants a reward the agent receives", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client teacher, agent;
