@@ -185,6 +185,35 @@ TEST_CASE("instance implications are generalised to their kinds and applied to n
     CHECK(kinds.instantiate(s, {ball2}, {reward, punishment}, alone) == 1);
     CHECK(alone.facts.count(drop_ball2));
   }
+  SECTION("beside a ball it came from, not to a ball that looks different") {
+    // ball-1 and ball-3 are red, ball-2 blue (as perception would say).
+    const Handle ball3 = s.findNode(AtomType::kConceptNode, "ball-3");
+    const auto red = [&](Handle x) { return x == ball1 || x == ball3; };
+    const KindAbstraction::LooksAlike same_colour = [&](Handle a, Handle b) {
+      return red(a) == red(b);
+    };
+    Overlay o;
+    CHECK(kinds.instantiate(s, {ball1, ball2}, {}, o, same_colour) == 0);
+    CHECK(!o.facts.count(drop_ball2));
+    // Where none it came from is at hand, to any ball: transfer.
+    Overlay elsewhere;
+    CHECK(kinds.instantiate(s, {ball2}, {}, elsewhere, same_colour) == 1);
+    CHECK(elsewhere.facts.count(drop_ball2));
+    // A blue one beside a blue one it came from: yes.
+    readAtomese(s,
+                isA("ball-4", "ball") +
+                    predImp(TruthValue::fromCount(0.6, 6), tryAction("drop", "ball-4"), kReward),
+                "kb");
+    kinds.update(s);
+    const Handle ball4 = s.findNode(AtomType::kConceptNode, "ball-4");
+    const KindAbstraction::LooksAlike blue_pair = [&](Handle a, Handle b) {
+      const auto blue = [&](Handle x) { return x == ball2 || x == ball4; };
+      return blue(a) == blue(b);
+    };
+    Overlay pair;
+    CHECK(kinds.instantiate(s, {ball4, ball2}, {}, pair, blue_pair) == 1);
+    CHECK(pair.facts.count(drop_ball2));
+  }
   SECTION("an application that disappoints counts against the kind-level implication") {
     Overlay o;
     kinds.instantiate(s, {ball2}, {}, o);

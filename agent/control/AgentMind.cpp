@@ -119,7 +119,11 @@ pln::Overlay AgentMind::currentContext(double now) {
   for (const auto& o : objects_.objects()) instances.push_back(predicates_.objectNode(o.name));
   std::vector<Handle> outcomes = {goal_};
   if (avoid_) outcomes.push_back(avoid_);
-  kinds_.instantiate(space_, instances, outcomes, context);
+  kinds_.instantiate(space_, instances, outcomes, context, [this](Handle a, Handle b) {
+    const PerceivedObject* x = objects_.find(space_.name(a));
+    const PerceivedObject* y = objects_.find(space_.name(b));
+    return !x || !y || objects_.lookAlike(*x, *y);
+  });
   // What is known only from before (a loaded AtomSpace) and not seen since
   // cannot be acted on: where is it, if it is here at all?
   kinds_.leaveOutAbsent(space_, instances, actionPredicate(), context);

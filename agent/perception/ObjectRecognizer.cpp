@@ -62,8 +62,7 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     std::size_t object;
   };
   auto sameColour = [&](const PerceivedObject& o, const Observation& s) {
-    return (o.features.colour - s.features.colour).cwiseAbs().maxCoeff() <=
-           options_.colour_tolerance;
+    return sameColourFeatures(o.features, s.features);
   };
   auto predicted = [&](const PerceivedObject& o) -> Eigen::Vector3d {
     return o.position + o.velocity * dt;
@@ -194,6 +193,14 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
       }
     }
   }
+}
+
+bool ObjectRecognizer::sameColourFeatures(const ShapeFeatures& a, const ShapeFeatures& b) const {
+  return (a.colour - b.colour).cwiseAbs().maxCoeff() <= options_.colour_tolerance;
+}
+
+bool ObjectRecognizer::lookAlike(const PerceivedObject& a, const PerceivedObject& b) const {
+  return sameColourFeatures(a.features, b.features);
 }
 
 }  // namespace fetchworld::agent

@@ -53,6 +53,9 @@ class ObjectRecognizer {
   const std::vector<PerceivedObject>& objects() const { return objects_; }
   std::vector<const PerceivedObject*> visible() const;
   const PerceivedObject* find(const std::string& name) const;
+  // Whether two objects look the same: of one colour, within the tolerance
+  // by which an object is told from another.
+  bool lookAlike(const PerceivedObject& a, const PerceivedObject& b) const;
   // The object carried at the avatar's hand, when proprioception says it holds one.
   const PerceivedObject* held() const { return held_ >= 0 ? &objects_[held_] : nullptr; }
 
@@ -63,6 +66,8 @@ class ObjectRecognizer {
   std::vector<PerceivedObject> objects_;
   std::vector<std::pair<std::string, int>> kind_counts_;
   std::function<bool(const std::string&)> taken_;
+  bool sameColourFeatures(const ShapeFeatures& a, const ShapeFeatures& b) const;
+
   int next_id_ = 1;
   int held_ = -1;
   double last_time_ = 0;

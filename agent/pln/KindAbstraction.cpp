@@ -81,6 +81,7 @@ const KindAbstraction::Form& KindAbstraction::formOf(AtomSpace& space, Handle im
       const std::string name = "$" + space.name(kind) + (n > 1 ? std::to_string(n) : "");
       const Handle v = space.addNode(AtomType::kVariableNode, name);
       variable_of.emplace(h, v);
+      form.values.push_back(h);
       form.variables.push_back(v);
       form.kinds.push_back(kind);
       return;
@@ -107,10 +108,18 @@ void KindAbstraction::update(AtomSpace& space) {
       if (!form.atom) continue;
       auto [it, inserted] = by_atom_.try_emplace(form.atom, implications_.size());
       if (inserted) {
-        implications_.push_back({form.atom, form.variables, form.kinds, {}, {}, 0});
+        implications_.push_back({form.atom, form.variables, form.kinds, {}, {}, {}, 0});
+        implications_.back().sources.resize(form.variables.size());
         evidence.emplace_back();
       }
-      implications_[it->second].instances.push_back(h);
+      KindImplication& k = implications_[it->second];
+      k.instances.push_back(h);
+      for (std::size_t v = 0; v < form.values.size(); ++v) {
+        auto& sources = k.sources[v];
+        if (std::find(sources.begin(), sources.end(), form.values[v]) == sources.end()) {
+          sources.push_back(form.values[v]);
+        }
+      }
       evidence[it->second].push_back(tv);
     }
   }
@@ -186,7 +195,7 @@ bool KindAbstraction::readScoped(AtomSpace& space, Handle scope, KindImplication
   const AtomType type = space.type(scope) == AtomType::kImplicationScopeLink
                             ? AtomType::kImplicationLink
                             : AtomType::kPredictiveImplicationLink;
-  out = {space.addLink(type, {body, q}), variables, kinds, {}, space.truthValue(scope), 0};
+  out = {space.addLink(type, {body, q}), variables, kinds, {}, {}, space.truthValue(scope), 0};
   return true;
 }
 
@@ -211,7 +220,8 @@ std::string KindAbstraction::scopedAtomese(const AtomSpace& space, const KindImp
 }
 
 std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Handle>& instances,
-                                         const std::vector<Handle>& outcomes, Overlay& context) {
+                                         const std::vector<Handle>& outcomes, Overlay& context,
+                                         const LooksAlike& looks_alike) {
   instantiated_from_.clear();
   // The instances at hand, each with its kind and InheritanceLink.
   struct At {
@@ -277,8 +287,25 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       // (An instance of the kind learned about already is at hand too.)
       const bool own_kind =
           std::any_of(at.begin(), at.end(), [&](const At& x) { return x.kind == k.kinds[v]; });
+      // The instances it came from that are at hand: the look of the thing meant.
+      std::vector<Handle> originals;
+      if (looks_alike && v < k.sources.size()) {
+        for (Handle s : k.sources[v]) {
+          if (std::any_of(at.begin(), at.end(), [&](const At& x) { return x.node == s; })) {
+            originals.push_back(s);
+          }
+        }
+      }
+      const auto unlike = [&](Handle x) {
+        return !originals.empty() &&
+               std::none_of(originals.begin(), originals.end(),
+                            [&](Handle s) { return s == x || looks_alike(s, x); });
+      };
       for (std::size_t i = 0; i < at.size(); ++i) {
-        if (experienced.count(at[i].node) || (own_kind && at[i].kind != k.kinds[v])) continue;
+        if (experienced.count(at[i].node) || (own_kind && at[i].kind != k.kinds[v]) ||
+            unlike(at[i].node)) {
+          continue;
+        }
         auto [known, fresh] = inherits.try_emplace({at[i].kind, k.kinds[v]}, 0.0);
         if (fresh) known->second = inheritance(space, at[i].kind, k.kinds[v]);
         const double w = known->second;

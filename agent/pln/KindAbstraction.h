@@ -28,6 +28,9 @@
 // hand are known to lead to different outcomes (a red ball rewarded, a blue
 // one punished), to those instances: the world tells them apart, and the
 // absence of an implication about one of them is experience, not ignorance.
+// Nor, where an instance it was learned from is at hand, to an instance there
+// that looks different from it (a blue ball beside the red one punished): the
+// difference is what would matter. Elsewhere it applies to any instance.
 // The chainer shows such an implication as derived,
 // GeneralisationRule from the instances, then KindInstantiationRule.
 //
@@ -36,6 +39,7 @@
 // is one source of truth, and a quantified implication in the AtomSpace would
 // be matched by the chainer without regard to kinds.
 
+#include <functional>
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -62,8 +66,11 @@ struct KindImplication {
   std::vector<Handle> variables;  // in order of first appearance
   std::vector<Handle> kinds;      // of each variable
   std::vector<Handle> instances;  // the instance implications of this form
-  TruthValue tv;                  // generalised from them, less its own failures
-  double failures = 0;            // applications followed that disappointed
+  // For each variable, the instance nodes it stands for in those (none for
+  // knowledge stated in OpenCog's form).
+  std::vector<std::vector<Handle>> sources;
+  TruthValue tv;        // generalised from them, less its own failures
+  double failures = 0;  // applications followed that disappointed
 };
 
 class KindAbstraction {
@@ -79,9 +86,15 @@ class KindAbstraction {
   // Puts into `context` the kind-level implications applied to `instances`
   // (the instance nodes at hand), each ground implication with no evidence
   // of its own in `space`; `outcomes` (the goal, what is to be avoided) are
-  // what instances of one kind are told apart by (see the top). Returns how many.
+  // what instances of one kind are told apart by (see the top). `looks_alike`
+  // (if set) says whether two instances look the same: where an instance the
+  // knowledge came from is at hand, it is not carried to one there that
+  // looks different (of a red ball punished, not to the blue ball beside it;
+  // to a red or blue ball in another room, yes). Returns how many.
+  using LooksAlike = std::function<bool(Handle, Handle)>;
   std::size_t instantiate(AtomSpace& space, const std::vector<Handle>& instances,
-                          const std::vector<Handle>& outcomes, Overlay& context);
+                          const std::vector<Handle>& outcomes, Overlay& context,
+                          const LooksAlike& looks_alike = {});
   // Leaves out of `context` the tried actions, (EvaluationLink try X), on the
   // instances known (from a loaded AtomSpace) that are not at hand. Returns how many.
   std::size_t leaveOutAbsent(const AtomSpace& space, const std::vector<Handle>& at_hand,
@@ -112,6 +125,7 @@ class KindAbstraction {
   struct Form {
     Handle atom;  // none when the implication names no instance
     std::vector<Handle> variables, kinds;
+    std::vector<Handle> values;  // the instance each variable stands for
   };
   const Form& formOf(AtomSpace& space, Handle implication);
   bool isKind(const AtomSpace& space, Handle h) const;
