@@ -92,8 +92,12 @@ bool AgentMind::recentInstant(const Event& e, double now) const {
   // A word heard a moment ago is still the context of what to do now.
   if (e.open || e.start != e.end || now - e.start > config_.instant_memory) return false;
   if (e.atom == goal_ || e.atom == avoid_) return false;
+  return isContextPredicate(e.atom);
+}
+
+bool AgentMind::isContextPredicate(Handle atom) const {
   const auto& antecedents = config_.miner.antecedents;
-  const auto& outgoing = space_.outgoing(e.atom);
+  const auto& outgoing = space_.outgoing(atom);
   if (outgoing.empty()) return false;
   return antecedents.empty() || std::find(antecedents.begin(), antecedents.end(),
                                           space_.name(outgoing.front())) != antecedents.end();
@@ -236,19 +240,11 @@ std::optional<Intent> AgentMind::explore(double now) {
 }
 
 std::vector<Handle> AgentMind::tryContext() const {
-  const auto& antecedents = config_.miner.antecedents;
   const std::string& action = actionPredicate();
   std::vector<Handle> context;
   for (const Event& e : events_.events()) {
-    if (!e.open) continue;
-    const auto& outgoing = space_.outgoing(e.atom);
-    if (outgoing.empty()) continue;
-    const std::string& predicate = space_.name(outgoing.front());
-    if (predicate == action) continue;
-    if (antecedents.empty() ||
-        std::find(antecedents.begin(), antecedents.end(), predicate) != antecedents.end()) {
-      context.push_back(e.atom);
-    }
+    if (!e.open || !isContextPredicate(e.atom)) continue;
+    if (space_.name(space_.outgoing(e.atom).front()) != action) context.push_back(e.atom);
   }
   return context;
 }

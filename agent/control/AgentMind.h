@@ -100,6 +100,8 @@ class AgentMind {
   // An instantaneous event of a predicate the miner takes as context (a word
   // heard) within instant_memory seconds: a current fact too.
   bool recentInstant(const Event& e, double now) const;
+  // Whether `atom`'s predicate may be in the miner's antecedents (all may, when none are named).
+  bool isContextPredicate(Handle atom) const;
   const ActionDefinition* actionNamed(const std::string& name) const;
   // The predicate of tried actions in the agent's knowledge (the paper's "try").
   const std::string& actionPredicate() const;
