@@ -36,7 +36,7 @@ struct Placement {
   std::vector<std::string> objects;  // one of them, at random
   std::optional<Region> region;      // at a random free point of it...
   std::string behind;                // ...or hidden behind this object, away from the agent
-  bool seen = true;                  // hidden while the agent can watch (shown first)
+  bool seen = true;  // hidden while the agent can watch (shown first; see TeacherBot)
 };
 
 struct Cue {
@@ -80,7 +80,7 @@ struct Stage {
 struct Curriculum {
   std::uint64_t seed = 1;
   double episode_timeout = 60.0;  // simulated seconds
-  double near_radius = 0.5;  // the gap between two bodies on the floor (m)
+  double near_radius = 0.5;       // the gap between two bodies on the floor (m)
   std::map<std::string, Eigen::Vector2d> places;
   std::map<std::string, Attribute> attributes;
   std::vector<Stage> stages;

@@ -11,6 +11,13 @@
 
 namespace fetchworld::teacher {
 namespace {
+// A hiding the agent is to watch waits until it faces the place: within this
+// angle of its heading (radians), well inside any field of view; but not
+// longer than this (seconds), so that an agent that never looks does not stop
+// the episode.
+constexpr double kWatchAngle = 0.8;
+constexpr double kWatchWait = 5.0;
+
 wire::Command waitCommand() {
   wire::Command w;
   w.mutable_wait();
@@ -129,6 +136,7 @@ void TeacherBot::planSetup(const wire::Percept& p) {
       show.command = place(name, shown);
       script_.push_back(std::move(show));
       step.at = s.show_seconds;
+      step.watched = h;
       hidden_at = std::max(hidden_at, s.show_seconds);
     }
     step.command = place(name, behind);
@@ -173,6 +181,8 @@ void TeacherBot::planSetup(const wire::Percept& p) {
 void TeacherBot::runScript(const wire::Percept& p, Client& client) {
   const double elapsed = p.time() - setup_at_ + 1e-9;
   while (!script_.empty() && script_.front().at <= elapsed) {
+    const Scripted& front = script_.front();
+    if (front.watched && elapsed < front.at + kWatchWait && !agentFaces(p, *front.watched)) break;
     Scripted step = std::move(script_.front());
     script_.erase(script_.begin());
     step.command.set_more(true);
@@ -193,6 +203,16 @@ void TeacherBot::runScript(const wire::Percept& p, Client& client) {
   punishments_ = 0;
   judge_.start(stage().rewards, p.time(), cued_, thrown_);
   state_ = State::kWatching;
+}
+
+bool TeacherBot::agentFaces(const wire::Percept& p, const Eigen::Vector3d& point) const {
+  for (const auto& a : p.avatars()) {
+    if (a.name() != agent_) continue;
+    const Eigen::Vector3d to = point - toEigen(a.position());
+    const double bearing = std::atan2(to.y(), to.x());
+    return std::abs(std::remainder(bearing - a.yaw(), 2 * M_PI)) <= kWatchAngle;
+  }
+  return true;  // no agent in view: nobody to wait for
 }
 
 bool TeacherBot::metOver(int successes, int window) const {

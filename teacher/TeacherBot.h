@@ -76,7 +76,12 @@ class TeacherBot {
     double at = 0;  // seconds after the set-up began
     wire::Command command;
     std::vector<wire::Command> alternatives;  // tried in turn when one is refused
+    // Done once the agent faces this point too (a hiding it is to watch), or
+    // kWatchWait seconds after `at` if it never does.
+    std::optional<Eigen::Vector3d> watched;
   };
+  // Whether the agent, in `p`, faces `point` (within kWatchAngle of its heading).
+  bool agentFaces(const wire::Percept& p, const Eigen::Vector3d& point) const;
 
   Curriculum curriculum_;
   std::string self_, agent_;

@@ -46,6 +46,7 @@ add_executable(fetchworld_tests
   AgentPlanningTest.cpp
   TryCountsTest.cpp
   CurriculumTest.cpp
+  TeacherSetupTest.cpp
   RewardJudgeTest.cpp
   AgentLearningTest.cpp
   AgentProcessTest.cpp
