@@ -112,37 +112,40 @@ CommandResult World::lift(int avatar, const Eigen::Vector3d& point, std::uint64_
   }
   const Eigen::Vector3d me = m.avatarPosition(avatar);
   const double reach = m.avatars[avatar].spec->reach;
+  // The liftable object nearest the point is the one reached for: when it is
+  // beyond reach the lift fails, rather than taking another one that is not
+  // what was meant.
   int best = -1;
   double best_distance = m.spec.actions.lift_tolerance;
-  bool any_near_point = false;
   bool unliftable_near_point = false;
   for (std::size_t i = 0; i < m.objects.size(); ++i) {
     const ObjectBody& o = m.objects[i];
     if (o.holder >= 0) continue;
-    const Eigen::Vector3d p = m.objectPosition(static_cast<int>(i));
-    const double from_point = (p - point).norm();
+    const double from_point = (m.objectPosition(static_cast<int>(i)) - point).norm();
     if (from_point > m.spec.actions.lift_tolerance) continue;
     if (!o.spec->liftable) {
       unliftable_near_point = true;
       continue;
     }
-    any_near_point = true;
-    if ((p - me).head<2>().norm() > reach) continue;
     if (from_point <= best_distance) {
       best_distance = from_point;
       best = static_cast<int>(i);
     }
   }
-  if (best < 0 && !any_near_point && unliftable_near_point) {
-    return CommandResult::reject(Reject::kNotLiftable, "the object at that point cannot be lifted");
-  }
   if (best < 0) {
+    if (unliftable_near_point) {
+      return CommandResult::reject(Reject::kNotLiftable,
+                                   "the object at that point cannot be lifted");
+    }
+    return CommandResult::reject(Reject::kOutOfReach,
+                                 "no liftable object within " +
+                                     std::to_string(m.spec.actions.lift_tolerance) +
+                                     " m of that point");
+  }
+  if ((m.objectPosition(best) - me).head<2>().norm() > reach) {
     return CommandResult::reject(
         Reject::kOutOfReach,
-        any_near_point
-            ? "the liftable object at that point is beyond reach (" + std::to_string(reach) + " m)"
-            : "no liftable object within " + std::to_string(m.spec.actions.lift_tolerance) +
-                  " m of that point");
+        "the liftable object at that point is beyond reach (" + std::to_string(reach) + " m)");
   }
   m.grab(avatar, best);
   m.emitInstant(avatar, "lift", request_id);

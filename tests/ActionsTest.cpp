@@ -122,6 +122,25 @@ TEST_CASE("lift fails beyond reach, with full hands, and with nothing at the poi
   CHECK(world.lift(dog, Vector3d(0.7, 0, 0.1), 6).code == sim::Reject::kHandsFull);
 }
 
+TEST_CASE("lift reaches for the object nearest its point, and takes no other one instead") {
+  // The dog (reach 0.8 m) at the origin: "inside" within reach, "outside" just beyond it,
+  // 0.3 m apart, both within lift_tolerance (0.5 m) of a point by "outside".
+  sim::World world(
+      test::roomWith(
+          R"({"name": "inside", "shape": "box", "size": [0.2, 0.2, 0.2], "position": [0.7, 0, 0.1]},
+             {"name": "outside", "shape": "box", "size": [0.2, 0.2, 0.2], "position": [1.0, 0, 0.1]})"),
+      1);
+  const int dog = world.findAvatar("dog");
+  for (int i = 0; i < 20; ++i) world.step();
+  const auto reached = world.lift(dog, Vector3d(1.05, 0, 0.1), 1);
+  CHECK(reached.code == sim::Reject::kOutOfReach);
+  CHECK_THAT(reached.reason, Catch::Contains("beyond reach"));
+  CHECK(world.holding(dog) == -1);
+  // The point nearer "inside": that one.
+  REQUIRE(world.lift(dog, Vector3d(0.8, 0, 0.1), 2).accepted());
+  CHECK(world.holding(dog) == world.findObject("inside"));
+}
+
 TEST_CASE("bad arguments are rejected, not asserted on") {
   sim::World world(test::roomWith(""), 1);
   const int dog = world.findAvatar("dog");
