@@ -284,8 +284,8 @@ TEST_CASE(
 
 TEST_CASE("acceptance: A-not-B: the ball hidden behind crate B is found, not looked for at A",
           "[acceptance][learning]") {
-  // Measured (scripts/bench-learning, seeds 1 to 10): all 10 meet the criterion, in 15 to 31
-  // episodes.
+  // Measured (scripts/bench-learning --suite, seeds 1 to 10): all 10 meet the criterion, in at
+  // most 35 episodes (median 20).
   for (int seed : {3, 4, 9}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("two-crates.json", "a-not-b.json", seed, &episodes);
