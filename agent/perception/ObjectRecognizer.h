@@ -60,14 +60,14 @@ class ObjectRecognizer {
   const PerceivedObject* held() const { return held_ >= 0 ? &objects_[held_] : nullptr; }
 
  private:
+  bool sameColourFeatures(const ShapeFeatures& a, const ShapeFeatures& b) const;
+
   PrototypeSet prototypes_;
   RecognizerOptions options_;
   PolygonClusterer clusterer_;
   std::vector<PerceivedObject> objects_;
   std::vector<std::pair<std::string, int>> kind_counts_;
   std::function<bool(const std::string&)> taken_;
-  bool sameColourFeatures(const ShapeFeatures& a, const ShapeFeatures& b) const;
-
   int next_id_ = 1;
   int held_ = -1;
   double last_time_ = 0;

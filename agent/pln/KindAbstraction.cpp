@@ -269,6 +269,8 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       }
     }
   }
+  std::unordered_set<Handle> here;
+  for (const At& x : at) here.insert(x.node);
   std::unordered_set<Handle> experienced;
   for (std::size_t i = 0; i < at.size(); ++i) {
     if (!leads_to[i].empty() && told_apart.count(at[i].kind)) experienced.insert(at[i].node);
@@ -291,9 +293,7 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       std::vector<Handle> originals;
       if (looks_alike && v < k.sources.size()) {
         for (Handle s : k.sources[v]) {
-          if (std::any_of(at.begin(), at.end(), [&](const At& x) { return x.node == s; })) {
-            originals.push_back(s);
-          }
+          if (here.count(s)) originals.push_back(s);
         }
       }
       const auto unlike = [&](Handle x) {
