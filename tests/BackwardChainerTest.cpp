@@ -439,6 +439,29 @@ TEST_CASE("an earlier state must last through the actions of the later ones (Seq
   CHECK_THAT(text.str(), Catch::Contains("by SequentialANDRule from"));
 }
 
+TEST_CASE("a fact a later step rests on must last through the earlier steps' actions") {
+  // Dropping X near T was rewarded once after T was reached first and X
+  // lifted there; X is near now. Lifting it after going to T rests on "near
+  // X", which rarely lasts through a goto to T: the plan lifts X first.
+  AtomSpace s;
+  load(s, kAtoms);
+  load(s, means());
+  load(s, implication("1 0.0244", seq({nearOf("T"), kHolding, tryOf("drop", "X")}), kReward));
+  load(s, implication("0.9 0.0244", seq({kHolding, nearOf("T"), tryOf("drop", "X")}), kReward));
+  load(s, implication("1 0.0244", seq({kHolding, tryOf("goto", "T")}), kHolding));
+  ChainerOptions o;
+  o.require_action = true;
+  o.context.facts.insert_or_assign(readAtomese(s, nearOf("X"), "test").at(0), TruthValue(1, 0.9));
+  const ProofTree unknown = BackwardChainer(s, o).prove(rewardGoal(s));
+  REQUIRE(unknown.found);
+  CHECK(plan(s, unknown) == "try goto T\ntry lift X\ntry drop X\n");
+
+  load(s, implication("0.05 0.0244", seq({nearOf("X"), tryOf("goto", "T")}), nearOf("X")));
+  const ProofTree proof = BackwardChainer(s, o).prove(rewardGoal(s));
+  REQUIRE(proof.found);
+  CHECK(plan(s, proof) == "try lift X\ntry goto T\ntry drop X\n");
+}
+
 TEST_CASE("a proof found while a cycle hid an ancestor is not reused where it is not hidden") {
   // Reward through being near X (weak), or through holding X; holding X comes
   // of lifting near X, and being near X of holding it, so that the first

@@ -94,6 +94,22 @@ bool BackwardChainer::overBudget() {
   return stats_.budget_exhausted;
 }
 
+std::vector<Handle> BackwardChainer::factsUsed(std::size_t node) const {
+  std::vector<Handle> facts;
+  std::vector<std::size_t> open = {node};
+  while (!open.empty()) {
+    const ProofNode& n = tree_.nodes[open.back()];
+    open.pop_back();
+    if (n.rule == Rule::kAxiom && !isImplication(space_.type(n.atom)) &&
+        options_.context.facts.count(n.atom) &&
+        std::find(facts.begin(), facts.end(), n.atom) == facts.end()) {
+      facts.push_back(n.atom);
+    }
+    open.insert(open.end(), n.premises.begin(), n.premises.end());
+  }
+  return facts;
+}
+
 bool BackwardChainer::isTry(Handle atom) const {
   return action_predicate_ && space_.type(atom) == AtomType::kEvaluationLink &&
          space_.outgoing(atom).size() == 2 && space_.outgoing(atom, 0) == action_predicate_ &&
@@ -287,7 +303,19 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     bool acted = false;
     const bool sequential = type == AtomType::kSequentialAndLink;
     const std::vector<Handle> children = space_.outgoing(goal);
-    std::vector<std::size_t> lasting;  // persistence implications used
+    std::vector<std::size_t> lasting;   // persistence implications used
+    std::vector<Handle> earlier_tries;  // of the conjuncts before this one
+    // `state` lasts through `t`, as far as is known: its strength is multiplied in.
+    auto outlast = [&](TruthValue& tv, Handle state, Handle t) {
+      const Handle seq = space_.findLink(AtomType::kSequentialAndLink, {state, t});
+      const Handle keeps =
+          seq ? space_.findLink(AtomType::kPredictiveImplicationLink, {seq, state}) : Handle();
+      if (!keeps || tvOf(keeps).isUnknown()) return;
+      const std::size_t node = axiomNode(keeps);
+      tv = TruthValue(tv.strength() * tree_.nodes[node].tv.strength(),
+                      std::min(tv.confidence(), tree_.nodes[node].tv.confidence()));
+      lasting.push_back(node);
+    };
     for (std::size_t i = 0; i < children.size(); ++i) {
       const Result r = solve(children[i], false, acted && sequential);
       if (!r.ok) {
@@ -297,27 +325,28 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
       acted = acted || tree_.nodes[r.node].acts;
       tvs.push_back(r.tv);
       premises.push_back(r.node);
-      // (The first conjunct has nothing before it to outlast its actions.)
-      if (!sequential || i == 0 || !tree_.nodes[r.node].acts) continue;
+      if (!sequential || !tree_.nodes[r.node].acts) continue;
       // The tries that bring this conjunct about, each once.
       std::vector<Handle> tries;
-      std::unordered_set<Handle> seen;
       for (Handle x : triedActions(space_, tree_.nodes, r.node, action_predicate_)) {
         const Handle t = space_.findLink(AtomType::kEvaluationLink, {action_predicate_, x});
-        if (seen.insert(t).second) tries.push_back(t);
+        if (std::find(tries.begin(), tries.end(), t) == tries.end()) tries.push_back(t);
       }
       for (std::size_t j = 0; j < i; ++j) {
         for (Handle t : tries) {
           if (t == children[i]) continue;  // the action itself: what held as it began counts
-          const Handle seq = space_.findLink(AtomType::kSequentialAndLink, {children[j], t});
-          const Handle keeps =
-              seq ? space_.findLink(AtomType::kPredictiveImplicationLink, {seq, children[j]})
-                  : Handle();
-          if (!keeps || tvOf(keeps).isUnknown()) continue;
-          const std::size_t node = axiomNode(keeps);
-          tvs[j] = TruthValue(tvs[j].strength() * tree_.nodes[node].tv.strength(),
-                              std::min(tvs[j].confidence(), tree_.nodes[node].tv.confidence()));
-          lasting.push_back(node);
+          outlast(tvs[j], children[j], t);
+        }
+      }
+      // What holds now, on which this conjunct's proof rests, must still hold
+      // once the earlier conjuncts' actions are done: near the ball now is
+      // not near it after going to the teacher first.
+      for (Handle fact : factsUsed(r.node)) {
+        for (Handle t : earlier_tries) outlast(tvs[i], fact, t);
+      }
+      for (Handle t : tries) {
+        if (std::find(earlier_tries.begin(), earlier_tries.end(), t) == earlier_tries.end()) {
+          earlier_tries.push_back(t);
         }
       }
     }

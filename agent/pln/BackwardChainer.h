@@ -24,7 +24,9 @@
 // facts (what holds already began before any action taken now) but derived.
 // And an earlier state conjunct must last through the actions that bring
 // about the later ones: where PredImp(SeqAnd(S, try A), S) is known, S's
-// strength is multiplied by it for each such try A (SequentialANDRule).
+// strength is multiplied by it for each such try A (SequentialANDRule). So
+// must a fact of the present on which a later conjunct's proof rests last
+// through the earlier conjuncts' actions.
 
 #include <chrono>
 #include <optional>
@@ -110,6 +112,9 @@ class BackwardChainer {
   void tryDeduction(Handle goal, Candidate& best);
   // A ground tried action, (EvaluationLink try X).
   bool isTry(Handle atom) const;
+  // The facts of the present context (states, not implications) on which the
+  // proof at `node` rests.
+  std::vector<Handle> factsUsed(std::size_t node) const;
   // The node of implication `l` as it applies now (see ExceptionRule above).
   // None when its evidence all had a condition that does not hold now.
   std::optional<std::size_t> implicationNode(Handle l);
