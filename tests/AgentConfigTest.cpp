@@ -22,6 +22,8 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   CHECK(c.avoid == "(EvaluationLink (PredicateNode \"Punishment\"))");
   CHECK(c.avoid_paths == 3);
   CHECK(c.instant_memory == Approx(3.0));
+  CHECK_FALSE(c.weigh_evidence);
+  CHECK(c.miner.single_case_targets.empty());
 
   // A copy of the data directory with one planning field wrong.
   const auto dir = std::filesystem::temp_directory_path() /
@@ -47,6 +49,9 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   with("exploration", "novelty", -1);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": exploration.novelty: expected a number from 0 to 4");
+  with("planning", "weigh_evidence", 1);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": planning.weigh_evidence: expected true or false");
   with("exploration", "novelty", 0.5);
   CHECK(AgentConfig::load(path).novelty == Approx(0.5));
   with("planning", "max_steps", 2.5);

@@ -325,6 +325,47 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("a single reward makes an implication for a single-case target, not for another") {
+  MinerOptions o = schematic();
+  o.single_case_targets = {"Reward"};
+  Timeline w(o);
+  const Handle near = w.state("near", "X"), holding = w.state("holding", "X");
+  const Handle lift = w.tryOf("lift", "X"), drop = w.tryOf("drop", "X");
+  const Handle reward = w.reward();
+  // Once: near X, a lift, holding X, then a drop rewarded a frame after it ends.
+  w.begin(near, 1);
+  w.act(lift, 2, 0.5);
+  w.begin(holding, 2.6);
+  w.act(drop, 4, 0.2);
+  w.end(holding, 4.2);
+  w.instant(reward, 4.3);
+  for (double t = 5; t < 60; t += 1) w.miner.advance(t);
+  const MinedPattern* rewarded = w.pattern({holding, drop}, reward);
+  REQUIRE(rewarded);
+  CHECK(rewarded->surviving);
+  CHECK(rewarded->tv.strength() == Approx(1.0));
+  // Holding after one lift needs min_count (3) cases as before.
+  const MinedPattern* held = w.pattern({near, lift}, holding);
+  REQUIRE(held);
+  CHECK(held->resolved == 1);
+  CHECK_FALSE(held->surviving);
+  INFO(w.implications());
+  CHECK(w.implications().find("PredImp(SeqAnd(holding X, try drop X), Reward)") !=
+        std::string::npos);
+
+  // Without it, one case is not enough.
+  Timeline plain(schematic());
+  plain.begin(plain.state("holding", "X"), 2.6);
+  plain.act(plain.tryOf("drop", "X"), 4, 0.2);
+  plain.end(plain.state("holding", "X"), 4.2);
+  plain.instant(plain.reward(), 4.3);
+  for (double t = 5; t < 60; t += 1) plain.miner.advance(t);
+  const MinedPattern* once =
+      plain.pattern({plain.state("holding", "X"), plain.tryOf("drop", "X")}, plain.reward());
+  REQUIRE(once);
+  CHECK_FALSE(once->surviving);
+}
+
 TEST_CASE("pure noise yields no implication above the surprisingness thresholds") {
   MinerOptions o = surprising();
   Timeline w(o);
@@ -395,4 +436,7 @@ TEST_CASE("the miner's data file loads, and its mistakes name the file and field
                     "m.json: k: expected a positive number");
   CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "latency": -1})", "m.json"),
                     "m.json: latency: expected a number of at least 0");
+  CHECK_THROWS_WITH(
+      MinerOptions::parse("{" + ok + R"(, "single_case_targets": ["holding"]})", "m.json"),
+      "m.json: single_case_targets: 'holding' is not one of the targets");
 }

@@ -49,9 +49,10 @@ AgentConfig AgentConfig::load(const std::string& path) {
   if (auto p = r.optionalChild("planning")) {
     p->allowOnly({"period", "min_strength", "evidence_prior", "max_steps", "failure_memory",
                   "disappointment_memory", "goal_wait", "avoid_paths", "instant_memory",
-                  "weak_premise"});
+                  "weak_premise", "weigh_evidence"});
     c.plan_period = p->number("period", c.plan_period);
     c.min_strength = p->number("min_strength", c.min_strength);
+    c.weigh_evidence = p->boolean("weigh_evidence", c.weigh_evidence);
     c.weak_premise = p->number("weak_premise", c.weak_premise);
     if (!(c.weak_premise >= 0 && c.weak_premise <= 1)) {
       p->fail("weak_premise", "expected a strength, from 0 to 1");

@@ -33,8 +33,11 @@ struct AgentConfig {
   std::string avoid;
   std::size_t avoid_paths = 3;  // ways to it looked for, each planning
   std::vector<ActionDefinition> actions;
-  double plan_period = 0.5;       // simulated seconds between planning attempts
-  double min_strength = 0.2;      // a plan is followed when its goal strength reaches this
+  double plan_period = 0.5;   // simulated seconds between planning attempts
+  double min_strength = 0.2;  // a plan is followed when its goal strength reaches this
+  // ...that strength weighed by its evidence, s n / (n + evidence_prior), so
+  // that a plan on a single case is a weak plan (see AgentMind::planIfDue).
+  bool weigh_evidence = false;
   double weak_premise = 0.1;      // ...unless it rests on a premise this weak (see restsOnDefault)
   double evidence_prior = 4.0;    // imagined failures when proofs are compared (ChainerOptions)
   std::size_t max_steps = 20000;  // chainer budget

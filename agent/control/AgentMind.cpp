@@ -160,8 +160,12 @@ void AgentMind::planIfDue(double now) {
   for (const auto& step : schema.steps) {
     if (!actionNamed(step.action)) return;  // a plan through actions this body lacks
   }
-  if (proof.rootNode().tv.strength() < config_.min_strength ||
-      restsOnDefault(proof, o.rules.modus_ponens_default)) {
+  // Weighed by its evidence, a plan that rests on a single case is tried now
+  // and then (a weak plan), not followed as knowledge.
+  const TruthValue& tv = proof.rootNode().tv;
+  const double strength =
+      config_.weigh_evidence ? pln::evidenceWeighted(tv, config_.evidence_prior) : tv.strength();
+  if (strength < config_.min_strength || restsOnDefault(proof, o.rules.modus_ponens_default)) {
     weak_plan_ = WeakPlan{std::move(schema), std::move(proof)};
     return;
   }

@@ -1,5 +1,7 @@
 #include "agent/mining/MinerOptions.h"
 
+#include <algorithm>
+
 #include "common/ConfigReader.h"
 
 namespace fetchworld::agent {
@@ -11,6 +13,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
                "targets",
                "antecedents",
                "actions",
+               "single_case_targets",
                "context_gap",
                "k",
                "lookback",
@@ -47,6 +50,12 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   o.actions = names("actions");
   if (o.actions.empty()) {
     r.fail("actions", "expected the predicate(s) of the agent's own actions, e.g. [\"try\"]");
+  }
+  o.single_case_targets = names("single_case_targets");
+  for (const auto& t : o.single_case_targets) {
+    if (std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) {
+      r.fail("single_case_targets", "'" + t + "' is not one of the targets");
+    }
   }
   auto positive = [&](const std::string& key, double fallback) {
     const double v = r.number(key, fallback);

@@ -13,8 +13,11 @@ struct MinerOptions {
   std::vector<std::string> targets;      // predicates whose events are consequents
   std::vector<std::string> antecedents;  // predicates allowed in antecedents; empty: all
   std::vector<std::string> actions;      // the agent's own action predicates (at least one)
-  double context_gap = 1.0;              // seconds before an action within which its context holds
-  double k = 1.0;                        // seconds, of the time weight k / (diff + k)
+  // Targets of which a single case makes an implication (min_count 1): rare
+  // outcomes, a first one of which is worth trying again at once.
+  std::vector<std::string> single_case_targets;
+  double context_gap = 1.0;  // seconds before an action within which its context holds
+  double k = 1.0;            // seconds, of the time weight k / (diff + k)
   double lookback = 30.0;    // seconds before a target in which events propose candidates
   double max_gap = 3.0;      // seconds around an element's events counted as chance co-occurrence
   int max_length = 4;        // elements in an antecedent: context states and the action

@@ -25,6 +25,7 @@ struct SchematicMiner::Pattern : MinedPattern {
   // looked up again only when patterns were added since (patterns_seen).
   std::vector<const Pattern*> parts;
   std::size_t patterns_seen = 0;
+  bool single_case = false;  // its target is one of single_case_targets
 };
 
 SchematicMiner::SchematicMiner(AtomSpace& space, EventStore& events, MinerOptions options)
@@ -247,6 +248,8 @@ SchematicMiner::Pattern* SchematicMiner::create(std::vector<Handle> elements, Ha
   auto p = std::make_unique<Pattern>();
   p->elements = std::move(elements);
   p->target = target;
+  const auto& single = options_.single_case_targets;
+  p->single_case = std::find(single.begin(), single.end(), predicateOf(target)) != single.end();
   Pattern& ref = *p;
   known_[keyOf(target, ref.elements)] = &ref;
   patterns_.push_back(std::move(p));
@@ -439,7 +442,8 @@ void SchematicMiner::evaluate(Pattern& p) {
   }
   const bool conjunction_ok =
       p.elements.size() == 1 || (p.lift >= options_.min_lift && !p.redundant);
-  p.surviving = static_cast<int>(p.resolved) >= options_.min_count && gain >= options_.min_gain &&
+  const int min_count = p.single_case ? 1 : options_.min_count;
+  p.surviving = static_cast<int>(p.resolved) >= min_count && gain >= options_.min_gain &&
                 gain >= options_.min_z * error && conjunction_ok;
   if (p.surviving && !p.implication) {
     p.implication =
