@@ -22,8 +22,8 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   CHECK(c.avoid == "(EvaluationLink (PredicateNode \"Punishment\"))");
   CHECK(c.avoid_paths == 3);
   CHECK(c.instant_memory == Approx(3.0));
-  CHECK_FALSE(c.weigh_evidence);
-  CHECK(c.miner.single_case_targets.empty());
+  CHECK(c.weigh_evidence);  // a plan on a single case is a weak plan
+  CHECK(c.miner.single_case_targets == std::vector<std::string>{"Reward", "Punishment"});
 
   // A copy of the data directory with one planning field wrong.
   const auto dir = std::filesystem::temp_directory_path() /

@@ -53,7 +53,7 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
   }
   int successes = 0;
   for (const auto& e : bot.episodes()) successes += e.success;
-  CHECK(successes >= 6);       // measured: 8 of 10 for seed 1
+  CHECK(successes >= 6);       // measured: 10 of 10 for seed 1
   REQUIRE(agent.stop() == 0);  // SIGTERM: saves and explains, exit 0
 
   agent::AtomSpace space;
@@ -78,7 +78,7 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
     }
   }
   INFO("learned about holding:\n" << learned);
-  // Measured for seed 1: 0.51 alone, 0.68 near the ball ('near', 1.2 m, is not
+  // Measured for seed 1: 0.41 alone, 0.59 near the ball ('near', 1.2 m, is not
   // always within reach, 0.8 m; a goto to the ball not in view looks for it,
   // so that lifts alone come near it more often than they did, 0.21).
   CHECK(lift_alone >= 0);

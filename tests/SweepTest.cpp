@@ -55,14 +55,14 @@ TEST_CASE("a sweep runs seeds x tasks x learners through GNU parallel into one C
   INFO(csv);
   REQUIRE(lines(csv) == 5);
   CHECK_THAT(csv, Catch::StartsWith("task,learner,seed,met,episodes,episodes_run,floor,"));
-  // Measured: agentd meets sit-on-command's criterion in 11 and 10 episodes for seeds 1
+  // Measured: agentd meets sit-on-command's criterion in 10 episodes, the floor, for seeds 1
   // and 2 (seeds repeat exactly); random choices do not within 12.
-  CHECK_THAT(csv, Catch::Contains("sit-on-command,agentd,1,True,11,11,10,"));
+  CHECK_THAT(csv, Catch::Contains("sit-on-command,agentd,1,True,10,10,10,"));
   CHECK_THAT(csv, Catch::Contains("sit-on-command,agentd,2,True,10,10,10,"));
   CHECK_THAT(csv, Catch::Contains("sit-on-command,random,1,False,,12,10,"));
   CHECK_THAT(csv, Catch::Contains("sit-on-command,random,2,False,,12,10,"));
   CHECK_THAT(slurp(out + "/summary.md"),
-             Catch::Contains("| sit-on-command | 10 | 2/2 | 10.5 | 11 | 0/2 | - | - |"));
+             Catch::Contains("| sit-on-command | 10 | 2/2 | 10 | 10 | 0/2 | - | - |"));
   CHECK(std::filesystem::exists(out + "/runs/sit-on-command/random/seed-2/episodes.jsonl"));
   CHECK(std::filesystem::file_size(out + "/curves-sit-on-command.png") > 1000);
 

@@ -103,9 +103,11 @@ void SchematicMiner::addInstance(Pattern& p, const Event& last, double activatio
   if (holdsAlready(p.target, activation)) return;
   ++p.occurrences;
   Instance i{activation, last.seq, last.end, last.open, isAction(last.atom)};
-  // A target that started in this same instant follows at once.
+  // A target that started in this same instant follows at once; but not an
+  // action: it was sent in answer to the percept that brought the target.
   auto t = last_target_start_.find(p.target);
-  if (t != last_target_start_.end() && std::abs(t->second - activation) <= options_.simultaneity) {
+  if (!i.acts && t != last_target_start_.end() &&
+      std::abs(t->second - activation) <= options_.simultaneity) {
     p.weight_sum += 1.0;
     ++p.resolved;
     p.recent_weight += 1.0;
@@ -367,6 +369,7 @@ double SchematicMiner::holdingShare(Handle element, double span) const {
 
 void SchematicMiner::evaluate(Pattern& p) {
   if (p.resolved == 0 || p.rejected) return;
+  const int min_count = p.single_case ? 1 : options_.min_count;
   const double strength = p.weight_sum / static_cast<double>(p.resolved);
   // The knowledge says what holds lately: older evidence fades (a teacher
   // may change what it rewards).
@@ -420,7 +423,7 @@ void SchematicMiner::evaluate(Pattern& p) {
         const bool precondition =
             part.occurrences <= p.occurrences &&
             holdingShare(p.elements[i], span) <= options_.max_precondition_share;
-        if (static_cast<int>(part.resolved) >= options_.min_count && !precondition &&
+        if (static_cast<int>(part.resolved) >= min_count && !precondition &&
             strength - part.weight_sum / static_cast<double>(part.resolved) <
                 options_.min_improvement) {
           p.redundant = true;
@@ -442,7 +445,6 @@ void SchematicMiner::evaluate(Pattern& p) {
   }
   const bool conjunction_ok =
       p.elements.size() == 1 || (p.lift >= options_.min_lift && !p.redundant);
-  const int min_count = p.single_case ? 1 : options_.min_count;
   p.surviving = static_cast<int>(p.resolved) >= min_count && gain >= options_.min_gain &&
                 gain >= options_.min_z * error && conjunction_ok;
   if (p.surviving && !p.implication) {
