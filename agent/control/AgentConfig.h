@@ -37,7 +37,7 @@ struct AgentConfig {
   double min_strength = 0.2;  // a plan is followed when its goal strength reaches this
   // ...that strength weighed by its evidence, s n / (n + evidence_prior), so
   // that a plan on a single case is a weak plan (see AgentMind::planIfDue).
-  bool weigh_evidence = false;
+  bool weigh_evidence = true;
   double weak_premise = 0.1;      // ...unless it rests on a premise this weak (see restsOnDefault)
   double evidence_prior = 4.0;    // imagined failures when proofs are compared (ChainerOptions)
   std::size_t max_steps = 20000;  // chainer budget

@@ -33,9 +33,10 @@
 //
 // A candidate survives, and becomes a PredictiveImplication in the AtomSpace,
 // when it has been seen at least min_count times (once, for the rare
-// outcomes of single_case_targets: a first reward is worth trying again), predicts the target by at
-// least min_gain better than a random moment does (the base rate), by at least
-// min_z standard errors (so that a few lucky occurrences do not count), and,
+// outcomes of single_case_targets: a first reward is worth trying again),
+// predicts the target by at least min_gain better than a random moment does
+// (the base rate), by at least min_z standard errors (so that a few lucky
+// occurrences do not count), and,
 // with a context, occurs at least min_lift times as often as its parts would
 // together by chance: for each way of splitting off one context element, the
 // rest's occurrences times the chance of that element falling within max_gap
