@@ -36,13 +36,13 @@
 // outcomes of single_case_targets: a first reward is worth trying again),
 // predicts the target by at least min_gain better than a random moment does
 // (the base rate), by at least min_z standard errors (so that a few lucky
-// occurrences do not count), and,
-// with a context, occurs at least min_lift times as often as its parts would
-// together by chance: for each way of splitting off one context element, the
-// rest's occurrences times the chance of that element falling within max_gap
-// of them; and it must predict better, by min_improvement, than each of those
-// rests (once they have min_count occurrences), so that an element that adds
-// nothing does not make a longer pattern; unless the rest never occurred
+// occurrences do not count), and, with a context, occurs at least min_lift
+// times as often as its parts would together by chance: for each way of
+// splitting off one context element, the rest's occurrences times the chance
+// of that element falling within max_gap of them; and it must predict better,
+// by min_improvement, than each of those rests (once they have as many
+// occurrences as the target needs), so that an element that adds nothing does
+// not make a longer pattern; unless the rest never occurred
 // without it (a precondition, as far as experience goes). These tests weigh
 // the whole history; the truth value written says what holds lately: with
 // evidence_half_life set, older cases count less (a teacher may withdraw a

@@ -96,10 +96,13 @@ bool BackwardChainer::overBudget() {
 
 std::vector<Handle> BackwardChainer::factsUsed(std::size_t node) const {
   std::vector<Handle> facts;
+  std::unordered_set<std::size_t> visited;  // a sub-proof may be shared: walked once
   std::vector<std::size_t> open = {node};
   while (!open.empty()) {
-    const ProofNode& n = tree_.nodes[open.back()];
+    const std::size_t i = open.back();
     open.pop_back();
+    if (!visited.insert(i).second) continue;
+    const ProofNode& n = tree_.nodes[i];
     if (n.rule == Rule::kAxiom && !isImplication(space_.type(n.atom)) &&
         options_.context.facts.count(n.atom) &&
         std::find(facts.begin(), facts.end(), n.atom) == facts.end()) {
@@ -303,8 +306,12 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     bool acted = false;
     const bool sequential = type == AtomType::kSequentialAndLink;
     const std::vector<Handle> children = space_.outgoing(goal);
-    std::vector<std::size_t> lasting;   // persistence implications used
-    std::vector<Handle> earlier_tries;  // of the conjuncts before this one
+    std::vector<std::size_t> lasting;  // persistence implications used
+    // The tries of the conjuncts before this one, each once: needed only when
+    // there are facts of the present for a later conjunct's proof to rest on.
+    const bool with_facts = sequential && !options_.context.facts.empty();
+    std::vector<Handle> earlier_tries;
+    std::unordered_set<Handle> earlier_seen;
     // `state` lasts through `t`, as far as is known: its strength is multiplied in.
     auto outlast = [&](TruthValue& tv, Handle state, Handle t) {
       const Handle seq = space_.findLink(AtomType::kSequentialAndLink, {state, t});
@@ -325,12 +332,14 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
       acted = acted || tree_.nodes[r.node].acts;
       tvs.push_back(r.tv);
       premises.push_back(r.node);
-      if (!sequential || !tree_.nodes[r.node].acts) continue;
+      // (The first conjunct has nothing before it to outlast its actions.)
+      if (!sequential || !tree_.nodes[r.node].acts || (i == 0 && !with_facts)) continue;
       // The tries that bring this conjunct about, each once.
       std::vector<Handle> tries;
+      std::unordered_set<Handle> seen;
       for (Handle x : triedActions(space_, tree_.nodes, r.node, action_predicate_)) {
         const Handle t = space_.findLink(AtomType::kEvaluationLink, {action_predicate_, x});
-        if (std::find(tries.begin(), tries.end(), t) == tries.end()) tries.push_back(t);
+        if (seen.insert(t).second) tries.push_back(t);
       }
       for (std::size_t j = 0; j < i; ++j) {
         for (Handle t : tries) {
@@ -341,13 +350,14 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
       // What holds now, on which this conjunct's proof rests, must still hold
       // once the earlier conjuncts' actions are done: near the ball now is
       // not near it after going to the teacher first.
-      for (Handle fact : factsUsed(r.node)) {
-        for (Handle t : earlier_tries) outlast(tvs[i], fact, t);
+      if (!with_facts) continue;
+      if (!earlier_tries.empty()) {
+        for (Handle fact : factsUsed(r.node)) {
+          for (Handle t : earlier_tries) outlast(tvs[i], fact, t);
+        }
       }
       for (Handle t : tries) {
-        if (std::find(earlier_tries.begin(), earlier_tries.end(), t) == earlier_tries.end()) {
-          earlier_tries.push_back(t);
-        }
+        if (earlier_seen.insert(t).second) earlier_tries.push_back(t);
       }
     }
     if (all) {
