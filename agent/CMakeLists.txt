@@ -27,7 +27,7 @@ fetchworld_agent_layer(mining
   SOURCES mining/MinerOptions.cpp mining/SchematicMiner.cpp
   DEPENDS fetchworld_agent_events fetchworld_agent_pln)
 fetchworld_agent_layer(control
-  SOURCES control/AgentConfig.cpp control/ActionCommand.cpp control/AgentMind.cpp control/TryCounts.cpp
+  SOURCES control/AgentConfig.cpp control/ActionCommand.cpp control/AgentMind.cpp control/TryCounts.cpp control/PlanVariation.cpp
   DEPENDS fetchworld_agent_perception fetchworld_agent_mining)
 
 # Baseline learners for comparisons, over the same perception and actions.

@@ -18,6 +18,8 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   CHECK(c.disappointment_memory == Approx(20.0));
   CHECK(c.weak_plan_chance == Approx(0.3));
   CHECK(c.novelty == 0.0);  // exploration draws objects uniformly unless told otherwise
+  CHECK(c.variation_chance == Approx(0.5));
+  CHECK(c.variation_tries == 2);
   CHECK(c.miner.actions == std::vector<std::string>{"try"});
   CHECK(c.avoid == "(EvaluationLink (PredicateNode \"Punishment\"))");
   CHECK(c.avoid_paths == 3);
@@ -52,6 +54,12 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   with("planning", "weigh_evidence", 1);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": planning.weigh_evidence: expected true or false");
+  with("exploration", "variation_chance", -0.1);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": exploration.variation_chance: expected a probability, from 0 to 1");
+  with("exploration", "variation_tries", 1.5);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": exploration.variation_tries: expected a whole number from 0 to 1000");
   with("exploration", "novelty", 0.5);
   CHECK(AgentConfig::load(path).novelty == Approx(0.5));
   with("planning", "max_steps", 2.5);

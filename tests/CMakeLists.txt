@@ -45,6 +45,7 @@ add_executable(fetchworld_tests
   AgentConfigTest.cpp
   AgentPlanningTest.cpp
   TryCountsTest.cpp
+  PlanVariationTest.cpp
   CurriculumTest.cpp
   TeacherSetupTest.cpp
   RewardJudgeTest.cpp

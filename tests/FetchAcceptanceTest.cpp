@@ -284,8 +284,8 @@ TEST_CASE(
 
 TEST_CASE("acceptance: A-not-B: the ball hidden behind crate B is found, not looked for at A",
           "[acceptance][learning]") {
-  // Measured (scripts/bench-learning --suite, seeds 1 to 10): 9 of 10 meet the criterion
-  // (median 20 episodes); seed 10 finds the ball behind B 28 times in 40.
+  // Measured (scripts/bench-learning --suite, seeds 1 to 10): 10 of 10 meet the criterion
+  // (median 21.5 episodes, worst 28).
   for (int seed : {3, 4, 9}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("two-crates.json", "a-not-b.json", seed, &episodes);
@@ -403,4 +403,21 @@ TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",
   CHECK(teacher.successes() > successes_before);
   CHECK(second.stop() == 0);
   std::remove(kb.c_str());
+}
+
+TEST_CASE("acceptance: reversal: once the crate is rewarded instead, the ball is brought there",
+          "[acceptance][learning]") {
+  // Measured (scripts/bench-learning --suite): 26, 26 and 27 episodes. Without
+  // varying the plan that stopped paying (PlanVariation), 34, 33 and 46.
+  for (int seed : {3, 8, 9}) {
+    std::vector<teacher::EpisodeRecord> episodes;
+    const LearnedPlan plan = trainTask("fetch-room.json", "reversal.json", seed, &episodes);
+    INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
+    // The floor is 25 (5 + 10 + 10); within 10 more.
+    CHECK(episodes.size() <= 35);
+    REQUIRE(plan.steps.size() >= 2);
+    CHECK(plan.steps[plan.steps.size() - 2] == "goto crate-1");
+    CHECK(plan.steps.back() == "drop ball-1");
+    CHECK(plan.implication.find("near(me, crate-1)") != std::string::npos);
+  }
 }

@@ -366,6 +366,36 @@ TEST_CASE("a single reward makes an implication for a single-case target, not fo
   CHECK_FALSE(once->surviving);
 }
 
+TEST_CASE("a single-case target's pattern is followed however often it failed, others are not") {
+  // Twelve unrewarded drops (4 x min_count: "clearly unpredictive"), then the
+  // teacher begins to reward them, as after a reversal.
+  auto run = [](std::vector<std::string> single) {
+    MinerOptions o = schematic();
+    o.single_case_targets = std::move(single);
+    Timeline w(o);
+    const Handle holding = w.state("holding", "X"), drop = w.tryOf("drop", "X");
+    double t = 1;
+    for (int i = 0; i < 15; ++i, t += 10) {
+      w.begin(holding, t);
+      w.act(drop, t + 1, 0.2);
+      w.end(holding, t + 1.2);
+      if (i >= 12) w.instant(w.reward(), t + 1.3);
+      for (double u = t; u < t + 10; u += 1) w.miner.advance(u);
+    }
+    for (double u = t; u < t + 60; u += 1) w.miner.advance(u);
+    const MinedPattern* p = w.pattern({holding, drop}, w.reward());
+    REQUIRE(p);
+    return *p;
+  };
+  const MinedPattern single = run({"Reward"});
+  CHECK_FALSE(single.rejected);
+  CHECK(single.resolved == 15);  // the three rewarded drops counted
+  CHECK(single.tv.strength() == Approx(3.0 / 15.0));
+  const MinedPattern plain = run({});
+  CHECK(plain.rejected);
+  CHECK(plain.resolved < 15);  // no longer followed: the later rewards are not seen
+}
+
 TEST_CASE("pure noise yields no implication above the surprisingness thresholds") {
   MinerOptions o = surprising();
   Timeline w(o);

@@ -70,12 +70,18 @@ AgentConfig AgentConfig::load(const std::string& path) {
         p->whole("avoid_paths", static_cast<std::int64_t>(c.avoid_paths), 0, 100));
   }
   if (auto e = r.optionalChild("exploration")) {
-    e->allowOnly({"action_period", "salience", "weak_plan_chance", "novelty"});
+    e->allowOnly({"action_period", "salience", "weak_plan_chance", "variation_chance",
+                  "variation_tries", "novelty"});
     c.action_period = e->number("action_period", c.action_period);
     c.salience = e->number("salience", c.salience);
     c.weak_plan_chance = e->number("weak_plan_chance", c.weak_plan_chance);
     if (c.weak_plan_chance < 0 || c.weak_plan_chance > 1)
       e->fail("weak_plan_chance", "expected a probability, from 0 to 1");
+    c.variation_chance = e->number("variation_chance", c.variation_chance);
+    if (!(c.variation_chance >= 0 && c.variation_chance <= 1))
+      e->fail("variation_chance", "expected a probability, from 0 to 1");
+    c.variation_tries = static_cast<std::size_t>(
+        e->whole("variation_tries", static_cast<std::int64_t>(c.variation_tries), 0, 1000));
     c.novelty = e->number("novelty", c.novelty);
     if (!(c.novelty >= 0 && c.novelty <= 4)) e->fail("novelty", "expected a number from 0 to 4");
   }

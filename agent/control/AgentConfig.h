@@ -49,6 +49,10 @@ struct AgentConfig {
   double action_period = 1.0;  // seconds between exploratory actions
   double salience = 0.6;       // chance to aim at the object that moved last
   double weak_plan_chance = 0.3;  // chance, per exploratory action, to follow a weak plan instead
+  // ...and, when the weak plan's implication has disappointed, the chance to
+  // follow a variation on it instead (PlanVariation: another object in one's place).
+  double variation_chance = 0.5;
+  std::size_t variation_tries = 2;  // times each variation is tried, at most
   // An exploratory action's object, when not the salient one, is drawn with
   // weight (1 + its tries in the present context)^-novelty (0: uniformly).
   double novelty = 0.0;

@@ -24,6 +24,7 @@ constexpr double kMovingSpeed = 0.3;
 AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
     : config_(std::move(config)),
       rng_(seed),
+      variation_rng_(seed ^ 0x9e3779b97f4a7c15ULL),
       objects_(config_.prototypes),
       predicates_(config_.predicates, space_, events_),
       miner_(space_, events_, config_.miner),
@@ -166,10 +167,40 @@ void AgentMind::planIfDue(double now) {
   const double strength =
       config_.weigh_evidence ? pln::evidenceWeighted(tv, config_.evidence_prior) : tv.strength();
   if (strength < config_.min_strength || restsOnDefault(proof, o.rules.modus_ponens_default)) {
-    weak_plan_ = WeakPlan{std::move(schema), std::move(proof)};
+    // An implication that disappointed and, as it applies now, no longer
+    // holds (its strength under min_strength) is varied. One merely unsure
+    // (a single case, a kind it was not learned on) is not.
+    const Handle implication = implicationOf(space_, proof);
+    const bool refuted =
+        implication && disappointment_totals_.count(implication) &&
+        proof.nodes[proof.rootNode().premises.front()].tv.strength() < config_.min_strength;
+    weak_plan_ = WeakPlan{std::move(schema), std::move(proof), std::nullopt};
+    if (refuted) weak_plan_->varied = vary(implication, o);
     return;
   }
   adopt(std::move(schema), std::move(proof), now);
+}
+
+std::optional<AgentMind::WeakPlan::Varied> AgentMind::vary(Handle implication,
+                                                           const pln::ChainerOptions& o) {
+  std::vector<Handle> at_hand;
+  for (const auto& obj : objects_.objects()) at_hand.push_back(predicates_.objectNode(obj.name));
+  // A few proofs per planning at most: the rest wait for the next.
+  constexpr std::size_t kProofs = 4;
+  std::size_t proofs = 0;
+  for (const auto& v :
+       variation_.variants(space_, implication, at_hand, config_.variation_tries, variation_rng_)) {
+    if (proofs++ == kProofs) break;
+    pln::BackwardChainer chainer(space_, o);
+    pln::ProofTree proof = chainer.prove(v.antecedent);
+    if (!proof.found) continue;
+    pln::Schema schema = pln::schematize(space_, proof, actionPredicate());
+    const bool can = !schema.steps.empty() &&
+                     std::all_of(schema.steps.begin(), schema.steps.end(),
+                                 [&](const auto& step) { return actionNamed(step.action); });
+    if (can) return WeakPlan::Varied{v, implication, std::move(schema), std::move(proof)};
+  }
+  return std::nullopt;
 }
 
 bool AgentMind::restsOnDefault(const pln::ProofTree& proof, double d) const {
@@ -220,6 +251,7 @@ void AgentMind::adopt(pln::Schema schema, pln::ProofTree proof, double now) {
   FW_LOG(kDebug, "agent") << "t=" << now << " plan " << proof.rootNode().tv.toString() << ": "
                           << schema.toString();
   plan_ = schema;
+  varying_.reset();
   last_plan_ = std::move(schema);
   last_proof_ = std::move(proof);
 }
@@ -317,7 +349,18 @@ std::optional<Intent> AgentMind::next(double now) {
   // was rewarded once, then random actions from where it leads.
   if (plan_.steps.empty() && weak_plan_ && now - last_action_time_ >= config_.action_period &&
       std::uniform_real_distribution<double>(0, 1)(rng_) < config_.weak_plan_chance) {
-    adopt(std::move(weak_plan_->schema), std::move(weak_plan_->proof), now);
+    auto& varied = weak_plan_->varied;
+    if (varied &&
+        std::uniform_real_distribution<double>(0, 1)(variation_rng_) < config_.variation_chance) {
+      FW_LOG(kDebug, "agent") << "t=" << now << " varying "
+                              << pln::shorthand(space_, varied->implication) << ": "
+                              << space_.name(varied->variant.to) << " in the place of "
+                              << space_.name(varied->variant.from);
+      adopt(std::move(varied->schema), std::move(varied->proof), now);
+      varying_ = Varying{varied->implication, varied->variant};
+    } else {
+      adopt(std::move(weak_plan_->schema), std::move(weak_plan_->proof), now);
+    }
     weak_plan_.reset();
   }
   if (!plan_.steps.empty()) {
@@ -447,11 +490,15 @@ bool AgentMind::goalSince(double time) const {
 }
 
 Handle AgentMind::planImplication() const {
-  if (!last_proof_.found) return Handle();
-  const pln::ProofNode& root = last_proof_.rootNode();
+  return varying_ ? Handle() : implicationOf(space_, last_proof_);
+}
+
+Handle AgentMind::implicationOf(const AtomSpace& space, const pln::ProofTree& proof) {
+  if (!proof.found) return Handle();
+  const pln::ProofNode& root = proof.rootNode();
   if (root.premises.empty()) return Handle();
-  const Handle implication = last_proof_.nodes[root.premises.front()].atom;
-  return isImplication(space_.type(implication)) ? implication : Handle();
+  const Handle implication = proof.nodes[root.premises.front()].atom;
+  return isImplication(space.type(implication)) ? implication : Handle();
 }
 
 void AgentMind::disappointed(Handle implication, double now, const char* why) {
@@ -469,6 +516,9 @@ std::unordered_map<Handle, double> AgentMind::recentDisappointments() const {
 }
 
 void AgentMind::awaitGoal(double now) {
+  // A variation followed to its end was tried; one cut short by a failed
+  // step (a lift that slipped) only half, so that it gets another turn.
+  if (varying_) variation_.tried(varying_->implication, varying_->variant, 1.0);
   const Handle h = planImplication();
   if (!h) return;
   // Plans that end at once, over and over, are still one wait for the goal.
@@ -488,6 +538,7 @@ void AgentMind::checkExpectation(double now) {
 
 void AgentMind::planStepFailed(Handle execution, double now) {
   plan_.steps.clear();
+  if (varying_) variation_.tried(varying_->implication, varying_->variant, 0.5);
   const Handle tried = predicates_.evaluation(actionPredicate(), {execution});
   bool relied_on_facts = false;
   if (last_proof_.found) {

@@ -17,6 +17,7 @@
 
 #include "agent/atoms/AtomSpace.h"
 #include "agent/control/AgentConfig.h"
+#include "agent/control/PlanVariation.h"
 #include "agent/control/TryCounts.h"
 #include "agent/events/EventStore.h"
 #include "agent/mining/SchematicMiner.h"
@@ -92,8 +93,28 @@ class AgentMind {
   struct WeakPlan {
     pln::Schema schema;
     pln::ProofTree proof;
+    // When its implication has disappointed: a variation on it that can be
+    // planned now (the plan to the varied antecedent), to follow instead at
+    // variation_chance.
+    struct Varied {
+      PlanVariation::Variant variant;
+      Handle implication;
+      pln::Schema schema;
+      pln::ProofTree proof;
+    };
+    std::optional<Varied> varied;
   };
   std::optional<WeakPlan> weak_plan_;
+  PlanVariation variation_;
+  // The first variation on `implication` that has a plan now, least tried first.
+  std::optional<WeakPlan::Varied> vary(Handle implication, const pln::ChainerOptions& options);
+  // The variation being followed, on which implication: its proof is of the
+  // varied antecedent, and no implication to the goal is awaited.
+  struct Varying {
+    Handle implication;
+    PlanVariation::Variant variant;
+  };
+  std::optional<Varying> varying_;
   // The planner's momentary context: current facts (less the distrusted, with words just heard),
   // unavailable tries and recent disappointments.
   pln::Overlay currentContext(double now);
@@ -108,6 +129,9 @@ class AgentMind {
 
   AgentConfig config_;
   std::mt19937_64 rng_;
+  // PlanVariation's own draws, so that where no variation is followed the
+  // agent acts as it would without.
+  std::mt19937_64 variation_rng_;
   AtomSpace space_;
   EventStore events_;
   ObjectRecognizer objects_;
@@ -162,6 +186,7 @@ class AgentMind {
   void awaitGoal(double now);
   // The implication the last plan's goal was concluded through, if any.
   Handle planImplication() const;
+  static Handle implicationOf(const AtomSpace& space, const pln::ProofTree& proof);
   void disappointed(Handle implication, double now, const char* why);
   bool running_failed_ = false;
   // A goto's target that was not where it was believed, being looked for.

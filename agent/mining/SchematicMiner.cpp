@@ -459,8 +459,11 @@ void SchematicMiner::evaluate(Pattern& p) {
     space_.setTruthValue(p.implication,
                          p.prior.isUnknown() ? p.tv : pln::revision(p.prior, p.tv, 0.0));
   }
-  // Clearly unpredictive after plenty of evidence: stop following it.
-  if (!p.implication && static_cast<int>(p.resolved) >= 4 * options_.min_count &&
+  // Clearly unpredictive after plenty of evidence: stop following it. Not
+  // for a single-case target: what a teacher rewards can change (a reversal
+  // rewards a drop by the crate that never paid before), and one case of it
+  // must still be able to make an implication.
+  if (!p.implication && !p.single_case && static_cast<int>(p.resolved) >= 4 * options_.min_count &&
       gain < options_.min_gain / 2) {
     p.rejected = true;
     p.pending.clear();

@@ -75,7 +75,8 @@ struct MinedPattern {
   Handle implication;      // written to the AtomSpace once it survives
   TruthValue prior;        // its truth value before this run (loaded from a save), if any
   bool surviving = false;
-  bool rejected = false;  // clearly unpredictive: no longer followed
+  // Clearly unpredictive: no longer followed (never one of a single-case target).
+  bool rejected = false;
 };
 
 struct MinerStats {

@@ -10,23 +10,6 @@
 #include "agent/pln/Unifier.h"
 
 namespace fetchworld::agent::pln {
-namespace {
-
-// `h` with each atom of `map` replaced by its value, added to the space: the
-// instances by variables (substitute() goes the other way, variables by values).
-Handle replaced(AtomSpace& space, Handle h, const std::unordered_map<Handle, Handle>& map) {
-  if (auto it = map.find(h); it != map.end()) return it->second;
-  if (space.isNode(h)) return h;
-  std::vector<Handle> out;
-  bool changed = false;
-  for (Handle o : space.outgoing(h)) {
-    out.push_back(replaced(space, o, map));
-    changed = changed || out.back() != o;
-  }
-  return changed ? space.addLink(space.type(h), std::move(out)) : h;
-}
-
-}  // namespace
 
 KindAbstraction::KindAbstraction(std::vector<std::string> kinds, AbstractionParameters parameters)
     : kinds_(kinds.begin(), kinds.end()), parameters_(parameters) {}

@@ -31,4 +31,16 @@ Handle substitute(AtomSpace& space, Handle pattern, const Bindings& bindings) {
   return space.addLink(space.type(pattern), std::move(out));
 }
 
+Handle replaced(AtomSpace& space, Handle h, const std::unordered_map<Handle, Handle>& map) {
+  if (auto it = map.find(h); it != map.end()) return it->second;
+  if (space.isNode(h)) return h;
+  std::vector<Handle> out;
+  bool changed = false;
+  for (Handle o : space.outgoing(h)) {
+    out.push_back(replaced(space, o, map));
+    changed = changed || out.back() != o;
+  }
+  return changed ? space.addLink(space.type(h), std::move(out)) : h;
+}
+
 }  // namespace fetchworld::agent::pln

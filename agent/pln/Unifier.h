@@ -17,4 +17,8 @@ bool unify(const AtomSpace& space, Handle pattern, Handle ground, Bindings& bind
 // The pattern with bound variables replaced, added to the space.
 Handle substitute(AtomSpace& space, Handle pattern, const Bindings& bindings);
 
+// `h` with each atom of `map` (nodes or links) replaced by its value, added
+// to the space: instances by variables, or one instance by another.
+Handle replaced(AtomSpace& space, Handle h, const std::unordered_map<Handle, Handle>& map);
+
 }  // namespace fetchworld::agent::pln

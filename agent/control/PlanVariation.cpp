@@ -1,0 +1,64 @@
+#include "agent/control/PlanVariation.h"
+
+#include <algorithm>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "agent/pln/Unifier.h"
+
+namespace fetchworld::agent {
+namespace {
+
+void collectNodes(const AtomSpace& space, Handle h, std::unordered_set<Handle>& out) {
+  if (space.isNode(h)) {
+    out.insert(h);
+    return;
+  }
+  for (Handle o : space.outgoing(h)) collectNodes(space, o, out);
+}
+
+}  // namespace
+
+std::vector<PlanVariation::Variant> PlanVariation::variants(AtomSpace& space, Handle implication,
+                                                            const std::vector<Handle>& at_hand,
+                                                            std::size_t max_tries,
+                                                            std::mt19937_64& rng) const {
+  std::vector<Variant> out;
+  const auto& parts = space.outgoing(implication);
+  if (parts.size() != 2) return out;
+  const Handle antecedent = parts.front();
+  std::unordered_set<Handle> named;
+  collectNodes(space, antecedent, named);
+  std::vector<Handle> in, out_of;
+  for (Handle h : at_hand) {
+    if (std::find(in.begin(), in.end(), h) != in.end() ||
+        std::find(out_of.begin(), out_of.end(), h) != out_of.end()) {
+      continue;
+    }
+    (named.count(h) ? in : out_of).push_back(h);
+  }
+  for (Handle from : in) {
+    for (Handle to : out_of) {
+      Variant v{Handle(), from, to};
+      if (tries(implication, v) >= static_cast<double>(max_tries)) continue;
+      v.antecedent = pln::replaced(space, antecedent, {{from, to}});
+      out.push_back(v);
+    }
+  }
+  std::shuffle(out.begin(), out.end(), rng);
+  std::stable_sort(out.begin(), out.end(), [&](const Variant& a, const Variant& b) {
+    return tries(implication, a) < tries(implication, b);
+  });
+  return out;
+}
+
+void PlanVariation::tried(Handle implication, const Variant& variant, double weight) {
+  tries_[{implication, variant.from, variant.to}] += weight;
+}
+
+double PlanVariation::tries(Handle implication, const Variant& variant) const {
+  const auto it = tries_.find({implication, variant.from, variant.to});
+  return it == tries_.end() ? 0.0 : it->second;
+}
+
+}  // namespace fetchworld::agent

@@ -1,0 +1,42 @@
+#pragma once
+// Variations on knowledge that keeps disappointing. When an implication the
+// agent followed no longer brings its consequent (the teacher now rewards
+// another place, another object), the likeliest change is in what the plan
+// acted on, not in its shape: the implication's antecedent with one instance
+// in it put in place of another at hand (the crate in the teacher's place) is
+// a plan worth a try, as MOSES would vary a procedure, and far likelier than
+// a random walk to stumble on the same sequence of actions. Variants are
+// tried least tried first, so that each gets its turn, and each at most a few
+// times: one that failed that often is no better than any other exploration.
+
+#include <map>
+#include <random>
+#include <tuple>
+#include <vector>
+
+#include "agent/atoms/AtomSpace.h"
+
+namespace fetchworld::agent {
+
+class PlanVariation {
+ public:
+  struct Variant {
+    Handle antecedent;  // the implication's antecedent with `to` in place of `from`
+    Handle from, to;
+  };
+  // The variants of `implication`'s antecedent: each instance of `at_hand` in
+  // it replaced by each other instance of `at_hand` not in it, least tried
+  // first, ties in random order, those tried `max_tries` times left out. None
+  // when the implication names none of them.
+  std::vector<Variant> variants(AtomSpace& space, Handle implication,
+                                const std::vector<Handle>& at_hand, std::size_t max_tries,
+                                std::mt19937_64& rng) const;
+  // Counts `weight` tries of it (a whole try is 1).
+  void tried(Handle implication, const Variant& variant, double weight);
+  double tries(Handle implication, const Variant& variant) const;
+
+ private:
+  std::map<std::tuple<Handle, Handle, Handle>, double> tries_;
+};
+
+}  // namespace fetchworld::agent
