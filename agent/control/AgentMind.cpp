@@ -174,8 +174,15 @@ void AgentMind::planIfDue(double now) {
     const bool refuted =
         implication && disappointment_totals_.count(implication) &&
         proof.nodes[proof.rootNode().premises.front()].tv.strength() < config_.min_strength;
-    weak_plan_ = WeakPlan{std::move(schema), std::move(proof), std::nullopt};
+    weak_plan_ =
+        WeakPlan{std::move(schema), std::move(proof), std::nullopt, config_.weak_plan_chance};
     if (refuted) weak_plan_->varied = vary(implication, o);
+    // With nothing left to vary, it loses its pull the more it disappointed
+    // lately: its chance is divided by 1 + its recent disappointments.
+    if (refuted && !weak_plan_->varied) {
+      const auto d = o.context.disappointments.find(implication);
+      if (d != o.context.disappointments.end()) weak_plan_->chance /= 1.0 + d->second;
+    }
     return;
   }
   adopt(std::move(schema), std::move(proof), now);
@@ -348,7 +355,7 @@ std::optional<Intent> AgentMind::next(double now) {
   // Exploring, sometimes try what the knowledge suggests, however weakly: what
   // was rewarded once, then random actions from where it leads.
   if (plan_.steps.empty() && weak_plan_ && now - last_action_time_ >= config_.action_period &&
-      std::uniform_real_distribution<double>(0, 1)(rng_) < config_.weak_plan_chance) {
+      std::uniform_real_distribution<double>(0, 1)(rng_) < weak_plan_->chance) {
     auto& varied = weak_plan_->varied;
     if (varied &&
         std::uniform_real_distribution<double>(0, 1)(variation_rng_) < config_.variation_chance) {
@@ -632,6 +639,14 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
     out << "\nFollowed, and the consequent did not come (times):\n";
     for (const auto& [h, n] : disappointment_totals_) {
       out << "  " << pln::shorthand(space_, h) << " " << n << "\n";
+    }
+  }
+  if (!variation_.all().empty()) {
+    out << "\nVariations tried on refuted implications (tries, a failed step counting half):\n";
+    for (const auto& [key, n] : variation_.all()) {
+      const auto& [implication, from, to] = key;
+      out << "  " << pln::shorthand(space_, implication) << ": " << space_.name(to)
+          << " in the place of " << space_.name(from) << " " << n << "\n";
     }
   }
   // What was followed but has not (or no longer) become knowledge: the

@@ -103,6 +103,7 @@ class AgentMind {
       pln::ProofTree proof;
     };
     std::optional<Varied> varied;
+    double chance = 0;  // of being followed, at each action slot
   };
   std::optional<WeakPlan> weak_plan_;
   PlanVariation variation_;

@@ -34,9 +34,11 @@ class PlanVariation {
   // Counts `weight` tries of it (a whole try is 1).
   void tried(Handle implication, const Variant& variant, double weight);
   double tries(Handle implication, const Variant& variant) const;
+  using Key = std::tuple<Handle, Handle, Handle>;  // implication, from, to
+  const std::map<Key, double>& all() const { return tries_; }
 
  private:
-  std::map<std::tuple<Handle, Handle, Handle>, double> tries_;
+  std::map<Key, double> tries_;
 };
 
 }  // namespace fetchworld::agent
