@@ -407,7 +407,7 @@ TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",
 
 TEST_CASE("acceptance: reversal: once the crate is rewarded instead, the ball is brought there",
           "[acceptance][learning]") {
-  // Measured (scripts/bench-learning --suite): 26 episodes each. Without
+  // Measured (scripts/run-learning, each seed): 26 episodes each. Without
   // varying the plan that stopped paying (PlanVariation), 34, 33 and 46.
   for (int seed : {3, 8, 9}) {
     std::vector<teacher::EpisodeRecord> episodes;

@@ -177,8 +177,8 @@ void AgentMind::planIfDue(double now) {
     weak_plan_ =
         WeakPlan{std::move(schema), std::move(proof), std::nullopt, config_.weak_plan_chance};
     if (refuted) weak_plan_->varied = vary(implication, o);
-    // With nothing left to vary, it loses its pull the more it disappointed
-    // lately: its chance is divided by 1 + its recent disappointments.
+    // With no variation that can be planned now, it loses its pull the more
+    // it disappointed lately: its chance is divided by 1 + its recent disappointments.
     if (refuted && !weak_plan_->varied) {
       const auto d = o.context.disappointments.find(implication);
       if (d != o.context.disappointments.end()) weak_plan_->chance /= 1.0 + d->second;

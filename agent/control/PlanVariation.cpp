@@ -1,7 +1,6 @@
 #include "agent/control/PlanVariation.h"
 
 #include <algorithm>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "agent/pln/Unifier.h"
@@ -30,12 +29,9 @@ std::vector<PlanVariation::Variant> PlanVariation::variants(AtomSpace& space, Ha
   std::unordered_set<Handle> named;
   collectNodes(space, antecedent, named);
   std::vector<Handle> in, out_of;
+  std::unordered_set<Handle> seen;
   for (Handle h : at_hand) {
-    if (std::find(in.begin(), in.end(), h) != in.end() ||
-        std::find(out_of.begin(), out_of.end(), h) != out_of.end()) {
-      continue;
-    }
-    (named.count(h) ? in : out_of).push_back(h);
+    if (seen.insert(h).second) (named.count(h) ? in : out_of).push_back(h);
   }
   for (Handle from : in) {
     for (Handle to : out_of) {
