@@ -152,7 +152,9 @@ int main(int argc, char** argv) {
       return intent->command;
     };
     hooks.sent = [&](std::uint64_t id, double time) { mind.sent(id, *intent, time); };
-    hooks.rejected = [&](std::uint64_t id, double time) { mind.rejected(id, time); };
+    hooks.rejected = [&](std::uint64_t id, double time, wire::RejectCode code) {
+      mind.rejected(id, time, code);
+    };
     hooks.after = [&](double decide_ms) {
       // After the command: publishing never delays a decision.
       publisher.frameTook(decide_ms);

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     AgentLoopHooks hooks;
     hooks.decide = [&](const wire::Percept& p) { return agent.onPercept(p); };
     hooks.sent = [&](std::uint64_t id, double) { agent.sent(id); };
-    hooks.rejected = [&](std::uint64_t id, double) { agent.rejected(id); };
+    hooks.rejected = [&](std::uint64_t id, double, wire::RejectCode) { agent.rejected(id); };
     const AgentLoopResult result = runAgentLoop(client, g_stop, hooks, "baseline-agent");
     if (vm.count("dump")) {
       std::ofstream out(vm["dump"].as<std::string>());

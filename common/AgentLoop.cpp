@@ -28,7 +28,9 @@ AgentLoopResult runAgentLoop(Client& client, const std::atomic<bool>& stop,
     }
     if (!env) continue;
     if (env->has_reply()) {
-      if (!env->reply().accepted()) hooks.rejected(env->request_id(), last_time);
+      if (!env->reply().accepted()) {
+        hooks.rejected(env->request_id(), last_time, env->reply().code());
+      }
       continue;
     }
     if (env->has_error()) {

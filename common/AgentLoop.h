@@ -25,7 +25,7 @@ struct AgentLoopHooks {
   // The decision went out under this request id.
   std::function<void(std::uint64_t request_id, double time)> sent;
   // The server refused the command of this request id.
-  std::function<void(std::uint64_t request_id, double time)> rejected;
+  std::function<void(std::uint64_t request_id, double time, wire::RejectCode code)> rejected;
   // After each percept's command, with the time the decision took: publishing,
   // saving. May be empty.
   std::function<void(double decide_ms)> after;

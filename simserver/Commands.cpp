@@ -112,35 +112,28 @@ CommandResult World::lift(int avatar, const Eigen::Vector3d& point, std::uint64_
   }
   const Eigen::Vector3d me = m.avatarPosition(avatar);
   const double reach = m.avatars[avatar].spec->reach;
-  // The liftable object nearest the point is the one reached for: when it is
-  // beyond reach the lift fails, rather than taking another one that is not
-  // what was meant.
+  // The object nearest the point, liftable or not, is the one reached for:
+  // a lift at a crate fails, rather than taking the ball hidden behind it,
+  // and a lift at a ball beyond reach fails, rather than taking another one
+  // nearer the hand. Nearest by centre: a perceived point is an object's
+  // centre, and a ball resting against a crate is nearer its own.
   int best = -1;
   double best_distance = m.spec.actions.lift_tolerance;
-  bool unliftable_near_point = false;
   for (std::size_t i = 0; i < m.objects.size(); ++i) {
-    const ObjectBody& o = m.objects[i];
-    if (o.holder >= 0) continue;
+    if (m.objects[i].holder >= 0) continue;
     const double from_point = (m.objectPosition(static_cast<int>(i)) - point).norm();
-    if (from_point > m.spec.actions.lift_tolerance) continue;
-    if (!o.spec->liftable) {
-      unliftable_near_point = true;
-      continue;
-    }
     if (from_point <= best_distance) {
       best_distance = from_point;
       best = static_cast<int>(i);
     }
   }
   if (best < 0) {
-    if (unliftable_near_point) {
-      return CommandResult::reject(Reject::kNotLiftable,
-                                   "the object at that point cannot be lifted");
-    }
-    return CommandResult::reject(Reject::kOutOfReach,
-                                 "no liftable object within " +
-                                     std::to_string(m.spec.actions.lift_tolerance) +
-                                     " m of that point");
+    return CommandResult::reject(
+        Reject::kOutOfReach,
+        "no object within " + std::to_string(m.spec.actions.lift_tolerance) + " m of that point");
+  }
+  if (!m.objects[best].spec->liftable) {
+    return CommandResult::reject(Reject::kNotLiftable, "the object at that point cannot be lifted");
   }
   if ((m.objectPosition(best) - me).head<2>().norm() > reach) {
     return CommandResult::reject(

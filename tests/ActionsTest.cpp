@@ -141,6 +141,24 @@ TEST_CASE("lift reaches for the object nearest its point, and takes no other one
   CHECK(world.holding(dog) == world.findObject("inside"));
 }
 
+TEST_CASE("lift at an unliftable object fails, and takes nothing hidden behind it") {
+  // A ball beside a crate, both within reach, the ball within lift_tolerance
+  // of the crate's centre: the crate is what is reached for.
+  sim::World world(
+      test::roomWith(
+          R"({"name": "crate", "shape": "box", "size": [0.3, 0.3, 0.3], "position": [0.6, 0.25, 0.15], "liftable": false},
+             {"name": "ball", "shape": "sphere", "radius": 0.1, "position": [0.6, -0.05, 0.1]})"),
+      1);
+  const int dog = world.findAvatar("dog");
+  for (int i = 0; i < 20; ++i) world.step();
+  const auto crate = world.lift(dog, Vector3d(0.6, 0.25, 0.15), 1);
+  CHECK(crate.code == sim::Reject::kNotLiftable);
+  CHECK(world.holding(dog) == -1);
+  // A point off the ball towards the crate, still nearer the ball's centre: the ball.
+  REQUIRE(world.lift(dog, Vector3d(0.6, 0.03, 0.1), 2).accepted());
+  CHECK(world.holding(dog) == world.findObject("ball"));
+}
+
 TEST_CASE("bad arguments are rejected, not asserted on") {
   sim::World world(test::roomWith(""), 1);
   const int dog = world.findAvatar("dog");

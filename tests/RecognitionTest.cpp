@@ -311,6 +311,49 @@ TEST_CASE("perceptual predicates turn frames into events on the timeline") {
   CHECK_FALSE(events.isOpen(told_sit));
 }
 
+TEST_CASE("near at two distances: each predicate holds within its own") {
+  using namespace fetchworld::agent;
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const int ball = world.findObject("ball");
+  AtomSpace space;
+  EventStore events;
+  ObjectRecognizer recognizer(prototypes());
+  PredicateEvaluator predicates(PredicateSet::parse(R"({"predicates": [
+        {"name": "near", "source": "near_self", "distance": 1.2},
+        {"name": "close", "source": "near_self", "distance": 0.8}]})",
+                                                    "two-near.json"),
+                                space, events);
+  const Vector3d dog = world.avatarState(room.dog).position;
+  const double yaw = world.avatarYaw(room.dog);
+  const Vector3d ahead(std::cos(yaw), std::sin(yaw), 0);
+  auto seeAt = [&](double distance) {
+    world.setObjectMotion(ball, Vector3d(dog.x(), dog.y(), 0.1) + distance * ahead,
+                          Vector3d::Zero());
+    world.advancePercept();
+    wire::Percept p = frame(world, room.builder, room.dog);
+    recognizer.update(p);
+    predicates.update(p, recognizer);
+    const PerceivedObject* seen = nullptr;
+    for (const auto* o : recognizer.visible()) {
+      if (o->kind == "ball") seen = o;
+    }
+    REQUIRE(seen);
+    return seen->name;
+  };
+  const std::string name = seeAt(1.0);
+  const Handle me = space.findNode(AtomType::kConceptNode, "me");
+  const Handle it = space.findNode(AtomType::kConceptNode, name);
+  CHECK(events.isOpen(predicates.evaluation("near", {me, it})));
+  CHECK_FALSE(events.isOpen(predicates.evaluation("close", {me, it})));
+  seeAt(0.6);
+  CHECK(events.isOpen(predicates.evaluation("near", {me, it})));
+  CHECK(events.isOpen(predicates.evaluation("close", {me, it})));
+  seeAt(2.0);
+  CHECK_FALSE(events.isOpen(predicates.evaluation("near", {me, it})));
+  CHECK_FALSE(events.isOpen(predicates.evaluation("close", {me, it})));
+}
+
 TEST_CASE("predicate files with mistakes name the file and the field") {
   using fetchworld::agent::PredicateSet;
   CHECK_THROWS_WITH(
@@ -321,4 +364,15 @@ TEST_CASE("predicate files with mistakes name the file and the field") {
           R"({"predicates": [{"name": "a", "source": "reward"}, {"name": "b", "source": "reward"}]})",
           "q.json"),
       "q.json: predicates[1].source: 'reward' is already grounded by another predicate");
+  // Nearness may come at several distances, each under its own name.
+  const PredicateSet two = PredicateSet::parse(
+      R"({"predicates": [{"name": "near", "source": "near_self", "distance": 1.2},
+                         {"name": "close", "source": "near_self", "distance": 0.8}]})",
+      "q.json");
+  CHECK(two.predicates.size() == 2);
+  CHECK_THROWS_WITH(PredicateSet::parse(
+                        R"({"predicates": [{"name": "near", "source": "near_self", "distance": 1.2},
+                             {"name": "near", "source": "near_self", "distance": 0.8}]})",
+                        "q.json"),
+                    "q.json: predicates[1].name: 'near' is defined twice");
 }

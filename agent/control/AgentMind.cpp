@@ -258,6 +258,7 @@ void AgentMind::adopt(pln::Schema schema, pln::ProofTree proof, double now) {
   FW_LOG(kDebug, "agent") << "t=" << now << " plan " << proof.rootNode().tv.toString() << ": "
                           << schema.toString();
   plan_ = schema;
+  approached_ = Handle();
   varying_.reset();
   last_plan_ = std::move(schema);
   last_proof_ = std::move(proof);
@@ -391,12 +392,16 @@ std::optional<Intent> AgentMind::next(double now) {
   return intent;
 }
 
+const ActionDefinition* AgentMind::gotoAction() const {
+  for (const auto& a : config_.actions) {
+    if (a.command == "goto") return &a;
+  }
+  return nullptr;
+}
+
 std::optional<Intent> AgentMind::gotoOn(const Eigen::Vector3d& point) {
   assert(running_);
-  const ActionDefinition* go = nullptr;
-  for (const auto& a : config_.actions) {
-    if (a.command == "goto") go = &a;
-  }
+  const ActionDefinition* go = gotoAction();
   if (!go) return std::nullopt;
   auto command = actionCommand(*go, point, rng_);
   if (!command) return std::nullopt;
@@ -607,9 +612,25 @@ void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time
   running_ = r;
 }
 
-void AgentMind::rejected(std::uint64_t request_id, double time) {
+void AgentMind::rejected(std::uint64_t request_id, double time, wire::RejectCode code) {
   predicates_.actionRejected(request_id, time);
-  if (running_ && running_->request_id == request_id) running_failed_ = true;
+  if (!running_ || running_->request_id != request_id) return;
+  // Near is not within reach: a step the plan took to be possible from here
+  // needs the agent closer first. The try still ended without its outcome,
+  // for the miner to weigh.
+  const ActionDefinition* go = gotoAction();
+  if (code == wire::REJECT_OUT_OF_REACH && running_->from_plan && go && !plan_.steps.empty() &&
+      plan_.steps.front().execution == running_->execution && approached_ != running_->execution &&
+      plan_.steps.front().action != go->name && !plan_.steps.front().arguments.empty()) {
+    const std::vector<std::string> target = {plan_.steps.front().arguments.front()};
+    FW_LOG(kDebug, "agent") << "t=" << time << " out of reach: goto " << target.front() << " first";
+    approached_ = running_->execution;
+    plan_.steps.insert(plan_.steps.begin(),
+                       pln::SchemaStep{executionLink(go->name, target), go->name, target});
+    running_.reset();
+    return;
+  }
+  running_failed_ = true;
 }
 
 void AgentMind::explain(std::ostream& out, std::ostream* dot) const {

@@ -56,8 +56,10 @@ class AgentMind {
   std::optional<Intent> onPercept(const wire::Percept& percept);
   // The command of `intent` went out under `request_id`.
   void sent(std::uint64_t request_id, const Intent& intent, double time);
-  // The server refused it: the running step failed.
-  void rejected(std::uint64_t request_id, double time);
+  // The server refused it: the running step failed; a plan's step on an
+  // object that was out of reach is first preceded by a goto to the object.
+  void rejected(std::uint64_t request_id, double time,
+                wire::RejectCode code = wire::REJECT_UNSPECIFIED);
 
   bool following() const { return !plan_.steps.empty(); }
   const pln::Schema& plan() const { return plan_; }
@@ -190,6 +192,9 @@ class AgentMind {
   static Handle implicationOf(const AtomSpace& space, const pln::ProofTree& proof);
   void disappointed(Handle implication, double now, const char* why);
   bool running_failed_ = false;
+  // The plan step that was out of reach and got a goto before it, once per step.
+  Handle approached_;
+  const ActionDefinition* gotoAction() const;
   // A goto's target that was not where it was believed, being looked for.
   ObjectSearch search_;
   Eigen::Vector3d self_ = Eigen::Vector3d::Zero();  // the avatar's position, latest percept

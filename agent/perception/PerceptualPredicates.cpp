@@ -51,8 +51,13 @@ PredicateSet PredicateSet::parse(const std::string& json_text, const std::string
     for (const auto& s : kSources) {
       if (src == s.name) d.source = s.source;
     }
-    if (set.bySource(d.source))
+    // Nearness comes at several distances (within reach, near); every other
+    // sensor grounds one predicate.
+    if (d.source != PredicateSource::kNearSelf && set.bySource(d.source))
       p.fail("source", "'" + src + "' is already grounded by another predicate");
+    for (const auto& other : set.predicates) {
+      if (other.name == d.name) p.fail("name", "'" + d.name + "' is defined twice");
+    }
     // A threshold is part of what the predicate means: each definition states its own.
     if (d.source == PredicateSource::kNearSelf) d.threshold = p.number("distance");
     if (d.source == PredicateSource::kMoving) d.threshold = p.number("speed");
@@ -85,9 +90,9 @@ Handle PredicateEvaluator::evaluation(const std::string& predicate, std::vector<
   return space_.addLink(AtomType::kEvaluationLink, std::move(out));
 }
 
-void PredicateEvaluator::settle(PredicateSource source, const std::unordered_set<Handle>& now_true,
-                                double time) {
-  auto& was = true_[static_cast<int>(source)];
+void PredicateEvaluator::settle(const PredicateDefinition& predicate,
+                                const std::unordered_set<Handle>& now_true, double time) {
+  auto& was = true_[predicate.name];
   for (Handle h : was) {
     if (!now_true.count(h)) events_.end(h, time);
   }
@@ -110,31 +115,30 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
   // before me comes first, and a goto ends with it, not my body, by the target.
   const bool carrying = objects.held() && p.self().has_hand();
   const Eigen::Vector3d hand = carrying ? toEigen(p.self().hand()) : me;
-  if (const auto* d = predicates_.bySource(PredicateSource::kNearSelf)) {
+  for (const auto& d : predicates_.predicates) {
+    if (d.source != PredicateSource::kNearSelf) continue;
     std::unordered_set<Handle> now;
     for (const auto* o : objects.visible()) {
       // What is in hand is held, not near: being near it says nothing then.
       if (o == objects.held()) continue;
       const double distance =
           std::min((o->position - me).head<2>().norm(), (o->position - hand).head<2>().norm());
-      if (distance <= d->threshold) {
-        now.insert(evaluation(d->name, {self_, objectNode(o->name)}));
-      }
+      if (distance <= d.threshold) now.insert(evaluation(d.name, {self_, objectNode(o->name)}));
     }
-    settle(PredicateSource::kNearSelf, now, t);
+    settle(d, now, t);
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kHolding)) {
     std::unordered_set<Handle> now;
     if (const auto* held = objects.held())
       now.insert(evaluation(d->name, {objectNode(held->name)}));
-    settle(PredicateSource::kHolding, now, t);
+    settle(*d, now, t);
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kMoving)) {
     std::unordered_set<Handle> now;
     for (const auto* o : objects.visible()) {
       if (o->velocity.norm() > d->threshold) now.insert(evaluation(d->name, {objectNode(o->name)}));
     }
-    settle(PredicateSource::kMoving, now, t);
+    settle(*d, now, t);
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kHeard)) {
     for (const auto& h : p.heard()) events_.instant(evaluation(d->name, {objectNode(h.text())}), t);
@@ -146,7 +150,7 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
     for (const auto& h : p.heard()) last_heard_ = evaluation(d->name, {objectNode(h.text())});
     std::unordered_set<Handle> now;
     if (last_heard_) now.insert(last_heard_);
-    settle(PredicateSource::kHeardLast, now, t);
+    settle(*d, now, t);
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kReward)) {
     for (const auto& r : p.rewards()) {

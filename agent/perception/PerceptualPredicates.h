@@ -19,7 +19,7 @@
 namespace fetchworld::agent {
 
 enum class PredicateSource {
-  kNearSelf,       // persistent: an object within `distance` of the avatar
+  kNearSelf,       // persistent: an object within `distance` of the avatar (one or more)
   kHolding,        // persistent: the object at the hand while holding
   kMoving,         // persistent: an object faster than `speed`
   kHeard,          // instantaneous: a word heard
@@ -41,6 +41,7 @@ struct PredicateSet {
   std::string self = "me";
   std::vector<PredicateDefinition> predicates;
 
+  // The predicate a sensor grounds (the first, for near_self).
   const PredicateDefinition* bySource(PredicateSource s) const;
   // Throws ConfigError naming the file and field.
   static PredicateSet load(const std::string& path);
@@ -68,14 +69,15 @@ class PredicateEvaluator {
   Handle objectNode(const std::string& name);
 
  private:
-  void settle(PredicateSource source, const std::unordered_set<Handle>& now_true, double time);
+  void settle(const PredicateDefinition& predicate, const std::unordered_set<Handle>& now_true,
+              double time);
 
   PredicateSet predicates_;
   AtomSpace& space_;
   EventStore& events_;
   Handle self_;
-  std::unordered_map<int, std::unordered_set<Handle>> true_;  // by source
-  Handle last_heard_;                                         // of kHeardLast, while it holds
+  std::unordered_map<std::string, std::unordered_set<Handle>> true_;  // by predicate
+  Handle last_heard_;  // of kHeardLast, while it holds
   struct Sent {
     Handle execution;
     Handle running;  // the open action_running event's atom, if that predicate exists
