@@ -20,6 +20,7 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   CHECK(c.novelty == 0.0);  // exploration draws objects uniformly unless told otherwise
   CHECK(c.variation_chance == Approx(0.5));
   CHECK(c.variation_tries == 2);
+  CHECK(c.salience_memory == Approx(30.0));
   CHECK(c.miner.actions == std::vector<std::string>{"try"});
   CHECK(c.avoid == "(EvaluationLink (PredicateNode \"Punishment\"))");
   CHECK(c.avoid_paths == 3);
@@ -60,6 +61,9 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   with("exploration", "variation_tries", 1.5);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": exploration.variation_tries: expected a whole number from 0 to 1000");
+  with("exploration", "salience_memory", 0);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": exploration.salience_memory: expected seconds, more than 0");
   with("exploration", "novelty", 0.5);
   CHECK(AgentConfig::load(path).novelty == Approx(0.5));
   with("planning", "max_steps", 2.5);

@@ -405,7 +405,7 @@ TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",
 
 TEST_CASE("acceptance: reversal: once the crate is rewarded instead, the ball is brought there",
           "[acceptance][learning]") {
-  // Measured (scripts/run-learning, each seed): 26, 27 and 26 episodes.
+  // Measured (scripts/run-learning, each seed): 25, 28 and 27 episodes.
   for (int seed : {4, 8, 10}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("fetch-room.json", "reversal.json", seed, &episodes);

@@ -116,7 +116,7 @@ TEST_CASE("a thrown, bouncing ball stays one object") {
   REQUIRE(world.throwObject(teacher, "ball", Vector3d(1, 0, 0.6), 5.0, 3).accepted());
   std::set<std::string> names;
   int frames_seen = 0, bounces = 0;
-  double last_vz = 0;
+  double last_vz = 0, fastest = 0;
   for (int f = 0; f < 40; ++f) {
     world.advancePercept();
     recognizer.update(frame(world, builder, dog));
@@ -127,6 +127,7 @@ TEST_CASE("a thrown, bouncing ball stays one object") {
       if (o->kind == "ball") {
         names.insert(o->name);
         ++frames_seen;
+        fastest = std::max(fastest, o->velocity.norm());
         CHECK((o->position - world.objectState(ball).position).norm() < 0.15);
       }
     }
@@ -134,6 +135,32 @@ TEST_CASE("a thrown, bouncing ball stays one object") {
   CHECK(bounces >= 1);
   CHECK(frames_seen > 30);
   CHECK(names.size() == 1);
+  CHECK(fastest > 2.0);  // seen to move: thrown at 5 m/s
+}
+
+TEST_CASE("a crate walked up to is not seen to move as more of it comes into view") {
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const int crate = world.findObject("crate");
+  REQUIRE(crate >= 0);
+  agent::ObjectRecognizer recognizer(prototypes());
+  const Vector3d at = world.objectState(crate).position;
+  face(world, room.dog, at);
+  REQUIRE(world.goTo(room.dog, at, 0, 2).accepted());
+  double fastest = 0;
+  int frames_seen = 0;
+  for (int f = 0; f < 100; ++f) {
+    world.advancePercept();
+    recognizer.update(frame(world, room.builder, room.dog));
+    for (const auto* o : recognizer.visible()) {
+      if (o->kind != "crate") continue;
+      ++frames_seen;
+      fastest = std::max(fastest, o->velocity.norm());
+    }
+  }
+  CHECK(frames_seen > 20);
+  CHECK((world.objectState(crate).position - at).norm() < 0.01);  // it did not move
+  CHECK(fastest < 0.3);  // the agent's "moving" (AgentMind's kMovingSpeed)
 }
 
 TEST_CASE("an object out of sight for a while keeps its identity") {

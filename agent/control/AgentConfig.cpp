@@ -70,10 +70,12 @@ AgentConfig AgentConfig::load(const std::string& path) {
         p->whole("avoid_paths", static_cast<std::int64_t>(c.avoid_paths), 0, 100));
   }
   if (auto e = r.optionalChild("exploration")) {
-    e->allowOnly({"action_period", "salience", "weak_plan_chance", "variation_chance",
-                  "variation_tries", "novelty"});
+    e->allowOnly({"action_period", "salience", "salience_memory", "weak_plan_chance",
+                  "variation_chance", "variation_tries", "novelty"});
     c.action_period = e->number("action_period", c.action_period);
     c.salience = e->number("salience", c.salience);
+    c.salience_memory = e->number("salience_memory", c.salience_memory);
+    if (!(c.salience_memory > 0)) e->fail("salience_memory", "expected seconds, more than 0");
     c.weak_plan_chance = e->number("weak_plan_chance", c.weak_plan_chance);
     if (c.weak_plan_chance < 0 || c.weak_plan_chance > 1)
       e->fail("weak_plan_chance", "expected a probability, from 0 to 1");

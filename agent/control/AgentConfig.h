@@ -48,6 +48,7 @@ struct AgentConfig {
   double goal_wait = 3.0;      // seconds after a plan's last step within which the goal must come
   double action_period = 1.0;  // seconds between exploratory actions
   double salience = 0.6;       // chance to aim at the object that moved last
+  double salience_memory = 30;    // seconds after it moved or spoke that it holds attention
   double weak_plan_chance = 0.3;  // chance, per exploratory action, to follow a weak plan instead
   // ...and, when the weak plan's implication has disappointed, the chance to
   // follow a variation on it instead (PlanVariation: another object in one's place).

@@ -48,9 +48,11 @@ void AgentMind::save(const std::string& path) {
   saveAtomeseFile(space_, path);
 }
 
-void AgentMind::noticed(const std::string& name) {
-  salient_.erase(std::remove(salient_.begin(), salient_.end(), name), salient_.end());
-  salient_.push_back(name);
+void AgentMind::noticed(const std::string& name, double now) {
+  salient_.erase(std::remove_if(salient_.begin(), salient_.end(),
+                                [&](const auto& s) { return s.first == name; }),
+                 salient_.end());
+  salient_.emplace_back(name, now);
   if (salient_.size() > 8) salient_.erase(salient_.begin());
 }
 
@@ -277,7 +279,7 @@ std::optional<Intent> AgentMind::explore(double now) {
   if (applicable.empty()) return std::nullopt;
   // What leads to what is to be avoided is not tried; a few draws find another.
   for (int draw = 0; draw < 8; ++draw) {
-    auto intent = exploratoryIntent(applicable, candidates);
+    auto intent = exploratoryIntent(applicable, candidates, now);
     if (!intent || !avoided(*intent)) return intent;
   }
   return std::nullopt;
@@ -305,7 +307,7 @@ Handle AgentMind::findExecution(const std::string& action,
 
 std::optional<Intent> AgentMind::exploratoryIntent(
     const std::vector<const ActionDefinition*>& applicable,
-    const std::vector<const PerceivedObject*>& candidates) {
+    const std::vector<const PerceivedObject*>& candidates, double now) {
   const ActionDefinition& action = *applicable[rng_() % applicable.size()];
   const PerceivedObject* object = nullptr;
   if (action.argument == ActionDefinition::Argument::kHeld) {
@@ -327,7 +329,8 @@ std::optional<Intent> AgentMind::exploratoryIntent(
     // Attention goes to what moved or made a sound last, unless it is in hand.
     if (std::uniform_real_distribution<double>(0, 1)(rng_) < config_.salience) {
       for (auto it = salient_.rbegin(); it != salient_.rend(); ++it) {
-        const PerceivedObject* m = objects_.find(*it);
+        if (now - it->second > config_.salience_memory) break;
+        const PerceivedObject* m = objects_.find(it->first);
         if (m && m != objects_.held()) {
           object = m;
           break;
@@ -437,7 +440,7 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
   objects_.update(p);
   self_ = toEigen(p.self().position());
   for (const auto* o : objects_.visible()) {
-    if (o->velocity.norm() > kMovingSpeed && o != objects_.held()) noticed(o->name);
+    if (o->velocity.norm() > kMovingSpeed && o != objects_.held()) noticed(o->name, now);
   }
   for (const auto& h : p.heard()) {
     // The sound's source: the remembered object nearest to where it came from.
@@ -451,7 +454,7 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
         source = &o;
       }
     }
-    if (source) noticed(source->name);
+    if (source) noticed(source->name, now);
   }
   predicates_.update(p, objects_);
   checkExpectation(now);
@@ -742,7 +745,7 @@ wire::Mind AgentMind::publicMind() const {
     const Handle h = implications[i].second;
     mind.add_beliefs(pln::shorthand(space_, h) + " " + space_.truthValue(h).toString());
   }
-  for (auto it = salient_.rbegin(); it != salient_.rend(); ++it) mind.add_attending(*it);
+  for (auto it = salient_.rbegin(); it != salient_.rend(); ++it) mind.add_attending(it->first);
   (*mind.mutable_counters())["atoms"] = static_cast<double>(space_.size());
   (*mind.mutable_counters())["implications"] = static_cast<double>(implications.size());
   (*mind.mutable_counters())["events"] = static_cast<double>(events_.events().size());

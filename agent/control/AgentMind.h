@@ -88,7 +88,8 @@ class AgentMind {
   SearchStep searchOn(const wire::ActionStatus& status);
   // One random applicable action, aimed as exploration aims.
   std::optional<Intent> exploratoryIntent(const std::vector<const ActionDefinition*>& applicable,
-                                          const std::vector<const PerceivedObject*>& candidates);
+                                          const std::vector<const PerceivedObject*>& candidates,
+                                          double now);
   void planIfDue(double now);
   void adopt(pln::Schema schema, pln::ProofTree proof, double now);
   // The best plan of the last planning when it fell short of min_strength.
@@ -205,8 +206,9 @@ class AgentMind {
   // The ExecutionLink of this action on these arguments if it is in the space; none otherwise.
   Handle findExecution(const std::string& action, const std::vector<std::string>& arguments) const;
   // Objects that caught attention (moved, or were where a sound came from), latest last.
-  std::vector<std::string> salient_;
-  void noticed(const std::string& name);
+  // Each with when it last did: attention fades salience_memory seconds after.
+  std::vector<std::pair<std::string, double>> salient_;
+  void noticed(const std::string& name, double now);
 };
 
 }  // namespace fetchworld::agent

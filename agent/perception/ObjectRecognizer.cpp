@@ -8,6 +8,10 @@
 #include "common/WireGeometry.h"
 
 namespace fetchworld::agent {
+namespace {
+// Extents of two views of an object within this (m) are the same view.
+constexpr double kSameExtent = 0.05;
+}  // namespace
 
 ObjectRecognizer::ObjectRecognizer(PrototypeSet prototypes, RecognizerOptions options)
     : prototypes_(std::move(prototypes)), options_(options) {}
@@ -36,6 +40,7 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     Eigen::Vector3d position;
     ShapeFeatures features;
     std::string kind;
+    Eigen::Vector3d extent;
   };
   std::vector<Observation> seen;
   for (const PolygonCluster& c : clusterer_.cluster(percept)) {
@@ -47,7 +52,7 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     f.facets = c.polygons;
     f.roundness = c.area > 0 ? 1.0 - c.largest_area / c.area : 0.0;
     f.colour = c.colour;
-    seen.push_back({c.centroid, f, prototypes_.classify(f)});
+    seen.push_back({c.centroid, f, prototypes_.classify(f), extent});
   }
 
   // Greedy assignment in three passes. First, near pairs: an object seen last
@@ -154,11 +159,18 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
       objects_.push_back(std::move(o));
     }
     PerceivedObject& o = objects_[static_cast<std::size_t>(object_of[i])];
+    const bool same_view = s.features.facets == o.view_facets &&
+                           (s.extent - o.view_extent).cwiseAbs().maxCoeff() <= kSameExtent;
     if (o.frames_seen > 0 && now - o.last_seen <= 2 * dt) {
-      o.velocity = 0.5 * o.velocity + 0.5 * (s.position - o.position) / (now - o.last_seen);
+      // A shift that a change of view explains is no motion.
+      const Eigen::Vector3d shift =
+          same_view ? Eigen::Vector3d(s.position - o.position) : Eigen::Vector3d::Zero();
+      o.velocity = 0.5 * o.velocity + 0.5 * shift / (now - o.last_seen);
     } else {
       o.velocity.setZero();
     }
+    o.view_facets = s.features.facets;
+    o.view_extent = s.extent;
     o.position = s.position;
     // A partial view can look like another kind; a larger view is more telling.
     if (s.features.facets >= o.features.facets || o.kind == "thing") {

@@ -36,6 +36,10 @@ struct PerceivedObject {
   Eigen::Vector3d seen_from = Eigen::Vector3d::Zero();  // where the agent was at the last sighting
   bool visible = false;                                 // seen in the latest frame
   int frames_seen = 0;
+  // The latest view of it (polygons, extent): where another part comes into
+  // view, its centre shifts though it does not move.
+  int view_facets = 0;
+  Eigen::Vector3d view_extent = Eigen::Vector3d::Zero();
 };
 
 class ObjectRecognizer {
