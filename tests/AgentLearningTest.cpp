@@ -78,7 +78,7 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
     }
   }
   INFO("learned about holding:\n" << learned);
-  // Measured for seed 1: 0.40 alone, 0.45 near the ball. 'near' (1.2 m) is not
+  // Measured for seed 1: 0.39 alone, 0.45 near the ball. 'near' (1.2 m) is not
   // always within reach (0.8 m): a planned lift from near but out of reach is
   // refused, and counts against the implication, before the agent goes closer
   // and lifts (0.59 before it went closer, when such a plan failed instead and

@@ -188,7 +188,7 @@ void checkFetchPlan(const std::string& kb, const std::string& object, bool exact
 
 TEST_CASE("acceptance: from an empty AtomSpace the agent learns to fetch, for three seeds",
           "[acceptance][learning]") {
-  // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15 to 16
+  // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15
   // episodes, and the knowledge of each gives the paper's plan from nothing.
   for (int seed : {1, 2, 3}) {
     const std::string kb = tempPath("seed" + std::to_string(seed) + ".scm");
@@ -285,7 +285,7 @@ TEST_CASE(
 TEST_CASE("acceptance: A-not-B: the ball hidden behind crate B is found, not looked for at A",
           "[acceptance][learning]") {
   // Measured (scripts/bench-learning --suite, seeds 1 to 10): 10 of 10 meet the criterion
-  // (median 21.5 episodes, worst 28).
+  // (median 15 episodes, worst 37).
   for (int seed : {3, 4, 9}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("two-crates.json", "a-not-b.json", seed, &episodes);
