@@ -285,7 +285,7 @@ TEST_CASE(
 TEST_CASE("acceptance: A-not-B: the ball hidden behind crate B is found, not looked for at A",
           "[acceptance][learning]") {
   // Measured (scripts/bench-learning --suite, seeds 1 to 10): 10 of 10 meet the criterion
-  // (median 15 episodes, worst 37).
+  // (median 15 episodes, worst 19).
   for (int seed : {3, 4, 9}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("two-crates.json", "a-not-b.json", seed, &episodes);
@@ -405,7 +405,7 @@ TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",
 
 TEST_CASE("acceptance: reversal: once the crate is rewarded instead, the ball is brought there",
           "[acceptance][learning]") {
-  // Measured (scripts/run-learning, each seed): 25, 28 and 27 episodes.
+  // Measured (scripts/run-learning, each seed): 26, 29 and 28 episodes.
   for (int seed : {4, 8, 10}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("fetch-room.json", "reversal.json", seed, &episodes);

@@ -50,7 +50,9 @@ TEST_CASE(
   const Eigen::Vector3d side = *p;
   p = search.next(ball, known, nullptr, side);
   REQUIRE(p);
-  CHECK(flat(*p).isApprox(Eigen::Vector2d(1 + 0.3 + 0.1 + 0.15, 0)));
+  // Beyond its far face, a whole size from the centre seen (which lies on
+  // the near side when only the near faces are in view).
+  CHECK(flat(*p).isApprox(Eigen::Vector2d(1 + 0.6 + 0.1 + 0.15, 0)));
   // Then round to its other side.
   p = search.next(ball, known, nullptr, *p);
   REQUIRE(p);
@@ -85,7 +87,7 @@ TEST_CASE("a hiding place already on the way is gone to straight; the object in 
   // From beyond crate-1, its far side is not behind it.
   auto p = search.next(ball, known, &known[2], Eigen::Vector3d(3, -2, 0.25));
   REQUIRE(p);
-  CHECK(flat(*p).isApprox(Eigen::Vector2d(1.55, 0)));
+  CHECK(flat(*p).isApprox(Eigen::Vector2d(1.85, 0)));
   p = search.next(ball, known, &known[2], *p);
   REQUIRE(p);
   CHECK(p->x() == Approx(1));

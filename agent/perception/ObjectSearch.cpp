@@ -71,7 +71,10 @@ std::optional<Eigen::Vector3d> ObjectSearch::next(const PerceivedObject& object,
   if (away.norm() < 1e-6) away = h - flat(self);
   away = away.norm() < 1e-6 ? Eigen::Vector2d::UnitX() : away.normalized();
   const double r = hider->features.size / 2;
-  const Eigen::Vector2d spot = h + away * (r + object.features.size / 2 + kBeyond);
+  // The centre seen of a hider is that of its visible faces, on the near side
+  // of its true centre by up to half its size: its far face is within a whole
+  // size of it, and the place behind it beyond that.
+  const Eigen::Vector2d spot = h + away * (2 * r + object.features.size / 2 + kBeyond);
   const Eigen::Vector2d across(-away.y(), away.x());
   Eigen::Vector2d side = h + across * (r + kSideClearance);
   const Eigen::Vector2d other = h - across * (r + kSideClearance);
