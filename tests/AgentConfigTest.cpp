@@ -21,6 +21,7 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   CHECK(c.variation_chance == Approx(0.5));
   CHECK(c.variation_tries == 2);
   CHECK(c.salience_memory == Approx(30.0));
+  CHECK(c.remedy_chance == Approx(1.0));
   CHECK(c.miner.actions == std::vector<std::string>{"try"});
   CHECK(c.avoid == "(EvaluationLink (PredicateNode \"Punishment\"))");
   CHECK(c.avoid_paths == 3);
@@ -66,6 +67,11 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
                     path + ": exploration.salience_memory: expected seconds, more than 0");
   with("exploration", "novelty", 0.5);
   CHECK(AgentConfig::load(path).novelty == Approx(0.5));
+  with("exploration", "remedy_chance", 1.5);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": exploration.remedy_chance: expected a probability, from 0 to 1");
+  with("exploration", "remedy_chance", 0.25);
+  CHECK(AgentConfig::load(path).remedy_chance == Approx(0.25));
   with("planning", "max_steps", 2.5);
   CHECK_THROWS_WITH(AgentConfig::load(path),
                     path + ": planning.max_steps: expected a whole number from 1 to 100000000");

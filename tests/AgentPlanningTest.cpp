@@ -1,11 +1,14 @@
 // Tests AgentMind's choice of plans: a proof that owes its strength to modus
 // ponens' default (a strong implication on a weak premise) is not followed;
-// a step near but out of reach is preceded by a goto (on the world library).
+// a step near but out of reach is preceded by a goto, and so, exploring, is a
+// retry of a try refused as out of reach (on the world library).
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
+#include <functional>
 
 #include "TestPaths.h"
 #include "TestWorlds.h"
@@ -46,6 +49,68 @@ std::string sitKnowledge(double heard_strength) {
 )";
 }
 
+// What the mind sent, on the world library: each goto begun, each lift and
+// drop, with the world's reason when it refused it.
+struct Sent {
+  std::string command;
+  sim::Reject refused = sim::Reject::kNone;
+  int held = -1;   // what the dog held as it was sent
+  int aimed = -1;  // a lift's: the object whose centre is nearest its point
+};
+
+// Runs `mind` as the dog of `world` (goto, lift and drop carried out,
+// anything else refused) until `done` or `frames` percepts have passed.
+std::vector<Sent> act(sim::World& world, AgentMind& mind, int frames,
+                      const std::function<bool()>& done) {
+  const sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  std::vector<Sent> sent;
+  std::uint64_t id = 0;
+  for (int frame = 0; frame < frames && !done(); ++frame) {
+    world.advancePercept();
+    wire::Percept p;
+    p.set_time(world.time());
+    builder.addPolygonVision(dog, p);
+    builder.addProprioception(dog, p);
+    for (const auto& s : world.takeInbox(dog).statuses) *p.add_statuses() = sim::toWire(s);
+    const auto intent = mind.onPercept(p);
+    if (!intent) continue;
+    const wire::Command& c = intent->command;
+    mind.sent(++id, *intent, world.time());
+    sim::CommandResult r = sim::CommandResult::reject(sim::Reject::kNotAllowed, "not in this test");
+    if (c.has_goto_()) {
+      r = world.goTo(dog, toEigen(c.goto_().target()), 0, id);
+      if (!intent->continues) sent.push_back({"goto"});
+    } else if (c.has_lift()) {
+      const Eigen::Vector3d point = toEigen(c.lift().point());
+      int aimed = -1;
+      for (int o = 0; o < static_cast<int>(world.objectCount()); ++o) {
+        const double d = (world.objectState(o).position - point).norm();
+        if (aimed < 0 || d < (world.objectState(aimed).position - point).norm()) aimed = o;
+      }
+      const int held = world.holding(dog);
+      r = world.lift(dog, point, id);
+      sent.push_back({"lift", r.code, held, aimed});
+    } else if (c.has_drop()) {
+      r = world.drop(dog, id);
+      sent.push_back({"drop", r.code});
+    }
+    if (!r.accepted()) mind.rejected(id, world.time(), sim::toWire(r.code));
+  }
+  return sent;
+}
+
+// The configured agent with only the actions of these commands.
+AgentConfig withCommands(const std::vector<std::string>& commands) {
+  AgentConfig config = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
+  std::erase_if(config.actions, [&](const ActionDefinition& a) {
+    return std::find(commands.begin(), commands.end(), a.command) == commands.end();
+  });
+  REQUIRE(config.actions.size() == commands.size());
+  config.salience = 0;
+  return config;
+}
+
 }  // namespace
 
 TEST_CASE("a proof resting on a weak premise is no plan, whatever modus ponens' default") {
@@ -60,8 +125,6 @@ TEST_CASE("a proof resting on a weak premise is no plan, whatever modus ponens' 
 TEST_CASE("a plan's step near its object but out of reach goes to the object first") {
   // The ball 1.1 m ahead: near (1.2 m) but beyond the dog's reach (0.8 m).
   sim::World world(test::roomWith(test::kBallAt(1.1, 0, 0.1)), 1);
-  const sim::PerceptBuilder builder(world);
-  const int dog = world.findAvatar("dog");
   AgentConfig config = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
   config.weak_plan_chance = 0;
   config.action_period = 1000;  // no exploring: only the plan acts
@@ -75,33 +138,67 @@ TEST_CASE("a plan's step near its object but out of reach goes to the object fir
 )";
   mind.load(kb);
   std::remove(kb.c_str());
-  std::vector<std::string> sent;
-  std::uint64_t id = 0;
-  for (int frame = 0; frame < 200 && world.holding(dog) < 0; ++frame) {
-    world.advancePercept();
-    wire::Percept p;
-    p.set_time(world.time());
-    builder.addPolygonVision(dog, p);
-    builder.addProprioception(dog, p);
-    for (const auto& s : world.takeInbox(dog).statuses) *p.add_statuses() = sim::toWire(s);
-    const auto intent = mind.onPercept(p);
-    if (!intent) continue;
-    const wire::Command& c = intent->command;
-    mind.sent(++id, *intent, world.time());
-    sim::CommandResult r = sim::CommandResult::reject(sim::Reject::kNotAllowed, "not in this test");
-    if (c.has_goto_()) {
-      r = world.goTo(dog, toEigen(c.goto_().target()), 0, id);
-      if (!intent->continues) sent.push_back("goto");
-    } else if (c.has_lift()) {
-      r = world.lift(dog, toEigen(c.lift().point()), id);
-      sent.push_back("lift");
-    }
-    if (!r.accepted()) mind.rejected(id, world.time(), sim::toWire(r.code));
-  }
+  const int dog = world.findAvatar("dog");
+  const std::vector<Sent> sent = act(world, mind, 200, [&] { return world.holding(dog) >= 0; });
   // The lift from where the plan began was out of reach; a goto, then the lift.
   REQUIRE(sent.size() >= 3);
-  CHECK(sent[0] == "lift");
-  CHECK(sent[1] == "goto");
-  CHECK(sent[2] == "lift");
-  CHECK(world.holding(dog) == world.findObject("ball"));
+  CHECK(sent[0].command == "lift");
+  CHECK(sent[1].command == "goto");
+  CHECK(sent[2].command == "lift");
+  CHECK(world.holding(world.findAvatar("dog")) == world.findObject("ball"));
+}
+
+TEST_CASE("exploring, a lift refused as out of reach is taken again after a goto to its object") {
+  const AgentConfig config = withCommands({"goto", "lift"});
+  int refused = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    CAPTURE(seed);
+    // The ball 3 m ahead: neither near nor within reach.
+    sim::World world(test::roomWith(test::kBallAt(3, 0, 0.1)), 1);
+    const int dog = world.findAvatar("dog");
+    AgentMind mind(config, seed);
+    const auto sent = act(world, mind, 600, [&] { return world.holding(dog) >= 0; });
+    for (std::size_t i = 0; i < sent.size(); ++i) {
+      if (sent[i].refused != sim::Reject::kOutOfReach) continue;
+      ++refused;
+      // (Drawn at random, goto then lift would follow one time in four.)
+      REQUIRE(i + 2 < sent.size());
+      CHECK(sent[i + 1].command == "goto");
+      CHECK(sent[i + 2].command == "lift");
+    }
+    CHECK(world.holding(dog) == world.findObject("ball"));
+  }
+  CHECK(refused >= 3);
+}
+
+TEST_CASE("exploring, a lift refused for full hands is taken again after a drop") {
+  const AgentConfig config = withCommands({"lift", "drop", "bark", "sit"});
+  int refused = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    CAPTURE(seed);
+    // The block in the dog's mouth, the ball within reach beside it.
+    sim::World world(
+        test::roomWith(std::string(test::kBallAt(0.6, 0.3, 0.1)) +
+                       R"(, {"name": "block", "shape": "box", "size": [0.2, 0.2, 0.2], "mass": 0.5,
+                             "position": [0.6, -0.3, 0.1]})"),
+        1);
+    const int dog = world.findAvatar("dog");
+    const int ball = world.findObject("ball");
+    REQUIRE(world.lift(dog, Eigen::Vector3d(0.6, -0.3, 0.1), 1).accepted());
+    for (int i = 0; i < 100; ++i) world.advancePercept();  // the lift done
+    REQUIRE(world.holding(dog) == world.findObject("block"));
+    (void)world.takeInbox(dog);
+    AgentMind mind(config, seed);
+    const auto sent = act(world, mind, 600, [&] { return world.holding(dog) == ball; });
+    for (std::size_t i = 0; i < sent.size(); ++i) {
+      // (A lift at what is in hand has no remedy.)
+      if (sent[i].refused != sim::Reject::kHandsFull || sent[i].aimed == sent[i].held) continue;
+      ++refused;
+      // (Drawn at random, drop then lift would follow one time in sixteen.)
+      REQUIRE(i + 2 < sent.size());
+      CHECK(sent[i + 1].command == "drop");
+      CHECK(sent[i + 2].command == "lift");
+    }
+  }
+  CHECK(refused >= 3);
 }

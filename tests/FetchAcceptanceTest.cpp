@@ -251,10 +251,13 @@ TEST_CASE("acceptance: punished barking stops while coming when called is learne
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("fetch-room.json", "avoid-barking.json", seed, &episodes);
     INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
-    // Going to the teacher, from where the episode leaves the agent (by a landmark, maybe).
+    // Going to the teacher, from where the episode leaves the agent (by a
+    // landmark, maybe, or with something in its mouth: seed 2 fetches the can
+    // first, since each time it came with the can it was rewarded too).
     REQUIRE_FALSE(plan.steps.empty());
-    CHECK(plan.steps.size() <= 2);
+    CHECK(plan.steps.size() <= 3);
     CHECK(plan.steps.back() == "goto person-1");
+    for (const auto& step : plan.steps) CHECK(step != "bark");
     // It barked at first and was punished; by the end it no longer does.
     int punished = 0, late = 0;
     for (std::size_t i = 0; i < episodes.size(); ++i) {

@@ -71,7 +71,7 @@ AgentConfig AgentConfig::load(const std::string& path) {
   }
   if (auto e = r.optionalChild("exploration")) {
     e->allowOnly({"action_period", "salience", "salience_memory", "weak_plan_chance",
-                  "variation_chance", "variation_tries", "novelty"});
+                  "variation_chance", "variation_tries", "novelty", "remedy_chance"});
     c.action_period = e->number("action_period", c.action_period);
     c.salience = e->number("salience", c.salience);
     c.salience_memory = e->number("salience_memory", c.salience_memory);
@@ -86,6 +86,9 @@ AgentConfig AgentConfig::load(const std::string& path) {
         e->whole("variation_tries", static_cast<std::int64_t>(c.variation_tries), 0, 1000));
     c.novelty = e->number("novelty", c.novelty);
     if (!(c.novelty >= 0 && c.novelty <= 4)) e->fail("novelty", "expected a number from 0 to 4");
+    c.remedy_chance = e->number("remedy_chance", c.remedy_chance);
+    if (!(c.remedy_chance >= 0 && c.remedy_chance <= 1))
+      e->fail("remedy_chance", "expected a probability, from 0 to 1");
   }
   c.save_period = r.number("save_period", c.save_period);
   return c;

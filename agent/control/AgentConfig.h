@@ -57,6 +57,10 @@ struct AgentConfig {
   // An exploratory action's object, when not the salient one, is drawn with
   // weight (1 + its tries in the present context)^-novelty (0: uniformly).
   double novelty = 0.0;
+  // Chance that an exploratory try the world refused for want of a remedy it
+  // names (out of reach: a goto to the object; hands full: a drop) is taken
+  // again after the remedy.
+  double remedy_chance = 1.0;
   double save_period = 30.0;  // wall seconds between saves of the knowledge
 
   // Throws ConfigError naming the file and field.

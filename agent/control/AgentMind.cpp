@@ -260,7 +260,8 @@ void AgentMind::adopt(pln::Schema schema, pln::ProofTree proof, double now) {
   FW_LOG(kDebug, "agent") << "t=" << now << " plan " << proof.rootNode().tv.toString() << ": "
                           << schema.toString();
   plan_ = schema;
-  approached_ = Handle();
+  remedied_ = Handle();
+  retry_.reset();
   varying_.reset();
   last_plan_ = std::move(schema);
   last_proof_ = std::move(proof);
@@ -285,11 +286,11 @@ std::optional<Intent> AgentMind::explore(double now) {
   return std::nullopt;
 }
 
-std::vector<Handle> AgentMind::tryContext() const {
+std::vector<Handle> AgentMind::tryContext(double now) const {
   const std::string& action = actionPredicate();
   std::vector<Handle> context;
   for (const Event& e : events_.events()) {
-    if (!e.open || !isContextPredicate(e.atom)) continue;
+    if (!(e.open || recentInstant(e, now)) || !isContextPredicate(e.atom)) continue;
     if (space_.name(space_.outgoing(e.atom).front()) != action) context.push_back(e.atom);
   }
   return context;
@@ -317,7 +318,7 @@ std::optional<Intent> AgentMind::exploratoryIntent(
       object = candidates[rng_() % candidates.size()];
     } else {
       // What was tried least here weighs most.
-      const std::vector<Handle> context = tryContext();
+      const std::vector<Handle> context = tryContext(now);
       std::vector<double> weights;
       for (const PerceivedObject* o : candidates) {
         const Handle h = findExecution(action.name, {o->name});
@@ -387,7 +388,7 @@ std::optional<Intent> AgentMind::next(double now) {
     }
     return intent;
   }
-  auto intent = explore(now);
+  auto intent = retry_ ? retryStep(now) : explore(now);
   if (intent) {
     FW_LOG(kDebug, "agent") << "t=" << now << " explore "
                             << pln::shorthand(space_, intent->execution);
@@ -395,11 +396,47 @@ std::optional<Intent> AgentMind::next(double now) {
   return intent;
 }
 
-const ActionDefinition* AgentMind::gotoAction() const {
+std::optional<Intent> AgentMind::retryStep(double now) {
+  if (now - last_action_time_ < config_.action_period) return std::nullopt;
+  Retry& r = *retry_;
+  const ActionDefinition* action = r.remedied ? actionNamed(r.action) : r.remedy.action;
+  const PerceivedObject* object = objects_.find(r.remedied ? r.object : r.remedy.object);
+  const bool last = r.remedied;
+  r.remedied = true;
+  std::optional<Intent> intent;
+  if (action && (object || action->argument == ActionDefinition::Argument::kNone)) {
+    intent = intentFor(*action, object);
+  }
+  // What leads to what is to be avoided is not tried, on the way either.
+  if (last || !intent || avoided(*intent)) retry_.reset();
+  if (!intent || avoided(*intent)) return explore(now);
+  return intent;
+}
+
+const ActionDefinition* AgentMind::actionWithCommand(const std::string& command) const {
   for (const auto& a : config_.actions) {
-    if (a.command == "goto") return &a;
+    if (a.command == command) return &a;
   }
   return nullptr;
+}
+
+const ActionDefinition* AgentMind::gotoAction() const {
+  return actionWithCommand("goto");
+}
+
+std::optional<AgentMind::Remedy> AgentMind::remedyFor(wire::RejectCode code,
+                                                      Handle execution) const {
+  const auto& exec = space_.outgoing(execution);
+  const std::string action = space_.name(exec.front());
+  Remedy remedy;
+  if (code == wire::REJECT_OUT_OF_REACH && exec.size() == 2) {
+    remedy = {gotoAction(), space_.name(exec[1])};
+  } else if (code == wire::REJECT_HANDS_FULL && objects_.held() &&
+             (exec.size() < 2 || space_.name(exec[1]) != objects_.held()->name)) {
+    remedy = {actionWithCommand("drop"), objects_.held()->name};
+  }
+  if (!remedy.action || remedy.action->name == action) return std::nullopt;
+  return remedy;
 }
 
 std::optional<Intent> AgentMind::gotoOn(const Eigen::Vector3d& point) {
@@ -598,7 +635,7 @@ void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time
     r.from_plan = running_->from_plan;
   } else {
     search_.end();
-    if (config_.novelty > 0) tries_.tried(tryContext(), intent.execution);
+    if (config_.novelty > 0) tries_.tried(tryContext(time), intent.execution);
     predicates_.actionSent(request_id, intent.execution, time);
     r.from_plan = !plan_.steps.empty();
   }
@@ -618,18 +655,43 @@ void AgentMind::sent(std::uint64_t request_id, const Intent& intent, double time
 void AgentMind::rejected(std::uint64_t request_id, double time, wire::RejectCode code) {
   predicates_.actionRejected(request_id, time);
   if (!running_ || running_->request_id != request_id) return;
-  // Near is not within reach: a step the plan took to be possible from here
-  // needs the agent closer first. The try still ended without its outcome,
-  // for the miner to weigh.
-  const ActionDefinition* go = gotoAction();
-  if (code == wire::REJECT_OUT_OF_REACH && running_->from_plan && go && !plan_.steps.empty() &&
-      plan_.steps.front().execution == running_->execution && approached_ != running_->execution &&
-      plan_.steps.front().action != go->name && !plan_.steps.front().arguments.empty()) {
-    const std::vector<std::string> target = {plan_.steps.front().arguments.front()};
-    FW_LOG(kDebug, "agent") << "t=" << time << " out of reach: goto " << target.front() << " first";
-    approached_ = running_->execution;
+  const Handle execution = running_->execution;
+  const auto remedy = remedyFor(code, execution);
+  // Near is not within reach, and a mouth holds one thing: a plan's step,
+  // taken to be possible from here, needs its remedy first, unless the plan
+  // already took a step of the remedy's action (a second goto would take the
+  // agent from where the first brought it). The try still ended without its
+  // outcome, for the miner to weigh.
+  const auto taken =
+      last_plan_.steps.size() - std::min(plan_.steps.size(), last_plan_.steps.size());
+  const bool undoes =
+      remedy &&
+      std::any_of(last_plan_.steps.begin(),
+                  last_plan_.steps.begin() + static_cast<std::ptrdiff_t>(taken),
+                  [&](const pln::SchemaStep& s) { return s.action == remedy->action->name; });
+  if (remedy && !undoes && running_->from_plan && !plan_.steps.empty() &&
+      plan_.steps.front().execution == execution && remedied_ != execution) {
+    FW_LOG(kDebug, "agent") << "t=" << time << " refused (" << wire::RejectCode_Name(code)
+                            << "): " << remedy->action->name << " " << remedy->object << " first";
+    remedied_ = execution;
+    const std::vector<std::string> arguments = {remedy->object};
     plan_.steps.insert(plan_.steps.begin(),
-                       pln::SchemaStep{executionLink(go->name, target), go->name, target});
+                       pln::SchemaStep{executionLink(remedy->action->name, arguments),
+                                       remedy->action->name, arguments});
+    running_.reset();
+    return;
+  }
+  // Exploring, so is a try: what an action does to a thing is learned where
+  // and when it can be done.
+  constexpr double kRetryAgain = 10;  // s
+  const bool again = last_retry_.first == execution && time - last_retry_.second < kRetryAgain;
+  if (remedy && !running_->from_plan && !retry_ && !again &&
+      (config_.remedy_chance >= 1 ||
+       std::uniform_real_distribution<double>(0, 1)(variation_rng_) < config_.remedy_chance)) {
+    const auto& exec = space_.outgoing(execution);
+    retry_ = Retry{*remedy, space_.name(exec.front()),
+                   exec.size() > 1 ? space_.name(exec[1]) : std::string()};
+    last_retry_ = {execution, time};
     running_.reset();
     return;
   }

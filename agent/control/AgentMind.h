@@ -193,8 +193,29 @@ class AgentMind {
   static Handle implicationOf(const AtomSpace& space, const pln::ProofTree& proof);
   void disappointed(Handle implication, double now, const char* why);
   bool running_failed_ = false;
-  // The plan step that was out of reach and got a goto before it, once per step.
-  Handle approached_;
+  // What the world's refusal of a try says to do first: out of reach, a goto
+  // to its object; hands full, a drop of what is held. The action (by its
+  // command in the configuration) and its argument; none for other refusals.
+  struct Remedy {
+    const ActionDefinition* action = nullptr;
+    std::string object;
+  };
+  std::optional<Remedy> remedyFor(wire::RejectCode code, Handle execution) const;
+  const ActionDefinition* actionWithCommand(const std::string& command) const;
+  // The plan step that was refused and got a remedy before it, once per step.
+  Handle remedied_;
+  // An exploratory try that was refused, to take again after its remedy.
+  struct Retry {
+    Remedy remedy;
+    std::string action;
+    std::string object;     // empty for an action on no object
+    bool remedied = false;  // the remedy has been sent
+  };
+  std::optional<Retry> retry_;
+  // The last try retried, and when: one refused again at once (its remedy
+  // did not get there) is not retried again.
+  std::pair<Handle, double> last_retry_{Handle(), -1e9};
+  std::optional<Intent> retryStep(double now);
   const ActionDefinition* gotoAction() const;
   // A goto's target that was not where it was believed, being looked for.
   ObjectSearch search_;
@@ -202,7 +223,7 @@ class AgentMind {
   // What was tried where, for exploration to favour the untried.
   TryCounts tries_;
   // The open states of the miner's context predicates (not the actions'): where the agent is now.
-  std::vector<Handle> tryContext() const;
+  std::vector<Handle> tryContext(double now) const;
   // The ExecutionLink of this action on these arguments if it is in the space; none otherwise.
   Handle findExecution(const std::string& action, const std::vector<std::string>& arguments) const;
   // Objects that caught attention (moved, or were where a sound came from), latest last.
