@@ -78,12 +78,13 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
     }
   }
   INFO("learned about holding:\n" << learned);
-  // Measured for seed 1: 0.39 alone, 0.45 near the ball. 'near' (1.2 m) is not
+  // Measured for seed 1: 0.46 alone, 0.59 near the ball. 'near' (1.2 m) is not
   // always within reach (0.8 m): a planned lift from near but out of reach is
   // refused, and counts against the implication, before the agent goes closer
-  // and lifts (0.59 before it went closer, when such a plan failed instead and
-  // fewer lifts were tried from near; 0.21 alone before a goto looked for a
-  // ball not in view).
+  // and lifts (0.45 near the ball and 0.39 alone before exploratory lifts from
+  // afar were taken again after a goto; 0.59 near before a plan's lift went
+  // closer, when such a plan failed instead; 0.21 alone before a goto looked
+  // for a ball not in view).
   CHECK(lift_alone >= 0);
   CHECK(lift_in_context > lift_alone);
   CHECK(holding_to_reward);

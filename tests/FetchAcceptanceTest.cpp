@@ -189,7 +189,7 @@ void checkFetchPlan(const std::string& kb, const std::string& object, bool exact
 TEST_CASE("acceptance: from an empty AtomSpace the agent learns to fetch, for three seeds",
           "[acceptance][learning]") {
   // Measured (scripts/bench-learning 1..10): all 10 seeds meet the criterion, in 15
-  // episodes, and the knowledge of each gives the paper's plan from nothing.
+  // or 16 episodes, and the knowledge of each gives the paper's plan from nothing.
   for (int seed : {1, 2, 3}) {
     const std::string kb = tempPath("seed" + std::to_string(seed) + ".scm");
     train({}, seed, kb);
@@ -288,7 +288,7 @@ TEST_CASE(
 TEST_CASE("acceptance: A-not-B: the ball hidden behind crate B is found, not looked for at A",
           "[acceptance][learning]") {
   // Measured (scripts/bench-learning --suite, seeds 1 to 10): 10 of 10 meet the criterion
-  // (median 15 episodes, worst 19).
+  // (every seed in 15 episodes).
   for (int seed : {3, 4, 9}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("two-crates.json", "a-not-b.json", seed, &episodes);
@@ -408,7 +408,7 @@ TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",
 
 TEST_CASE("acceptance: reversal: once the crate is rewarded instead, the ball is brought there",
           "[acceptance][learning]") {
-  // Measured (scripts/run-learning, each seed): 26, 29 and 28 episodes.
+  // Measured (scripts/run-learning, each seed): 30, 27 and 27 episodes.
   for (int seed : {4, 8, 10}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("fetch-room.json", "reversal.json", seed, &episodes);
