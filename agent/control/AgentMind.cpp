@@ -399,8 +399,12 @@ std::optional<Intent> AgentMind::next(double now) {
 std::optional<Intent> AgentMind::retryStep(double now) {
   if (now - last_action_time_ < config_.action_period) return std::nullopt;
   Retry& r = *retry_;
-  const ActionDefinition* action = r.remedied ? actionNamed(r.action) : r.remedy.action;
-  const PerceivedObject* object = objects_.find(r.remedied ? r.object : r.remedy.object);
+  const auto& exec = space_.outgoing(r.execution);
+  const ActionDefinition* action =
+      r.remedied ? actionNamed(space_.name(exec.front())) : r.remedy.action;
+  const std::string object_name =
+      r.remedied ? (exec.size() > 1 ? space_.name(exec[1]) : std::string()) : r.remedy.object;
+  const PerceivedObject* object = objects_.find(object_name);
   const bool last = r.remedied;
   r.remedied = true;
   std::optional<Intent> intent;
@@ -408,8 +412,9 @@ std::optional<Intent> AgentMind::retryStep(double now) {
     intent = intentFor(*action, object);
   }
   // What leads to what is to be avoided is not tried, on the way either.
-  if (last || !intent || avoided(*intent)) retry_.reset();
-  if (!intent || avoided(*intent)) return explore(now);
+  const bool usable = intent && !avoided(*intent);
+  if (last || !usable) retry_.reset();
+  if (!usable) return explore(now);
   return intent;
 }
 
@@ -687,10 +692,8 @@ void AgentMind::rejected(std::uint64_t request_id, double time, wire::RejectCode
   const bool again = last_retry_.first == execution && time - last_retry_.second < kRetryAgain;
   if (remedy && !running_->from_plan && !retry_ && !again &&
       (config_.remedy_chance >= 1 ||
-       std::uniform_real_distribution<double>(0, 1)(variation_rng_) < config_.remedy_chance)) {
-    const auto& exec = space_.outgoing(execution);
-    retry_ = Retry{*remedy, space_.name(exec.front()),
-                   exec.size() > 1 ? space_.name(exec[1]) : std::string()};
+       std::uniform_real_distribution<double>(0, 1)(rng_) < config_.remedy_chance)) {
+    retry_ = Retry{*remedy, execution};
     last_retry_ = {execution, time};
     running_.reset();
     return;

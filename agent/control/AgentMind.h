@@ -207,8 +207,7 @@ class AgentMind {
   // An exploratory try that was refused, to take again after its remedy.
   struct Retry {
     Remedy remedy;
-    std::string action;
-    std::string object;     // empty for an action on no object
+    Handle execution;       // the try, to take again
     bool remedied = false;  // the remedy has been sent
   };
   std::optional<Retry> retry_;
