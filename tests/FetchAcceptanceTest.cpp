@@ -408,7 +408,7 @@ TEST_CASE("acceptance: an agent killed mid-episode resumes from its last save",
 
 TEST_CASE("acceptance: reversal: once the crate is rewarded instead, the ball is brought there",
           "[acceptance][learning]") {
-  // Measured (scripts/run-learning, each seed): 30, 27 and 27 episodes.
+  // Measured (scripts/run-learning, each seed): 26, 27 and 30 episodes.
   for (int seed : {4, 8, 10}) {
     std::vector<teacher::EpisodeRecord> episodes;
     const LearnedPlan plan = trainTask("fetch-room.json", "reversal.json", seed, &episodes);

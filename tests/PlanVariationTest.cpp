@@ -7,6 +7,7 @@
 #include "agent/atoms/Atomese.h"
 #include "agent/control/PlanVariation.h"
 #include "agent/pln/TrajectoryPrinter.h"
+#include "agent/pln/Unifier.h"
 
 using namespace fetchworld::agent;
 
@@ -64,4 +65,40 @@ TEST_CASE("a variation puts another object at hand in the place of one the impli
 
   // Of an implication that names nothing at hand there is no variation.
   CHECK(variation.variants(space, implication, {crate}, 2, rng).empty());
+}
+
+TEST_CASE(
+    "a variation that brought the goal is followed again in the same given facts until it "
+    "fails there once") {
+  AtomSpace space;
+  const Handle implication = readAtomese(space, kFetch).front();
+  const Handle person = space.findNode(AtomType::kConceptNode, "person-1");
+  const Handle crate = space.addNode(AtomType::kConceptNode, "crate-1");
+  const Handle told_fetch = readAtomese(space, R"((EvaluationLink (PredicateNode "Told")
+    (ConceptNode "fetch")))")
+                                .front();
+  const Handle told_sit = readAtomese(space, R"((EvaluationLink (PredicateNode "Told")
+    (ConceptNode "sit")))")
+                              .front();
+  PlanVariation variation;
+  const PlanVariation::Variant crate_for_person{
+      pln::replaced(space, space.outgoing(implication).front(), {{person, crate}}), person, crate};
+  CHECK_FALSE(variation.confirmed(space, implication, {told_fetch}));
+
+  variation.outcome(implication, crate_for_person, {told_fetch}, true);
+  const auto confirmed = variation.confirmed(space, implication, {told_fetch});
+  REQUIRE(confirmed);
+  CHECK(pln::shorthand(space, confirmed->antecedent) ==
+        "SeqAnd(holding ball-1, near(me, crate-1), try drop ball-1)");
+  // Tried any number of times, it stays confirmed: only its outcome counts.
+  for (int i = 0; i < 5; ++i) variation.tried(implication, crate_for_person, 1.0);
+  CHECK(variation.confirmed(space, implication, {told_fetch}));
+  // Brought about under one word, it says nothing of another.
+  CHECK_FALSE(variation.confirmed(space, implication, {told_sit}));
+  CHECK_FALSE(variation.confirmed(space, implication, {}));
+  // A failure under another word does not undo it here; one here does.
+  variation.outcome(implication, crate_for_person, {told_sit}, false);
+  CHECK(variation.confirmed(space, implication, {told_fetch}));
+  variation.outcome(implication, crate_for_person, {told_fetch}, false);
+  CHECK_FALSE(variation.confirmed(space, implication, {told_fetch}));
 }

@@ -106,6 +106,20 @@ bool AgentMind::isContextPredicate(Handle atom) const {
                                           space_.name(outgoing.front())) != antecedents.end();
 }
 
+std::vector<Handle> AgentMind::givenFacts() const {
+  const auto& targets = config_.miner.targets;
+  std::vector<Handle> given;
+  for (Handle f : current_facts_) {
+    const std::string& predicate = space_.name(space_.outgoing(f).front());
+    if (isContextPredicate(f) &&
+        std::find(targets.begin(), targets.end(), predicate) == targets.end()) {
+      given.push_back(f);
+    }
+  }
+  std::sort(given.begin(), given.end());
+  return given;
+}
+
 pln::Overlay AgentMind::currentContext(double now) {
   // What holds now is a fact for planning: a plan need not bring it about.
   pln::Overlay context;
@@ -163,6 +177,18 @@ void AgentMind::planIfDue(double now) {
   for (const auto& step : schema.steps) {
     if (!actionNamed(step.action)) return;  // a plan through actions this body lacks
   }
+  // Knowledge that disappointed, for which a variation brought the goal
+  // since: the variation is followed in its place, until it fails once
+  // (not again while it awaits the goal: its outcome decides).
+  if (const Handle implication = implicationOf(space_, proof);
+      implication && disappointment_totals_.count(implication) && !expecting_variation_) {
+    if (auto v = variation_.confirmed(space_, implication, givenFacts())) {
+      if (auto varied = variedPlan(implication, *v, o)) {
+        followVariation(std::move(*varied), now);
+        return;
+      }
+    }
+  }
   // Weighed by its evidence, a plan that rests on a single case is tried now
   // and then (a weak plan), not followed as knowledge.
   const TruthValue& tv = proof.rootNode().tv;
@@ -200,16 +226,32 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::vary(Handle implication,
   for (const auto& v :
        variation_.variants(space_, implication, at_hand, config_.variation_tries, variation_rng_)) {
     if (proofs++ == kProofs) break;
-    pln::BackwardChainer chainer(space_, o);
-    pln::ProofTree proof = chainer.prove(v.antecedent);
-    if (!proof.found) continue;
-    pln::Schema schema = pln::schematize(space_, proof, actionPredicate());
-    const bool can = !schema.steps.empty() &&
-                     std::all_of(schema.steps.begin(), schema.steps.end(),
-                                 [&](const auto& step) { return actionNamed(step.action); });
-    if (can) return WeakPlan::Varied{v, implication, std::move(schema), std::move(proof)};
+    if (auto varied = variedPlan(implication, v, o)) return varied;
   }
   return std::nullopt;
+}
+
+std::optional<AgentMind::WeakPlan::Varied> AgentMind::variedPlan(Handle implication,
+                                                                 const PlanVariation::Variant& v,
+                                                                 const pln::ChainerOptions& o) {
+  pln::BackwardChainer chainer(space_, o);
+  pln::ProofTree proof = chainer.prove(v.antecedent);
+  if (!proof.found) return std::nullopt;
+  pln::Schema schema = pln::schematize(space_, proof, actionPredicate());
+  const bool can = !schema.steps.empty() &&
+                   std::all_of(schema.steps.begin(), schema.steps.end(),
+                               [&](const auto& step) { return actionNamed(step.action); });
+  if (!can) return std::nullopt;
+  return WeakPlan::Varied{v, implication, std::move(schema), std::move(proof)};
+}
+
+void AgentMind::followVariation(WeakPlan::Varied varied, double now) {
+  FW_LOG(kDebug, "agent") << "t=" << now << " varying "
+                          << pln::shorthand(space_, varied.implication) << ": "
+                          << space_.name(varied.variant.to) << " in the place of "
+                          << space_.name(varied.variant.from);
+  adopt(std::move(varied.schema), std::move(varied.proof), now);
+  varying_ = Varying{varied.implication, varied.variant, givenFacts()};
 }
 
 bool AgentMind::restsOnDefault(const pln::ProofTree& proof, double d) const {
@@ -364,12 +406,7 @@ std::optional<Intent> AgentMind::next(double now) {
     auto& varied = weak_plan_->varied;
     if (varied &&
         std::uniform_real_distribution<double>(0, 1)(variation_rng_) < config_.variation_chance) {
-      FW_LOG(kDebug, "agent") << "t=" << now << " varying "
-                              << pln::shorthand(space_, varied->implication) << ": "
-                              << space_.name(varied->variant.to) << " in the place of "
-                              << space_.name(varied->variant.from);
-      adopt(std::move(varied->schema), std::move(varied->proof), now);
-      varying_ = Varying{varied->implication, varied->variant};
+      followVariation(std::move(*varied), now);
     } else {
       adopt(std::move(weak_plan_->schema), std::move(weak_plan_->proof), now);
     }
@@ -560,7 +597,8 @@ Handle AgentMind::implicationOf(const AtomSpace& space, const pln::ProofTree& pr
 
 void AgentMind::disappointed(Handle implication, double now, const char* why) {
   FW_LOG(kDebug, "agent") << "t=" << now << " " << why << ": "
-                          << pln::shorthand(space_, implication);
+                          << pln::shorthand(space_, implication) << " "
+                          << space_.truthValue(implication).toString();
   disappointments_.emplace_back(implication, now);
   disappointment_totals_[implication] += 1.0;
   kinds_.disappointed(implication);
@@ -575,7 +613,12 @@ std::unordered_map<Handle, double> AgentMind::recentDisappointments() const {
 void AgentMind::awaitGoal(double now) {
   // A variation followed to its end was tried; one cut short by a failed
   // step (a lift that slipped) only half, so that it gets another turn.
-  if (varying_) variation_.tried(varying_->implication, varying_->variant, 1.0);
+  if (varying_) {
+    variation_.tried(varying_->implication, varying_->variant, 1.0);
+    // (One that ends at once, over and over, is still one wait for the goal.)
+    if (!expecting_variation_) expecting_variation_ = VariationExpectation{*varying_, now};
+    return;
+  }
   const Handle h = planImplication();
   if (!h) return;
   // Plans that end at once, over and over, are still one wait for the goal.
@@ -583,6 +626,18 @@ void AgentMind::awaitGoal(double now) {
 }
 
 void AgentMind::checkExpectation(double now) {
+  if (expecting_variation_ && (goalSince(expecting_variation_->since) ||
+                               now - expecting_variation_->since > config_.goal_wait)) {
+    const Varying& v = expecting_variation_->varying;
+    const bool brought = goalSince(expecting_variation_->since);
+    FW_LOG(kDebug, "agent") << "t=" << now << " the variation "
+                            << (brought ? "brought" : "did not bring")
+                            << " the goal: " << space_.name(v.variant.to) << " in the place of "
+                            << space_.name(v.variant.from) << " in "
+                            << pln::shorthand(space_, v.implication);
+    variation_.outcome(v.implication, v.variant, v.given, brought);
+    expecting_variation_.reset();
+  }
   if (!expecting_) return;
   const Event* e = events_.latest(goal_);
   if (e && e->start >= expecting_->since) {

@@ -112,11 +112,17 @@ class AgentMind {
   PlanVariation variation_;
   // The first variation on `implication` that has a plan now, least tried first.
   std::optional<WeakPlan::Varied> vary(Handle implication, const pln::ChainerOptions& options);
+  // The plan to `variant`'s antecedent, if it has one now through actions this body has.
+  std::optional<WeakPlan::Varied> variedPlan(Handle implication,
+                                             const PlanVariation::Variant& variant,
+                                             const pln::ChainerOptions& options);
+  void followVariation(WeakPlan::Varied varied, double now);
   // The variation being followed, on which implication: its proof is of the
   // varied antecedent, and no implication to the goal is awaited.
   struct Varying {
     Handle implication;
     PlanVariation::Variant variant;
+    std::vector<Handle> given;  // givenFacts() as it was adopted
   };
   std::optional<Varying> varying_;
   // The planner's momentary context: current facts (less the distrusted, with words just heard),
@@ -181,6 +187,17 @@ class AgentMind {
     double since = 0;
   };
   std::optional<Expectation> expecting_;
+  // A variation followed to its end awaits the goal too: whether it came
+  // decides whether it is the one to follow next (PlanVariation::confirmed).
+  struct VariationExpectation {
+    Varying varying;
+    double since = 0;
+  };
+  // The facts of the last planning that the agent does not learn to bring
+  // about (of context predicates that are none of the miner's targets: the
+  // words heard), sorted.
+  std::vector<Handle> givenFacts() const;
+  std::optional<VariationExpectation> expecting_variation_;
   // Each (implication, when). They stand in, for disappointment_memory
   // seconds, for the miner's own verdict on the case, which comes later.
   std::vector<std::pair<Handle, double>> disappointments_;

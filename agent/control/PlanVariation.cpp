@@ -52,6 +52,25 @@ void PlanVariation::tried(Handle implication, const Variant& variant, double wei
   tries_[{implication, variant.from, variant.to}] += weight;
 }
 
+void PlanVariation::outcome(Handle implication, const Variant& variant,
+                            const std::vector<Handle>& given, bool brought) {
+  const auto key = std::pair(implication, given);
+  if (brought) {
+    confirmed_[key] = {variant.from, variant.to};
+  } else if (auto it = confirmed_.find(key);
+             it != confirmed_.end() && it->second == std::pair(variant.from, variant.to)) {
+    confirmed_.erase(it);
+  }
+}
+
+std::optional<PlanVariation::Variant> PlanVariation::confirmed(
+    AtomSpace& space, Handle implication, const std::vector<Handle>& given) const {
+  const auto it = confirmed_.find(std::pair(implication, given));
+  if (it == confirmed_.end()) return std::nullopt;
+  const auto [from, to] = it->second;
+  return Variant{pln::replaced(space, space.outgoing(implication).front(), {{from, to}}), from, to};
+}
+
 double PlanVariation::tries(Handle implication, const Variant& variant) const {
   const auto it = tries_.find({implication, variant.from, variant.to});
   return it == tries_.end() ? 0.0 : it->second;

@@ -10,6 +10,7 @@
 // times: one that failed that often is no better than any other exploration.
 
 #include <map>
+#include <optional>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -33,12 +34,24 @@ class PlanVariation {
                                 std::mt19937_64& rng) const;
   // Counts `weight` tries of it (a whole try is 1).
   void tried(Handle implication, const Variant& variant, double weight);
+  // Whether it brought the goal when followed to its end, in `given` (the
+  // facts the agent did not bring about: the words heard). A variation that
+  // did is what to do in the implication's place (win-stay) in the same
+  // given facts, until it fails there once (lose-shift), however often it was tried.
+  void outcome(Handle implication, const Variant& variant, const std::vector<Handle>& given,
+               bool brought);
+  // The variation on `implication` that brought the goal last in `given`, if it has not failed
+  // since.
+  std::optional<Variant> confirmed(AtomSpace& space, Handle implication,
+                                   const std::vector<Handle>& given) const;
   double tries(Handle implication, const Variant& variant) const;
   using Key = std::tuple<Handle, Handle, Handle>;  // implication, from, to
   const std::map<Key, double>& all() const { return tries_; }
 
  private:
   std::map<Key, double> tries_;
+  // (implication, given) -> (from, to)
+  std::map<std::pair<Handle, std::vector<Handle>>, std::pair<Handle, Handle>> confirmed_;
 };
 
 }  // namespace fetchworld::agent
