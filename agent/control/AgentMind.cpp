@@ -626,10 +626,9 @@ void AgentMind::awaitGoal(double now) {
 }
 
 void AgentMind::checkExpectation(double now) {
-  if (expecting_variation_ && (goalSince(expecting_variation_->since) ||
-                               now - expecting_variation_->since > config_.goal_wait)) {
+  const bool brought = expecting_variation_ && goalSince(expecting_variation_->since);
+  if (brought || (expecting_variation_ && now - expecting_variation_->since > config_.goal_wait)) {
     const Varying& v = expecting_variation_->varying;
-    const bool brought = goalSince(expecting_variation_->since);
     FW_LOG(kDebug, "agent") << "t=" << now << " the variation "
                             << (brought ? "brought" : "did not bring")
                             << " the goal: " << space_.name(v.variant.to) << " in the place of "
