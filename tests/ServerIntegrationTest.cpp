@@ -481,10 +481,15 @@ TEST_CASE("a client that stops reading loses stale percepts but stalls nobody", 
   join(slow, server, wire::ROLE_AGENT, "slow");
   join(observer, server, wire::ROLE_OBSERVER, "observer");
   const auto before = nextPercept(observer).frame();
-  // The slow client reads nothing for a while; the observer keeps up.
+  // The slow client reads nothing for a while, and for frames enough to fill
+  // its socket's buffers on a slow machine too (a sanitizer build stepping
+  // fewer of them in the time); the observer keeps up.
   std::uint64_t latest = before;
-  const auto until = std::chrono::steady_clock::now() + 1500ms;
-  while (std::chrono::steady_clock::now() < until) latest = nextPercept(observer).frame();
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < start + 1500ms ||
+         (latest < before + 5000 && std::chrono::steady_clock::now() < start + 20s)) {
+    latest = nextPercept(observer).frame();
+  }
   // The world kept running (a stalled one would not move; a loaded sanitizer
   // build on two cores still steps some 600 frames a second).
   CHECK(latest > before + 100);
