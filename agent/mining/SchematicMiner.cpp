@@ -25,7 +25,8 @@ struct SchematicMiner::Pattern : MinedPattern {
   // looked up again only when patterns were added since (patterns_seen).
   std::vector<const Pattern*> parts;
   std::size_t patterns_seen = 0;
-  bool single_case = false;  // its target is one of single_case_targets
+  bool single_case = false;       // its target is one of single_case_targets
+  const Pattern* base = nullptr;  // its target's random moments (the base rate)
 };
 
 SchematicMiner::SchematicMiner(AtomSpace& space, EventStore& events, MinerOptions options)
@@ -244,6 +245,15 @@ void SchematicMiner::onEvent(const Event& e, EventStore::Change change) {
   }
 }
 
+SchematicMiner::Pattern& SchematicMiner::baseOf(Handle target) {
+  auto& base = base_[target];
+  if (!base) {
+    base = std::make_unique<Pattern>();
+    base->target = target;
+  }
+  return *base;
+}
+
 SchematicMiner::Pattern* SchematicMiner::create(std::vector<Handle> elements, Handle target) {
   if (known_.count(keyOf(target, elements))) return nullptr;
   if (patterns_.size() >= options_.max_patterns) return nullptr;
@@ -252,6 +262,7 @@ SchematicMiner::Pattern* SchematicMiner::create(std::vector<Handle> elements, Ha
   p->target = target;
   const auto& single = options_.single_case_targets;
   p->single_case = std::find(single.begin(), single.end(), predicateOf(target)) != single.end();
+  p->base = &baseOf(target);
   Pattern& ref = *p;
   known_[keyOf(target, ref.elements)] = &ref;
   patterns_.push_back(std::move(p));
@@ -357,14 +368,22 @@ void SchematicMiner::propose(Handle target, double start) {
   replay(created, target);
 }
 
-double SchematicMiner::holdingShare(Handle element, double span) const {
+const SchematicMiner::ElementFrame& SchematicMiner::elementFrame(Handle element) {
+  const std::size_t i = element.index();
+  if (i >= element_frames_.size()) element_frames_.resize(i + 1);
+  ElementFrame& f = element_frames_[i];
+  if (f.frame == frame_) return f;
+  f.frame = frame_;
   const EventSummary& s = events_.summary(element);
+  f.count = static_cast<double>(s.count);
+  f.chance = std::min(1.0, (s.duration + f.count * options_.max_gap) / span_);
   double held = s.duration;
   // The open event counts up to now.
   if (const Event* e = events_.latest(element); e && e->open) {
     held += events_.lastTime() - e->start;
   }
-  return std::min(1.0, held / span);
+  f.holding_share = std::min(1.0, held / span_);
+  return f;
 }
 
 void SchematicMiner::evaluate(Pattern& p) {
@@ -376,18 +395,14 @@ void SchematicMiner::evaluate(Pattern& p) {
   p.tv = options_.evidence_half_life > 0 && p.recent_count > 0
              ? TruthValue::fromCount(p.recent_weight / p.recent_count, p.recent_count)
              : TruthValue::fromCount(strength, static_cast<double>(p.resolved));
-  const double base = baseStrength(p.target);
+  const double base =
+      p.base->resolved == 0 ? 0.0 : p.base->weight_sum / static_cast<double>(p.base->resolved);
   const double gain = strength - base;
   // The weights as Bernoulli trials at the base rate: the standard error at this count.
   const double error =
       std::sqrt(std::max(base * (1 - base), 0.01) / static_cast<double>(p.resolved));
   if (p.elements.size() > 1) {
-    const double span = std::max(1.0, events_.lastTime() - events_.firstTime());
-    // The chance that an element holds within max_gap of a given moment.
-    auto chance = [&](Handle e) {
-      const EventSummary& s = events_.summary(e);
-      return std::min(1.0, (s.duration + static_cast<double>(s.count) * options_.max_gap) / span);
-    };
+    auto chance = [&](Handle e) { return elementFrame(e).chance; };
     p.lift = 1e300;
     p.redundant = false;
     // The action stays: only the context is split.
@@ -422,17 +437,17 @@ void SchematicMiner::evaluate(Pattern& p) {
         // says one word) is no precondition: the rest is seldom without it by chance.
         const bool precondition =
             part.occurrences <= p.occurrences &&
-            holdingShare(p.elements[i], span) <= options_.max_precondition_share;
+            elementFrame(p.elements[i]).holding_share <= options_.max_precondition_share;
         if (static_cast<int>(part.resolved) >= min_count && !precondition &&
             strength - part.weight_sum / static_cast<double>(part.resolved) <
                 options_.min_improvement) {
           p.redundant = true;
         }
       } else if (rest_size == 1) {
-        rest_occurrences = static_cast<double>(events_.summary(rest_first).count);
+        rest_occurrences = elementFrame(rest_first).count;
       } else {
         // Not followed: its parts taken as independent.
-        rest_occurrences = static_cast<double>(events_.summary(rest_first).count);
+        rest_occurrences = elementFrame(rest_first).count;
         for (std::size_t j = 0; j < p.elements.size(); ++j) {
           if (j != i && j != first) rest_occurrences *= chance(p.elements[j]);
         }
@@ -489,11 +504,7 @@ void SchematicMiner::advance(double now) {
   auto targets = std::move(new_targets_);
   new_targets_.clear();
   for (const auto& [target, start] : targets) {
-    if (!base_.count(target)) {
-      auto b = std::make_unique<Pattern>();
-      b->target = target;
-      base_[target] = std::move(b);
-    }
+    baseOf(target);  // its random moments from now on
     propose(target, start);
   }
   for (auto& [target, base] : base_) {
@@ -505,6 +516,8 @@ void SchematicMiner::advance(double now) {
                           ? std::exp2(-(now - last_advance_) / options_.evidence_half_life)
                           : 1.0;
   last_advance_ = now;
+  ++frame_;
+  span_ = std::max(1.0, events_.lastTime() - events_.firstTime());
   for (auto& p : patterns_) {
     if (p->rejected) continue;
     p->recent_weight *= fade;

@@ -123,9 +123,18 @@ class SchematicMiner {
   // cutOff for every pattern that awaits its target.
   void cutOffPending(double action_end);
   void evaluate(Pattern& p);
-  // The share of `span` seconds in which `element` (a state) held.
-  double holdingShare(Handle element, double span) const;
+  // What evaluate() asks of an element's events, worked out once a frame: the
+  // element is shared by many patterns.
+  struct ElementFrame {
+    std::uint64_t frame = 0;   // advance() that filled it; 0: never
+    double count = 0;          // events of it so far
+    double chance = 0;         // that it holds within max_gap of a given moment
+    double holding_share = 0;  // of the stored span, in which it (a state) held
+  };
+  const ElementFrame& elementFrame(Handle element);
   void propose(Handle target, double start);
+  // The target's base-rate pattern (its random moments), made the first time.
+  Pattern& baseOf(Handle target);
   // A new pattern, or null when it is known already or the cap is reached.
   Pattern* create(std::vector<Handle> elements, Handle target);
   // Follows new patterns of one target over the stored past, in one pass.
@@ -166,6 +175,9 @@ class SchematicMiner {
   double next_base_sample_ = 0;
   double last_advance_ = 0;
   double now_ = 0;
+  std::uint64_t frame_ = 0;  // advance() calls
+  double span_ = 1.0;        // seconds of stored events, as of this frame (at least 1)
+  std::vector<ElementFrame> element_frames_;  // by atom index
 };
 
 }  // namespace fetchworld::agent
