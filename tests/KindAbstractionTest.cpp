@@ -176,6 +176,7 @@ TEST_CASE("instance implications are generalised to their kinds and applied to n
                 predImp(TruthValue::fromCount(0.9, 5), tryAction("lift", "ball-2"),
                         "(EvaluationLink (PredicateNode \"Punishment\"))"),
                 "kb");
+    kinds.update(s);  // (what instantiate knows of instances)
     // ball-1 is rewarded, ball-2 punished: what is known of ball-1 is not for ball-2.
     Overlay o;
     CHECK(kinds.instantiate(s, {ball1, ball2}, {reward, punishment}, o) == 0);

@@ -207,6 +207,8 @@ TEST_CASE("a state that holds nearly all the time is no precondition: it adds no
   // the longer pattern says nothing more and is not written.
   CHECK(one.with->redundant);
   CHECK_FALSE(one.with->surviving);
+  CHECK(one.with->shortfall == MinedPattern::Shortfall::kRedundant);
+  CHECK(one.without->shortfall == MinedPattern::Shortfall::kNone);
   // With a share above 1, the word counts as a precondition again.
   o.max_precondition_share = 1.5;
   OneWordTeacher again(o);
@@ -349,6 +351,7 @@ TEST_CASE("a single reward makes an implication for a single-case target, not fo
   REQUIRE(held);
   CHECK(held->resolved == 1);
   CHECK_FALSE(held->surviving);
+  CHECK(held->shortfall == MinedPattern::Shortfall::kTooFewCases);
   INFO(w.implications());
   CHECK(w.implications().find("PredImp(SeqAnd(holding X, try drop X), Reward)") !=
         std::string::npos);
@@ -421,6 +424,13 @@ TEST_CASE("pure noise yields no implication above the surprisingness thresholds"
   }
   CHECK(w.miner.surviving().empty());
   CHECK(w.miner.stats().implications == 0);
+  // Each falls short on its count or its gain: none gets as far as its context.
+  std::size_t weighed = 0;
+  for (const MinedPattern* m : w.miner.candidates(reward)) {
+    using Shortfall = MinedPattern::Shortfall;
+    if (m->shortfall != Shortfall::kTooFewCases && m->shortfall != Shortfall::kNoGain) ++weighed;
+  }
+  CHECK(weighed == 0);
 }
 
 TEST_CASE("an occurrence while the target already holds is not evidence about it") {

@@ -803,13 +803,31 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
   for (const MinedPattern* m : candidates) {
     std::string text;
     for (Handle e : m->elements) text += (text.empty() ? "" : ", ") + pln::shorthand(space_, e);
+    using Shortfall = MinedPattern::Shortfall;
     out << "  "
-        << "SeqAnd(" << text << ") " << m->tv.toString() << " seen " << m->occurrences << ", lift "
-        << m->lift
-        << (m->surviving   ? " (an implication)"
-            : m->redundant ? " (redundant)"
-                           : "")
-        << "\n";
+        << "SeqAnd(" << text << ") " << m->tv.toString() << " seen " << m->occurrences;
+    if (m->elements.size() > 1 && m->shortfall != Shortfall::kTooFewCases &&
+        m->shortfall != Shortfall::kNoGain) {
+      out << ", lift " << m->lift;
+    }
+    switch (m->shortfall) {
+      case Shortfall::kNone:
+        out << " (an implication)";
+        break;
+      case Shortfall::kTooFewCases:
+        out << " (too few cases)";
+        break;
+      case Shortfall::kNoGain:
+        out << " (too little over the base rate)";
+        break;
+      case Shortfall::kRedundant:
+        out << " (redundant)";
+        break;
+      case Shortfall::kLowLift:
+        out << " (lift under min_lift)";
+        break;
+    }
+    out << "\n";
   }
   out << "\nCurrent plan:\n" << (plan_.steps.empty() ? "  (none)\n" : plan_.toString());
   out << "\nLast plan:\n" << (last_plan_.steps.empty() ? "  (none)\n" : last_plan_.toString());

@@ -386,6 +386,62 @@ const SchematicMiner::ElementFrame& SchematicMiner::elementFrame(Handle element)
   return f;
 }
 
+void SchematicMiner::weighConjunction(Pattern& p, double strength, int min_count) {
+  auto chance = [&](Handle e) { return elementFrame(e).chance; };
+  p.lift = 1e300;
+  p.redundant = false;
+  // The action stays: only the context is split.
+  const std::size_t splittable = p.elements.size() - 1;
+  if (p.parts.size() != splittable) p.parts.assign(splittable, nullptr);
+  const bool look_up = p.patterns_seen != patterns_.size();
+  p.patterns_seen = patterns_.size();
+  // The elements but the i-th.
+  auto rest = [&](std::size_t i) {
+    std::vector<Handle> r = p.elements;
+    r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
+    return r;
+  };
+  for (std::size_t i = 0; i < splittable; ++i) {
+    if (!p.parts[i] && look_up) {
+      if (auto it = known_.find(keyOf(p.target, rest(i))); it != known_.end()) {
+        p.parts[i] = it->second;
+      }
+    }
+    // The first element of the rest, and how many the rest has.
+    const std::size_t first = i == 0 ? 1 : 0;
+    const Handle rest_first = p.elements[first];
+    const std::size_t rest_size = p.elements.size() - 1;
+    double rest_occurrences;
+    if (p.parts[i]) {
+      const Pattern& part = *p.parts[i];
+      rest_occurrences = static_cast<double>(part.occurrences);
+      // Without this element it predicts as well: the element adds nothing;
+      // unless the rest was never seen without it (a precondition, as far
+      // as experience goes: an object is only ever dropped while held). An
+      // element that holds nearly all the time (the word of a teacher who
+      // says one word) is no precondition: the rest is seldom without it by chance.
+      const bool precondition =
+          part.occurrences <= p.occurrences &&
+          elementFrame(p.elements[i]).holding_share <= options_.max_precondition_share;
+      if (static_cast<int>(part.resolved) >= min_count && !precondition &&
+          strength - part.weight_sum / static_cast<double>(part.resolved) <
+              options_.min_improvement) {
+        p.redundant = true;
+      }
+    } else if (rest_size == 1) {
+      rest_occurrences = elementFrame(rest_first).count;
+    } else {
+      // Not followed: its parts taken as independent.
+      rest_occurrences = elementFrame(rest_first).count;
+      for (std::size_t j = 0; j < p.elements.size(); ++j) {
+        if (j != i && j != first) rest_occurrences *= chance(p.elements[j]);
+      }
+    }
+    const double expected = std::max(rest_occurrences * chance(p.elements[i]), 1e-9);
+    p.lift = std::min(p.lift, static_cast<double>(p.occurrences) / expected);
+  }
+}
+
 void SchematicMiner::evaluate(Pattern& p) {
   if (p.resolved == 0 || p.rejected) return;
   const int min_count = p.single_case ? 1 : options_.min_count;
@@ -401,67 +457,20 @@ void SchematicMiner::evaluate(Pattern& p) {
   // The weights as Bernoulli trials at the base rate: the standard error at this count.
   const double error =
       std::sqrt(std::max(base * (1 - base), 0.01) / static_cast<double>(p.resolved));
-  if (p.elements.size() > 1) {
-    auto chance = [&](Handle e) { return elementFrame(e).chance; };
-    p.lift = 1e300;
-    p.redundant = false;
-    // The action stays: only the context is split.
-    const std::size_t splittable = p.elements.size() - 1;
-    if (p.parts.size() != splittable) p.parts.assign(splittable, nullptr);
-    const bool look_up = p.patterns_seen != patterns_.size();
-    p.patterns_seen = patterns_.size();
-    // The elements but the i-th.
-    auto rest = [&](std::size_t i) {
-      std::vector<Handle> r = p.elements;
-      r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
-      return r;
-    };
-    for (std::size_t i = 0; i < splittable; ++i) {
-      if (!p.parts[i] && look_up) {
-        if (auto it = known_.find(keyOf(p.target, rest(i))); it != known_.end()) {
-          p.parts[i] = it->second;
-        }
-      }
-      // The first element of the rest, and how many the rest has.
-      const std::size_t first = i == 0 ? 1 : 0;
-      const Handle rest_first = p.elements[first];
-      const std::size_t rest_size = p.elements.size() - 1;
-      double rest_occurrences;
-      if (p.parts[i]) {
-        const Pattern& part = *p.parts[i];
-        rest_occurrences = static_cast<double>(part.occurrences);
-        // Without this element it predicts as well: the element adds nothing;
-        // unless the rest was never seen without it (a precondition, as far
-        // as experience goes: an object is only ever dropped while held). An
-        // element that holds nearly all the time (the word of a teacher who
-        // says one word) is no precondition: the rest is seldom without it by chance.
-        const bool precondition =
-            part.occurrences <= p.occurrences &&
-            elementFrame(p.elements[i]).holding_share <= options_.max_precondition_share;
-        if (static_cast<int>(part.resolved) >= min_count && !precondition &&
-            strength - part.weight_sum / static_cast<double>(part.resolved) <
-                options_.min_improvement) {
-          p.redundant = true;
-        }
-      } else if (rest_size == 1) {
-        rest_occurrences = elementFrame(rest_first).count;
-      } else {
-        // Not followed: its parts taken as independent.
-        rest_occurrences = elementFrame(rest_first).count;
-        for (std::size_t j = 0; j < p.elements.size(); ++j) {
-          if (j != i && j != first) rest_occurrences *= chance(p.elements[j]);
-        }
-      }
-      const double expected = std::max(rest_occurrences * chance(p.elements[i]), 1e-9);
-      p.lift = std::min(p.lift, static_cast<double>(p.occurrences) / expected);
-    }
+  // The cheap tests first: the context is weighed only for a pattern that passes them.
+  using Shortfall = MinedPattern::Shortfall;
+  if (static_cast<int>(p.resolved) < min_count) {
+    p.shortfall = Shortfall::kTooFewCases;
+  } else if (gain < options_.min_gain || gain < options_.min_z * error) {
+    p.shortfall = Shortfall::kNoGain;
+  } else if (p.elements.size() > 1 && (weighConjunction(p, strength, min_count), p.redundant)) {
+    p.shortfall = Shortfall::kRedundant;
+  } else if (p.elements.size() > 1 && p.lift < options_.min_lift) {
+    p.shortfall = Shortfall::kLowLift;
   } else {
-    p.lift = 0;
+    p.shortfall = Shortfall::kNone;
   }
-  const bool conjunction_ok =
-      p.elements.size() == 1 || (p.lift >= options_.min_lift && !p.redundant);
-  p.surviving = static_cast<int>(p.resolved) >= min_count && gain >= options_.min_gain &&
-                gain >= options_.min_z * error && conjunction_ok;
+  p.surviving = p.shortfall == Shortfall::kNone;
   if (p.surviving && !p.implication) {
     p.implication =
         space_.addLink(AtomType::kPredictiveImplicationLink, {antecedentAtom(p), p.target});

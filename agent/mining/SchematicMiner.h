@@ -70,10 +70,16 @@ struct MinedPattern {
   std::uint64_t resolved = 0;  // occurrences whose outcome is known
   std::uint64_t occurrences = 0;
   double recent_weight = 0, recent_count = 0;  // the same, faded by age (evidence_half_life)
-  double lift = 0;         // occurrences over those expected by chance (with a context)
-  bool redundant = false;  // a part without one of its elements predicts as well
-  Handle implication;      // written to the AtomSpace once it survives
-  TruthValue prior;        // its truth value before this run (loaded from a save), if any
+  // Why it is no implication, as of its latest evaluation (kNone: it is one).
+  enum class Shortfall { kNone, kTooFewCases, kNoGain, kRedundant, kLowLift };
+  Shortfall shortfall = Shortfall::kTooFewCases;
+  // With a context, weighed once the pattern passes the other tests (the
+  // count and the gain): occurrences over those expected by chance, and
+  // whether a part without one of its elements predicts as well.
+  double lift = 0;
+  bool redundant = false;
+  Handle implication;  // written to the AtomSpace once it survives
+  TruthValue prior;    // its truth value before this run (loaded from a save), if any
   bool surviving = false;
   // Clearly unpredictive: no longer followed (never one of a single-case target).
   bool rejected = false;
@@ -123,6 +129,8 @@ class SchematicMiner {
   // cutOff for every pattern that awaits its target.
   void cutOffPending(double action_end);
   void evaluate(Pattern& p);
+  // The lift and redundancy of a pattern with a context (see the top).
+  void weighConjunction(Pattern& p, double strength, int min_count);
   // What evaluate() asks of an element's events, worked out once a frame: the
   // element is shared by many patterns.
   struct ElementFrame {

@@ -76,24 +76,56 @@ const KindAbstraction::Form& KindAbstraction::formOf(AtomSpace& space, Handle im
   return forms_.emplace(implication, std::move(form)).first->second;
 }
 
+const std::vector<Handle>& KindAbstraction::nodesOf(const AtomSpace& space, Handle link) {
+  auto [it, fresh] = nodes_of_.try_emplace(link);
+  if (fresh) {
+    std::vector<Handle> frontier = {link};
+    while (!frontier.empty()) {
+      const Handle h = frontier.back();
+      frontier.pop_back();
+      if (space.isNode(h)) {
+        if (std::find(it->second.begin(), it->second.end(), h) == it->second.end()) {
+          it->second.push_back(h);
+        }
+        continue;
+      }
+      for (Handle o : space.outgoing(h)) frontier.push_back(o);
+    }
+  }
+  return it->second;
+}
+
 void KindAbstraction::update(AtomSpace& space) {
-  implications_.clear();
-  by_atom_.clear();
-  std::vector<std::vector<TruthValue>> evidence;
+  // The instance implications: those with a truth value and no variable.
+  // (formOf adds atoms of these types: only those there before are instances.)
+  std::vector<Handle> instances;
   for (AtomType type : {AtomType::kPredictiveImplicationLink, AtomType::kImplicationLink}) {
-    // (formOf adds atoms of this type: only those there before are instances.)
-    const std::size_t count = space.ofType(type).size();
-    for (std::size_t i = 0; i < count; ++i) {
-      const Handle h = space.ofType(type)[i];
-      const TruthValue& tv = space.truthValue(h);
-      if (tv.isUnknown() || space.hasVariables(h)) continue;
+    for (Handle h : space.ofType(type)) {
+      if (!space.truthValue(h).isUnknown() && !space.hasVariables(h)) instances.push_back(h);
+    }
+  }
+  const auto scoped = [&] {
+    for (AtomType type :
+         {AtomType::kPredictiveImplicationScopeLink, AtomType::kImplicationScopeLink}) {
+      for (Handle h : space.ofType(type)) {
+        if (!space.truthValue(h).isUnknown()) return true;
+      }
+    }
+    return false;
+  }();
+  // The same instances make the same kind-level implications: only their
+  // truth values are derived again (they change with every frame's evidence).
+  if (scoped || instances != instances_) {
+    instances_ = std::move(instances);
+    implications_.clear();
+    by_atom_.clear();
+    for (Handle h : instances_) {
       const Form& form = formOf(space, h);
       if (!form.atom) continue;
       auto [it, inserted] = by_atom_.try_emplace(form.atom, implications_.size());
       if (inserted) {
         implications_.push_back({form.atom, form.variables, form.kinds, {}, {}, {}, 0});
         implications_.back().sources.resize(form.variables.size());
-        evidence.emplace_back();
       }
       KindImplication& k = implications_[it->second];
       k.instances.push_back(h);
@@ -103,30 +135,39 @@ void KindAbstraction::update(AtomSpace& space) {
           sources.push_back(form.values[v]);
         }
       }
-      evidence[it->second].push_back(tv);
     }
   }
-  for (std::size_t i = 0; i < implications_.size(); ++i) {
-    implications_[i].tv = generalisation(evidence[i], parameters_.generalisation_prior);
+  std::vector<TruthValue> evidence;
+  for (KindImplication& k : implications_) {
+    evidence.clear();
+    for (Handle h : k.instances) evidence.push_back(space.truthValue(h));
+    k.tv = generalisation(evidence, parameters_.generalisation_prior);
+    k.failures = 0;
   }
   // Kind-level knowledge as OpenCog writes it, revised with what was derived.
-  for (AtomType type :
-       {AtomType::kPredictiveImplicationScopeLink, AtomType::kImplicationScopeLink}) {
-    const std::size_t count = space.ofType(type).size();
-    for (std::size_t i = 0; i < count; ++i) {
-      const Handle h = space.ofType(type)[i];
-      if (space.truthValue(h).isUnknown()) continue;
-      KindImplication stated;
-      if (!readScoped(space, h, stated)) continue;
-      auto [it, inserted] = by_atom_.try_emplace(stated.atom, implications_.size());
-      if (inserted) {
-        implications_.push_back(std::move(stated));
-      } else {
-        auto& k = implications_[it->second];
-        k.tv = revision(k.tv, stated.tv);
+  if (scoped) {
+    for (AtomType type :
+         {AtomType::kPredictiveImplicationScopeLink, AtomType::kImplicationScopeLink}) {
+      const std::size_t count = space.ofType(type).size();
+      for (std::size_t i = 0; i < count; ++i) {
+        const Handle h = space.ofType(type)[i];
+        if (space.truthValue(h).isUnknown()) continue;
+        KindImplication stated;
+        if (!readScoped(space, h, stated)) continue;
+        auto [it, inserted] = by_atom_.try_emplace(stated.atom, implications_.size());
+        if (inserted) {
+          implications_.push_back(std::move(stated));
+        } else {
+          auto& k = implications_[it->second];
+          k.tv = revision(k.tv, stated.tv);
+        }
       }
     }
   }
+  applyFailures();
+}
+
+void KindAbstraction::applyFailures() {
   for (KindImplication& k : implications_) {
     if (auto f = failures_.find(k.atom); f != failures_.end()) {
       k.failures = f->second;
@@ -219,30 +260,21 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
   // with a truth value it is in. A kind whose instances at hand lead to
   // different outcomes is one the world tells apart (a red ball rewarded, a
   // blue one punished): what is known of its instances stays with them.
+  // (An implication leads an instance there when the instance is in it.)
   std::vector<std::vector<Handle>> leads_to(at.size());
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    std::vector<Handle> frontier = {at[i].node};
-    std::unordered_set<Handle> seen = {at[i].node};
-    while (!frontier.empty()) {
-      const Handle h = frontier.back();
-      frontier.pop_back();
-      for (Handle up : space.incoming(h)) {
-        if (!seen.insert(up).second) continue;
-        frontier.push_back(up);
-        if (!isImplication(space.type(up)) || space.truthValue(up).isUnknown() ||
-            space.hasVariables(up)) {
-          continue;
-        }
-        const Handle outcome = space.outgoing(up, 1);
+  for (Handle h : instances_) {
+    const Handle outcome = space.outgoing(h, 1);
+    if (std::find(outcomes.begin(), outcomes.end(), outcome) == outcomes.end()) continue;
+    for (Handle node : nodesOf(space, h)) {
+      for (std::size_t i = 0; i < at.size(); ++i) {
         auto& mine = leads_to[i];
-        if (std::find(outcomes.begin(), outcomes.end(), outcome) != outcomes.end() &&
-            std::find(mine.begin(), mine.end(), outcome) == mine.end()) {
+        if (at[i].node == node && std::find(mine.begin(), mine.end(), outcome) == mine.end()) {
           mine.push_back(outcome);
         }
       }
     }
-    std::sort(leads_to[i].begin(), leads_to[i].end());
   }
+  for (auto& outcomes_of : leads_to) std::sort(outcomes_of.begin(), outcomes_of.end());
   std::unordered_set<Handle> told_apart;
   for (std::size_t i = 0; i < at.size(); ++i) {
     for (std::size_t j = i + 1; j < at.size(); ++j) {

@@ -90,7 +90,8 @@ class KindAbstraction {
   // (if set) says whether two instances look the same: where an instance the
   // knowledge came from is at hand, it is not carried to one there that
   // looks different (of a red ball punished, not to the blue ball beside it;
-  // to a red or blue ball in another room, yes). Returns how many.
+  // to a red or blue ball in another room, yes). Returns how many. What is
+  // known, of kinds and of instances, is as of the latest update().
   using LooksAlike = std::function<bool(Handle, Handle)>;
   std::size_t instantiate(AtomSpace& space, const std::vector<Handle>& instances,
                           const std::vector<Handle>& outcomes, Overlay& context,
@@ -132,10 +133,16 @@ class KindAbstraction {
   // `scope` as a kind-level implication: false when it is not one (a variable
   // without an InheritanceLink to a kind in P, or typed otherwise than ConceptNode).
   bool readScoped(AtomSpace& space, Handle scope, KindImplication& out) const;
+  // The nodes in `link`, at any depth (an atom never changes: found once).
+  const std::vector<Handle>& nodesOf(const AtomSpace& space, Handle link);
+  // Its own failures into each kind-level implication's truth value.
+  void applyFailures();
 
   std::unordered_set<std::string> kinds_;
   AbstractionParameters parameters_;
   std::unordered_map<Handle, Form> forms_;  // of instance implications, by implication
+  std::vector<Handle> instances_;           // the instance implications of the latest update
+  std::unordered_map<Handle, std::vector<Handle>> nodes_of_;  // nodesOf, by link
   std::vector<KindImplication> implications_;
   std::unordered_map<Handle, std::size_t> by_atom_;       // kind-level atom -> index
   std::unordered_map<Handle, double> failures_;           // by kind-level atom, kept across updates
