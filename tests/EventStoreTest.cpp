@@ -46,3 +46,35 @@ TEST_CASE("the event store keeps intervals, answers windows and forgets by its p
   store.forget(21.0);
   CHECK(store.events().size() == 100);
 }
+
+TEST_CASE(
+    "an atom's events in a window are found from its newest back, and all of them where they "
+    "overlap") {
+  AtomSpace s;
+  EventStore store;
+  const Handle near = event(s, "near", "x"), bark = event(s, "bark");
+  for (int i = 0; i < 10; ++i) {
+    store.begin(near, i * 10.0);
+    store.end(near, i * 10.0 + 4);
+  }
+  store.begin(near, 100);  // open
+  const auto starts = [](const std::vector<const Event*>& events) {
+    std::vector<double> out;
+    for (const Event* e : events) out.push_back(e->start);
+    return out;
+  };
+  CHECK(starts(store.of(near, 33, 52)) == std::vector<double>{30, 40, 50});
+  CHECK(starts(store.of(near, 35, 52)) == std::vector<double>{40, 50});
+  CHECK(starts(store.of(near, 34, 39)) == std::vector<double>{30});  // it ended at 34
+  CHECK(starts(store.of(near, 35, 39)).empty());
+  CHECK(starts(store.of(near, 0, 0)) == std::vector<double>{0});
+  CHECK(starts(store.of(near, 200, 300)) == std::vector<double>{100});  // open: it lasts
+  CHECK(starts(store.of(near, 95, 99)).empty());
+  // An instant of an atom while it is open: the events overlap, and each is still found.
+  store.begin(bark, 1);
+  store.instant(bark, 2);
+  store.instant(bark, 3);
+  store.end(bark, 20);
+  CHECK(starts(store.of(bark, 10, 12)) == std::vector<double>{1});
+  CHECK(starts(store.of(bark, 2, 2.5)) == std::vector<double>{1, 2});
+}

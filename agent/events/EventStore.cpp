@@ -1,6 +1,7 @@
 #include "agent/events/EventStore.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace fetchworld::agent {
 
@@ -19,6 +20,11 @@ const Event& EventStore::append(Handle atom, double time, bool open) {
   if (!any_) first_time_ = time;
   any_ = true;
   last_time_ = std::max(last_time_, time);
+  auto& seqs = by_atom_[atom];
+  if (!seqs.empty()) {
+    const Event& previous = events_[seqs.back() - first_seq_];
+    if (previous.open || previous.end > time) overlapping_.insert(atom);
+  }
   Event e;
   e.seq = first_seq_ + events_.size();
   e.atom = atom;
@@ -26,7 +32,7 @@ const Event& EventStore::append(Handle atom, double time, bool open) {
   e.open = open;
   events_.push_back(e);
   if (open) open_[atom] = e.seq;
-  by_atom_[atom].push_back(e.seq);
+  seqs.push_back(e.seq);
   EventSummary& s = summaries_[atom];
   if (s.count++ == 0) s.first = time;
   s.last = time;
@@ -85,11 +91,28 @@ std::vector<const Event*> EventStore::of(Handle atom, double from, double to) co
   std::vector<const Event*> out;
   auto it = by_atom_.find(atom);
   if (it == by_atom_.end()) return out;
-  for (std::uint64_t seq : it->second) {
-    if (seq < first_seq_) continue;
-    const Event& e = events_[seq - first_seq_];
-    if (e.start <= to && (e.open || e.end >= from)) out.push_back(&e);
+  const auto& seqs = it->second;
+  const auto event = [&](std::uint64_t seq) -> const Event& {
+    assert(seq >= first_seq_);  // forget() drops an atom's seqs with its events
+    return events_[seq - first_seq_];
+  };
+  if (overlapping_.count(atom)) {
+    for (std::uint64_t seq : seqs) {
+      const Event& e = event(seq);
+      if (e.start <= to && (e.open || e.end >= from)) out.push_back(&e);
+    }
+    return out;
   }
+  // The atom's events follow one another: those that started by `to`, back
+  // to the first that ended before `from` (every earlier one ended earlier still).
+  auto last = std::upper_bound(seqs.begin(), seqs.end(), to,
+                               [&](double t, std::uint64_t seq) { return t < event(seq).start; });
+  while (last != seqs.begin()) {
+    const Event& e = event(*--last);
+    if (!e.open && e.end < from) break;
+    out.push_back(&e);
+  }
+  std::reverse(out.begin(), out.end());
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <deque>
 #include <functional>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "agent/atoms/AtomSpace.h"
@@ -78,6 +79,10 @@ class EventStore {
   std::unordered_map<Handle, std::uint64_t> open_;  // atom -> seq of its open event
   std::unordered_map<Handle, std::deque<std::uint64_t>> by_atom_;
   std::unordered_map<Handle, EventSummary> summaries_;
+  // Atoms with an event that began before the one before it ended (an
+  // instant while the atom was open, or a time earlier than its last): of()
+  // cannot assume that each ended before the next began.
+  std::unordered_set<Handle> overlapping_;
   std::vector<Listener> listeners_;
   double first_time_ = 0;
   double last_time_ = 0;

@@ -284,47 +284,58 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       }
     }
   }
-  std::unordered_set<Handle> here;
-  for (const At& x : at) here.insert(x.node);
-  std::unordered_set<Handle> experienced;
+  std::unordered_map<Handle, std::size_t> here;  // instance node -> its index in `at`
+  for (std::size_t i = 0; i < at.size(); ++i) here.emplace(at[i].node, i);
+  std::vector<bool> experienced(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) {
-    if (!leads_to[i].empty() && told_apart.count(at[i].kind)) experienced.insert(at[i].node);
+    experienced[i] = !leads_to[i].empty() && told_apart.count(at[i].kind) > 0;
   }
-  // How much each kind at hand inherits from each variable's kind, once a call.
-  std::map<std::pair<Handle, Handle>, double> inherits;
+  // For a variable of a kind, the instances at hand it may stand for, with
+  // how much of its kind theirs inherits: the same for every implication.
+  // By analogy only where the kind itself is not at hand (a stick where
+  // there is no ball; not a can beside a ball).
+  using Candidates = std::vector<std::pair<std::size_t, double>>;
+  std::unordered_map<Handle, Candidates> of_kind;
+  const auto candidatesOf = [&](Handle kind) -> const Candidates& {
+    auto [it, fresh] = of_kind.try_emplace(kind);
+    if (!fresh) return it->second;
+    const bool own_kind =
+        std::any_of(at.begin(), at.end(), [&](const At& x) { return x.kind == kind; });
+    std::map<Handle, double> inherits;  // by kind at hand
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      if (experienced[i] || (own_kind && at[i].kind != kind)) continue;
+      auto [known, first] = inherits.try_emplace(at[i].kind, 0.0);
+      if (first) known->second = inheritance(space, at[i].kind, kind);
+      if (known->second >= parameters_.min_inheritance) it->second.push_back({i, known->second});
+    }
+    return it->second;
+  };
+  // Whether two instances at hand look alike, asked once a call (-1: not yet).
+  std::vector<signed char> alike(at.size() * at.size(), -1);
+  const auto lookAlike = [&](std::size_t a, std::size_t b) {
+    signed char& known = alike[a * at.size() + b];
+    if (known < 0) known = looks_alike(at[a].node, at[b].node) ? 1 : 0;
+    return known == 1;
+  };
   std::size_t made = 0;
   for (const KindImplication& k : implications_) {
     if (k.tv.isUnknown()) continue;
     // Each variable's candidates, with how much of its kind theirs inherits.
-    std::vector<std::vector<std::pair<std::size_t, double>>> candidates(k.variables.size());
+    std::vector<Candidates> candidates(k.variables.size());
     bool none = false;
     for (std::size_t v = 0; v < k.variables.size() && !none; ++v) {
-      // By analogy only where the kind itself is not at hand (a stick where
-      // there is no ball; not a can beside a ball).
-      // (An instance of the kind learned about already is at hand too.)
-      const bool own_kind =
-          std::any_of(at.begin(), at.end(), [&](const At& x) { return x.kind == k.kinds[v]; });
       // The instances it came from that are at hand: the look of the thing meant.
-      std::vector<Handle> originals;
+      std::vector<std::size_t> originals;
       if (looks_alike && v < k.sources.size()) {
         for (Handle s : k.sources[v]) {
-          if (here.count(s)) originals.push_back(s);
+          if (auto h = here.find(s); h != here.end()) originals.push_back(h->second);
         }
       }
-      const auto unlike = [&](Handle x) {
-        return !originals.empty() &&
-               std::none_of(originals.begin(), originals.end(),
-                            [&](Handle s) { return s == x || looks_alike(s, x); });
-      };
-      for (std::size_t i = 0; i < at.size(); ++i) {
-        if (experienced.count(at[i].node) || (own_kind && at[i].kind != k.kinds[v]) ||
-            unlike(at[i].node)) {
-          continue;
-        }
-        auto [known, fresh] = inherits.try_emplace({at[i].kind, k.kinds[v]}, 0.0);
-        if (fresh) known->second = inheritance(space, at[i].kind, k.kinds[v]);
-        const double w = known->second;
-        if (w >= parameters_.min_inheritance) candidates[v].push_back({i, w});
+      for (const auto& [i, w] : candidatesOf(k.kinds[v])) {
+        const bool unlike =
+            !originals.empty() && std::none_of(originals.begin(), originals.end(),
+                                               [&](auto o) { return o == i || lookAlike(o, i); });
+        if (!unlike) candidates[v].push_back({i, w});
       }
       none = candidates[v].empty();
     }
@@ -336,12 +347,8 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       if (bindings >= parameters_.max_bindings) return;
       if (v == k.variables.size()) {
         ++bindings;
-        Overlay::Instantiation why{k.atom, k.tv, {}, {}};
         std::vector<Handle> key = {k.atom};
-        for (std::size_t j = 0; j < chosen.size(); ++j) {
-          key.push_back(at[chosen[j]].node);
-          why.memberships.push_back(at[chosen[j]].membership);
-        }
+        for (std::size_t c : chosen) key.push_back(at[c].node);
         // The same binding gives the same atom: built once, not every planning.
         auto [cached, fresh] = grounds_.try_emplace(std::move(key), Handle());
         if (fresh) {
@@ -366,6 +373,8 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
           if (!context.instantiations.count(ground) || f->second.count() >= tv.count()) return;
           f->second = tv;
         }
+        Overlay::Instantiation why{k.atom, k.tv, {}, {}};
+        for (std::size_t c : chosen) why.memberships.push_back(at[c].membership);
         constexpr std::size_t kShownInstances = 4;  // in proofs: enough to see where it came from
         why.instances.assign(k.instances.begin(),
                              k.instances.begin() + static_cast<std::ptrdiff_t>(std::min(
