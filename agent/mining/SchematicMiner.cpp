@@ -283,6 +283,20 @@ void SchematicMiner::replay(const std::vector<Pattern*>& patterns, Handle target
   // The ends of the actions started so far, earliest on top.
   std::priority_queue<double, std::vector<double>, std::greater<>> ends;
   double cut = -1e300;
+  // Each pattern is followed on its own: through the events of its elements,
+  // and while it awaits its target (the patterns listed in `active`).
+  std::unordered_map<Handle, std::vector<Pattern*>> of_atom;
+  for (Pattern* p : patterns) {
+    for (Handle h : p->elements) {
+      auto& list = of_atom[h];
+      if (list.empty() || list.back() != p) list.push_back(p);
+    }
+  }
+  std::vector<Pattern*> active;
+  // What had expired by the previous event is expired only when it matters,
+  // as the target comes (and at the end): an occurrence cut off by an action
+  // instead counts the same, a failure.
+  double previous = -1e300;
   for (const Event& e : events_.events()) {
     // A target in the frame an action ended came before that end, as online.
     bool later = false;
@@ -292,23 +306,33 @@ void SchematicMiner::replay(const std::vector<Pattern*>& patterns, Handle target
       later = true;
     }
     const bool action = isAction(e.atom);
-    for (Pattern* p : patterns) {
+    for (Pattern* p : active) {
       if (later) cutOff(*p, cut);
       if (action) cutOff(*p, e.start);
     }
     if (action && !e.open) ends.push(e.end);
     if (e.atom == target) {
-      for (Pattern* p : patterns) resolveTarget(*p, e.start);
+      for (Pattern* p : active) {
+        expire(*p, previous);
+        resolveTarget(*p, e.start);
+      }
       last_target_start_[target] = e.start;
     }
-    for (Pattern* p : patterns) {
-      // The event as it was then: open only if it still is.
-      if (std::find(p->elements.begin(), p->elements.end(), e.atom) != p->elements.end()) {
-        step(*p, e);
-      }
-      expire(*p, e.start);
+    if (later || action || e.atom == target) {
+      std::erase_if(active, [](Pattern* p) { return p->pending.empty(); });
     }
+    if (auto it = of_atom.find(e.atom); it != of_atom.end()) {
+      for (Pattern* p : it->second) {
+        // The event as it was then: open only if it still is.
+        step(*p, e);
+        if (!p->pending.empty() && std::find(active.begin(), active.end(), p) == active.end()) {
+          active.push_back(p);
+        }
+      }
+    }
+    previous = e.start;
   }
+  for (Pattern* p : active) expire(*p, previous);
   last_target_start_ = saved;
 }
 
