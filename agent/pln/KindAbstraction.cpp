@@ -261,16 +261,18 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
   // different outcomes is one the world tells apart (a red ball rewarded, a
   // blue one punished): what is known of its instances stays with them.
   // (An implication leads an instance there when the instance is in it.)
+  std::unordered_map<Handle, std::vector<std::size_t>> here;  // instance node -> where in `at`
+  for (std::size_t i = 0; i < at.size(); ++i) here[at[i].node].push_back(i);
   std::vector<std::vector<Handle>> leads_to(at.size());
   for (Handle h : instances_) {
     const Handle outcome = space.outgoing(h, 1);
     if (std::find(outcomes.begin(), outcomes.end(), outcome) == outcomes.end()) continue;
     for (Handle node : nodesOf(space, h)) {
-      for (std::size_t i = 0; i < at.size(); ++i) {
+      const auto found = here.find(node);
+      if (found == here.end()) continue;
+      for (std::size_t i : found->second) {
         auto& mine = leads_to[i];
-        if (at[i].node == node && std::find(mine.begin(), mine.end(), outcome) == mine.end()) {
-          mine.push_back(outcome);
-        }
+        if (std::find(mine.begin(), mine.end(), outcome) == mine.end()) mine.push_back(outcome);
       }
     }
   }
@@ -284,8 +286,6 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       }
     }
   }
-  std::unordered_map<Handle, std::size_t> here;  // instance node -> its index in `at`
-  for (std::size_t i = 0; i < at.size(); ++i) here.emplace(at[i].node, i);
   std::vector<bool> experienced(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) {
     experienced[i] = !leads_to[i].empty() && told_apart.count(at[i].kind) > 0;
@@ -318,23 +318,26 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
     return known == 1;
   };
   std::size_t made = 0;
+  std::vector<Candidates> candidates;  // (one buffer for every implication)
   for (const KindImplication& k : implications_) {
     if (k.tv.isUnknown()) continue;
     // Each variable's candidates, with how much of its kind theirs inherits.
-    std::vector<Candidates> candidates(k.variables.size());
+    candidates.resize(k.variables.size());
+    for (auto& c : candidates) c.clear();
     bool none = false;
     for (std::size_t v = 0; v < k.variables.size() && !none; ++v) {
       // The instances it came from that are at hand: the look of the thing meant.
       std::vector<std::size_t> originals;
       if (looks_alike && v < k.sources.size()) {
         for (Handle s : k.sources[v]) {
-          if (auto h = here.find(s); h != here.end()) originals.push_back(h->second);
+          if (auto h = here.find(s); h != here.end()) originals.push_back(h->second.front());
         }
       }
       for (const auto& [i, w] : candidatesOf(k.kinds[v])) {
         const bool unlike =
-            !originals.empty() && std::none_of(originals.begin(), originals.end(),
-                                               [&](auto o) { return o == i || lookAlike(o, i); });
+            !originals.empty() && std::none_of(originals.begin(), originals.end(), [&](auto o) {
+              return at[o].node == at[i].node || lookAlike(o, i);
+            });
         if (!unlike) candidates[v].push_back({i, w});
       }
       none = candidates[v].empty();
