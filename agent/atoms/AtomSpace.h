@@ -109,3 +109,14 @@ template <>
 struct std::hash<fetchworld::agent::Handle> {
   std::size_t operator()(const fetchworld::agent::Handle& h) const noexcept { return h.index(); }
 };
+
+namespace fetchworld::agent {
+// A hash of a sequence of handles (an outgoing set, a binding), for unordered maps keyed by one.
+struct HandleSequenceHash {
+  std::size_t operator()(const std::vector<Handle>& v) const noexcept {
+    std::size_t h = v.size();
+    for (Handle x : v) h = h * 0x9e3779b97f4a7c15ull + x.index();
+    return h;
+  }
+};
+}  // namespace fetchworld::agent

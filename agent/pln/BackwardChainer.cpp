@@ -192,12 +192,6 @@ std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
   return node;
 }
 
-std::size_t BackwardChainer::SequenceHash::operator()(const std::vector<Handle>& v) const {
-  std::size_t h = v.size();
-  for (Handle x : v) h = h * 0x9e3779b97f4a7c15ull + x.index();
-  return h;
-}
-
 const BackwardChainer::SpecialisationIndex& BackwardChainer::specialisations(Handle consequent) {
   auto [it, inserted] = specialisations_.try_emplace(consequent);
   if (!inserted) return it->second;

@@ -127,11 +127,8 @@ class BackwardChainer {
     Handle implication;
     Handle extra;
   };
-  struct SequenceHash {
-    std::size_t operator()(const std::vector<Handle>& v) const;
-  };
   using SpecialisationIndex =
-      std::unordered_map<std::vector<Handle>, std::vector<Specialisation>, SequenceHash>;
+      std::unordered_map<std::vector<Handle>, std::vector<Specialisation>, HandleSequenceHash>;
   const SpecialisationIndex& specialisations(Handle consequent);
   bool overBudget();
   void collectQuantified();

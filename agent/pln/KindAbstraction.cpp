@@ -346,7 +346,8 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
     // Distinct instances for distinct variables, as in the instances generalised.
     std::vector<std::size_t> chosen;
     std::size_t bindings = 0;
-    std::function<void(std::size_t, double)> bind = [&](std::size_t v, double w) {
+    // (Recursive through `self`: no std::function to allocate per implication.)
+    const auto bind = [&](const auto& self, std::size_t v, double w) -> void {
       if (bindings >= parameters_.max_bindings) return;
       if (v == k.variables.size()) {
         ++bindings;
@@ -390,11 +391,11 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       for (const auto& [i, wi] : candidates[v]) {
         if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) continue;
         chosen.push_back(i);
-        bind(v + 1, w * wi);
+        self(self, v + 1, w * wi);
         chosen.pop_back();
       }
     };
-    bind(0, 1.0);
+    bind(bind, 0, 1.0);
   }
   return made;
 }

@@ -148,7 +148,8 @@ class KindAbstraction {
   std::unordered_map<Handle, double> failures_;           // by kind-level atom, kept across updates
   std::unordered_map<Handle, Handle> instantiated_from_;  // ground -> kind-level atom
   std::unordered_map<Handle, double> ground_failures_;    // by application
-  std::map<std::vector<Handle>, Handle> grounds_;  // (kind-level atom, instances...) -> ground
+  // (kind-level atom, instances...) -> ground
+  std::unordered_map<std::vector<Handle>, Handle, HandleSequenceHash> grounds_;
 };
 
 }  // namespace fetchworld::agent::pln
