@@ -93,7 +93,9 @@ TEST_CASE("from an empty AtomSpace the agent learns what stage 1 rewards",
   text << in.rdbuf();
   CHECK_THAT(text.str(), Catch::Contains("Learned implications") &&
                              Catch::Contains("Inference trajectory of the last plan") &&
-                             Catch::Contains("by ModusPonensRule from"));
+                             Catch::Contains("by ModusPonensRule from") &&
+                             Catch::Contains("Strongest candidates for the goal") &&
+                             Catch::Contains("(an implication)"));
   std::ifstream dot(explain + ".dot");
   CHECK(dot.good());
   std::remove(kb.c_str());

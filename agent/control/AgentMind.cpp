@@ -810,23 +810,7 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
         m->shortfall != Shortfall::kNoGain) {
       out << ", lift " << m->lift;
     }
-    switch (m->shortfall) {
-      case Shortfall::kNone:
-        out << " (an implication)";
-        break;
-      case Shortfall::kTooFewCases:
-        out << " (too few cases)";
-        break;
-      case Shortfall::kNoGain:
-        out << " (too little over the base rate)";
-        break;
-      case Shortfall::kRedundant:
-        out << " (redundant)";
-        break;
-      case Shortfall::kLowLift:
-        out << " (lift under min_lift)";
-        break;
-    }
+    out << " (" << shortfallText(m->shortfall) << ")";
     out << "\n";
   }
   out << "\nCurrent plan:\n" << (plan_.steps.empty() ? "  (none)\n" : plan_.toString());

@@ -10,6 +10,22 @@
 
 namespace fetchworld::agent {
 
+const char* shortfallText(MinedPattern::Shortfall shortfall) {
+  switch (shortfall) {
+    case MinedPattern::Shortfall::kNone:
+      return "an implication";
+    case MinedPattern::Shortfall::kTooFewCases:
+      return "too few cases";
+    case MinedPattern::Shortfall::kNoGain:
+      return "too little over the base rate";
+    case MinedPattern::Shortfall::kRedundant:
+      return "redundant";
+    case MinedPattern::Shortfall::kLowLift:
+      return "lift under min_lift";
+  }
+  return "?";
+}
+
 struct SchematicMiner::Instance {
   double activation = 0;  // when the antecedent became true (its last event started)
   std::uint64_t seq = 0;  // that last event

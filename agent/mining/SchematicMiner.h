@@ -85,6 +85,9 @@ struct MinedPattern {
   bool rejected = false;
 };
 
+// What a shortfall means, in a few words ("too few cases").
+const char* shortfallText(MinedPattern::Shortfall shortfall);
+
 struct MinerStats {
   std::uint64_t events = 0;
   std::uint64_t candidates = 0;
