@@ -333,12 +333,14 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
           if (auto h = here.find(s); h != here.end()) originals.push_back(h->second.front());
         }
       }
-      for (const auto& [i, w] : candidatesOf(k.kinds[v])) {
+      for (const auto& candidate : candidatesOf(k.kinds[v])) {
+        const std::size_t i =
+            candidate.first;  // (no structured binding: clang 14 cannot capture one)
         const bool unlike =
             !originals.empty() && std::none_of(originals.begin(), originals.end(), [&](auto o) {
               return at[o].node == at[i].node || lookAlike(o, i);
             });
-        if (!unlike) candidates[v].push_back({i, w});
+        if (!unlike) candidates[v].push_back(candidate);
       }
       none = candidates[v].empty();
     }
