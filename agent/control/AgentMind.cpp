@@ -810,8 +810,7 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
         m->shortfall != Shortfall::kNoGain) {
       out << ", lift " << m->lift;
     }
-    out << " (" << shortfallText(m->shortfall) << ")";
-    out << "\n";
+    out << " (" << shortfallText(m->shortfall) << ")\n";
   }
   out << "\nCurrent plan:\n" << (plan_.steps.empty() ? "  (none)\n" : plan_.toString());
   out << "\nLast plan:\n" << (last_plan_.steps.empty() ? "  (none)\n" : last_plan_.toString());

@@ -491,8 +491,7 @@ void SchematicMiner::evaluate(Pattern& p) {
   p.tv = options_.evidence_half_life > 0 && p.recent_count > 0
              ? TruthValue::fromCount(p.recent_weight / p.recent_count, p.recent_count)
              : TruthValue::fromCount(strength, static_cast<double>(p.resolved));
-  const double base =
-      p.base->resolved == 0 ? 0.0 : p.base->weight_sum / static_cast<double>(p.base->resolved);
+  const double base = rateOf(*p.base);
   const double gain = strength - base;
   // The weights as Bernoulli trials at the base rate: the standard error at this count.
   const double error =
@@ -576,10 +575,13 @@ void SchematicMiner::advance(double now) {
   }
 }
 
+double SchematicMiner::rateOf(const Pattern& base) {
+  return base.resolved == 0 ? 0.0 : base.weight_sum / static_cast<double>(base.resolved);
+}
+
 double SchematicMiner::baseStrength(Handle target) const {
   auto it = base_.find(target);
-  if (it == base_.end() || it->second->resolved == 0) return 0.0;
-  return it->second->weight_sum / static_cast<double>(it->second->resolved);
+  return it == base_.end() ? 0.0 : rateOf(*it->second);
 }
 
 std::vector<const MinedPattern*> SchematicMiner::surviving() const {

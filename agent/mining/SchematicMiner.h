@@ -144,6 +144,8 @@ class SchematicMiner {
   };
   const ElementFrame& elementFrame(Handle element);
   void propose(Handle target, double start);
+  // The strength of a base-rate pattern: how often its target followed a random moment.
+  static double rateOf(const Pattern& base);
   // The target's base-rate pattern (its random moments), made the first time.
   Pattern& baseOf(Handle target);
   // A new pattern, or null when it is known already or the cap is reached.
