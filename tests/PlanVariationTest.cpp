@@ -49,19 +49,19 @@ TEST_CASE("a variation puts another object at hand in the place of one the impli
 
   // The least tried come first, and one tried twice is no longer offered.
   const auto crate_for_person =
-      std::find_if(v.begin(), v.end(), [&](const auto& x) { return x.from == person; });
+      std::find_if(v.begin(), v.end(), [&](const auto& x) { return x.renaming.front().first == person; });
   REQUIRE(crate_for_person != v.end());
   const PlanVariation::Variant tried = *crate_for_person;
   variation.tried(implication, tried, 1.0);
   v = variation.variants(space, implication, {ball, person, crate}, 2, rng);
   REQUIRE(v.size() == 2);
-  CHECK(v.front().from == ball);
+  CHECK(v.front().renaming.front().first == ball);
   variation.tried(implication, tried, 0.5);  // a try cut short counts half
   CHECK(variation.variants(space, implication, {ball, person, crate}, 2, rng).size() == 2);
   variation.tried(implication, tried, 0.5);
   v = variation.variants(space, implication, {ball, person, crate}, 2, rng);
   REQUIRE(v.size() == 1);
-  CHECK(v.front().from == ball);
+  CHECK(v.front().renaming.front().first == ball);
 
   // Of an implication that names nothing at hand there is no variation.
   CHECK(variation.variants(space, implication, {crate}, 2, rng).empty());
@@ -81,8 +81,7 @@ TEST_CASE(
     (ConceptNode "sit")))")
                               .front();
   PlanVariation variation;
-  const PlanVariation::Variant crate_for_person{
-      pln::replaced(space, space.outgoing(implication).front(), {{person, crate}}), person, crate};
+  const auto crate_for_person = PlanVariation::of(space, implication, {{person, crate}});
   CHECK_FALSE(variation.confirmed(space, implication, {told_fetch}));
 
   variation.outcome(implication, crate_for_person, {told_fetch}, true);

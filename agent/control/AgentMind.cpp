@@ -202,9 +202,15 @@ void AgentMind::planIfDue(double now) {
     const bool refuted =
         implication && disappointment_totals_.count(implication) &&
         proof.nodes[proof.rootNode().premises.front()].tv.strength() < config_.min_strength;
+    if (auto confirmed = confirmedAnalogy(o)) {
+      followVariation(std::move(*confirmed), now);
+      return;
+    }
     weak_plan_ =
         WeakPlan{std::move(schema), std::move(proof), std::nullopt, config_.weak_plan_chance};
-    if (refuted) weak_plan_->varied = vary(implication, o);
+    // Knowledge carried from a parallel case is likelier than a blind variation.
+    weak_plan_->varied = analogize(o);
+    if (refuted && !weak_plan_->varied) weak_plan_->varied = vary(implication, o);
     // With no variation that can be planned now, it loses its pull the more
     // it disappointed lately: its chance is divided by 1 + its recent disappointments.
     if (refuted && !weak_plan_->varied) {
@@ -245,11 +251,104 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::variedPlan(Handle implicat
   return WeakPlan::Varied{v, implication, std::move(schema), std::move(proof)};
 }
 
+bool AgentMind::isCue(Handle atom) const {
+  if (!isContextPredicate(atom)) return false;
+  const std::string& predicate = space_.name(space_.outgoing(atom).front());
+  const auto named = [&](const std::vector<std::string>& names) {
+    return std::find(names.begin(), names.end(), predicate) != names.end();
+  };
+  return !named(config_.miner.targets) && !named(config_.miner.actions);
+}
+
+std::vector<Handle> AgentMind::goalImplications() const {
+  std::vector<Handle> out;
+  for (Handle h : space_.ofType(AtomType::kPredictiveImplicationLink)) {
+    const auto& parts = space_.outgoing(h);
+    if (parts.size() == 2 && parts[1] == goal_ && !space_.truthValue(h).isUnknown() &&
+        !space_.hasVariables(h)) {
+      out.push_back(h);
+    }
+  }
+  return out;
+}
+
+std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::ChainerOptions& o) {
+  std::vector<Handle> cues;
+  for (Handle f : current_facts_) {
+    if (isCue(f)) cues.push_back(f);
+  }
+  if (cues.empty()) return std::nullopt;
+  std::sort(cues.begin(), cues.end());
+  const auto holds = [&](Handle c) { return std::binary_search(cues.begin(), cues.end(), c); };
+  const std::vector<Handle> implications = goalImplications();
+  const auto& analogies =
+      analogies_.analogies(space_, implications, [this](Handle a) { return isCue(a); });
+  if (analogies.empty()) return std::nullopt;
+  struct Candidate {
+    Handle implication;
+    double strength;
+    const pln::AnalogyFinder::Analogy* analogy;
+    double tries;
+  };
+  std::vector<Candidate> candidates;
+  for (Handle h : implications) {
+    // Knowledge, not a guess, is carried: what reaches min_strength as plans do.
+    const double s = pln::evidenceWeighted(space_.truthValue(h), config_.evidence_prior);
+    if (s < config_.min_strength) continue;
+    std::vector<Handle> own;
+    for (Handle e : pln::antecedentElements(space_, space_.outgoing(h).front())) {
+      if (isCue(e)) own.push_back(e);
+    }
+    // (One whose cues all hold applies as it is.)
+    if (own.empty() || std::all_of(own.begin(), own.end(), holds)) continue;
+    for (const auto& a : analogies) {
+      const bool carried = std::all_of(own.begin(), own.end(), [&](Handle c) {
+        const Handle r = pln::findRenamed(space_, c, a.renaming);
+        return r && holds(r);
+      });
+      if (!carried) continue;
+      const double t = variation_.tries(h, {Handle(), a.renaming});
+      if (t >= static_cast<double>(config_.variation_tries)) continue;
+      candidates.push_back({h, s, &a, t});
+    }
+  }
+  // The strongest knowledge first, by the analogy most pairs show, least tried first.
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) {
+    if (x.strength != y.strength) return x.strength > y.strength;
+    if (x.analogy->pairs != y.analogy->pairs) return x.analogy->pairs > y.analogy->pairs;
+    return x.tries < y.tries;
+  });
+  constexpr std::size_t kProofs = 4;  // as vary(): the rest wait for the next planning
+  for (std::size_t i = 0; i < candidates.size() && i < kProofs; ++i) {
+    const Candidate& c = candidates[i];
+    const auto v = PlanVariation::of(space_, c.implication, c.analogy->renaming);
+    if (auto varied = variedPlan(c.implication, v, o)) return varied;
+  }
+  return std::nullopt;
+}
+
+std::optional<AgentMind::WeakPlan::Varied> AgentMind::confirmedAnalogy(
+    const pln::ChainerOptions& o) {
+  if (expecting_variation_) return std::nullopt;
+  const std::vector<Handle> given = givenFacts();
+  for (Handle h : goalImplications()) {
+    // Only an analogy's: a variation on an implication whose cues hold now is vary()'s.
+    bool cues_hold = true;
+    for (Handle e : pln::antecedentElements(space_, space_.outgoing(h).front())) {
+      if (isCue(e) && !std::binary_search(given.begin(), given.end(), e)) cues_hold = false;
+    }
+    if (cues_hold) continue;
+    if (auto v = variation_.confirmed(space_, h, given)) {
+      if (auto varied = variedPlan(h, *v, o)) return varied;
+    }
+  }
+  return std::nullopt;
+}
+
 void AgentMind::followVariation(WeakPlan::Varied varied, double now) {
   FW_LOG(kDebug, "agent") << "t=" << now << " varying "
                           << pln::shorthand(space_, varied.implication) << ": "
-                          << space_.name(varied.variant.to) << " in the place of "
-                          << space_.name(varied.variant.from);
+                          << PlanVariation::describe(space_, varied.variant);
   adopt(std::move(varied.schema), std::move(varied.proof), now);
   varying_ = Varying{varied.implication, varied.variant, givenFacts()};
 }
@@ -535,6 +634,12 @@ std::optional<Intent> AgentMind::onPercept(const wire::Percept& p) {
     }
     if (source) noticed(source->name, now);
   }
+  if (p.episode_reset()) {
+    FW_LOG(kDebug, "agent") << "t=" << now << " a new episode";
+  }
+  for (const auto& h : p.heard()) {
+    FW_LOG(kDebug, "agent") << "t=" << now << " heard " << h.text();
+  }
   predicates_.update(p, objects_);
   checkExpectation(now);
   miner_.advance(now);
@@ -631,8 +736,7 @@ void AgentMind::checkExpectation(double now) {
     const Varying& v = expecting_variation_->varying;
     FW_LOG(kDebug, "agent") << "t=" << now << " the variation "
                             << (brought ? "brought" : "did not bring")
-                            << " the goal: " << space_.name(v.variant.to) << " in the place of "
-                            << space_.name(v.variant.from) << " in "
+                            << " the goal: " << PlanVariation::describe(space_, v.variant) << " in "
                             << pln::shorthand(space_, v.implication);
     variation_.outcome(v.implication, v.variant, v.given, brought);
     expecting_variation_.reset();
@@ -787,9 +891,8 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
   if (!variation_.all().empty()) {
     out << "\nVariations tried on refuted implications (tries, a failed step counting half):\n";
     for (const auto& [key, n] : variation_.all()) {
-      const auto& [implication, from, to] = key;
-      out << "  " << pln::shorthand(space_, implication) << ": " << space_.name(to)
-          << " in the place of " << space_.name(from) << " " << n << "\n";
+      out << "  " << pln::shorthand(space_, key.first) << ": "
+          << PlanVariation::describe(space_, {Handle(), key.second}) << " " << n << "\n";
     }
   }
   // What was followed but has not (or no longer) become knowledge: the

@@ -117,6 +117,19 @@ class AgentMind {
                                              const PlanVariation::Variant& variant,
                                              const pln::ChainerOptions& options);
   void followVariation(WeakPlan::Varied varied, double now);
+  // Knowledge learned under other words, carried to the words heard now by an
+  // analogy (pln/Analogy.h): the strongest implication to the goal whose cues
+  // do not all hold now and which an analogy renames into cues that do, as a
+  // variation on it; least tried first, each at most variation_tries times.
+  std::optional<WeakPlan::Varied> analogize(const pln::ChainerOptions& options);
+  // Such a variation that brought the goal under the words heard now, if it has not failed since.
+  std::optional<WeakPlan::Varied> confirmedAnalogy(const pln::ChainerOptions& options);
+  pln::AnalogyFinder analogies_;
+  // Implications to the goal with a truth value, in the order they were learned.
+  std::vector<Handle> goalImplications() const;
+  // An atom that marks a case rather than being brought about: of a context
+  // predicate that is neither a target nor an action of the miner's (a word heard).
+  bool isCue(Handle atom) const;
   // The variation being followed, on which implication: its proof is of the
   // varied antecedent, and no implication to the goal is awaited.
   struct Varying {

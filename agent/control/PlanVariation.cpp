@@ -1,6 +1,7 @@
 #include "agent/control/PlanVariation.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "agent/pln/Unifier.h"
@@ -35,10 +36,10 @@ std::vector<PlanVariation::Variant> PlanVariation::variants(AtomSpace& space, Ha
   }
   for (Handle from : in) {
     for (Handle to : out_of) {
-      Variant v{Handle(), from, to};
+      Variant v{Handle(), {{from, to}}};
       if (tries(implication, v) >= static_cast<double>(max_tries)) continue;
       v.antecedent = pln::replaced(space, antecedent, {{from, to}});
-      out.push_back(v);
+      out.push_back(std::move(v));
     }
   }
   std::shuffle(out.begin(), out.end(), rng);
@@ -48,17 +49,32 @@ std::vector<PlanVariation::Variant> PlanVariation::variants(AtomSpace& space, Ha
   return out;
 }
 
+PlanVariation::Variant PlanVariation::of(AtomSpace& space, Handle implication,
+                                         pln::Renaming renaming) {
+  const std::unordered_map<Handle, Handle> map(renaming.begin(), renaming.end());
+  return Variant{pln::replaced(space, space.outgoing(implication).front(), map),
+                 std::move(renaming)};
+}
+
+std::string PlanVariation::describe(const AtomSpace& space, const Variant& variant) {
+  std::string out;
+  for (const auto& [from, to] : variant.renaming) {
+    out += (out.empty() ? "" : ", ") + space.name(to) + " in the place of " + space.name(from);
+  }
+  return out;
+}
+
 void PlanVariation::tried(Handle implication, const Variant& variant, double weight) {
-  tries_[{implication, variant.from, variant.to}] += weight;
+  tries_[{implication, variant.renaming}] += weight;
 }
 
 void PlanVariation::outcome(Handle implication, const Variant& variant,
                             const std::vector<Handle>& given, bool brought) {
   const auto key = std::pair(implication, given);
   if (brought) {
-    confirmed_[key] = {variant.from, variant.to};
+    confirmed_[key] = variant.renaming;
   } else if (auto it = confirmed_.find(key);
-             it != confirmed_.end() && it->second == std::pair(variant.from, variant.to)) {
+             it != confirmed_.end() && it->second == variant.renaming) {
     confirmed_.erase(it);
   }
 }
@@ -67,12 +83,11 @@ std::optional<PlanVariation::Variant> PlanVariation::confirmed(
     AtomSpace& space, Handle implication, const std::vector<Handle>& given) const {
   const auto it = confirmed_.find(std::pair(implication, given));
   if (it == confirmed_.end()) return std::nullopt;
-  const auto [from, to] = it->second;
-  return Variant{pln::replaced(space, space.outgoing(implication).front(), {{from, to}}), from, to};
+  return of(space, implication, it->second);
 }
 
 double PlanVariation::tries(Handle implication, const Variant& variant) const {
-  const auto it = tries_.find({implication, variant.from, variant.to});
+  const auto it = tries_.find({implication, variant.renaming});
   return it == tries_.end() ? 0.0 : it->second;
 }
 

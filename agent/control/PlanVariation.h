@@ -8,23 +8,30 @@
 // a random walk to stumble on the same sequence of actions. Variants are
 // tried least tried first, so that each gets its turn, and each at most a few
 // times: one that failed that often is no better than any other exploration.
+// A variant may rename more than one atom (an analogy, pln/Analogy.h: a word
+// and its object together); its tries and outcomes are kept the same way.
 
 #include <map>
 #include <optional>
 #include <random>
-#include <tuple>
+#include <string>
 #include <vector>
 
 #include "agent/atoms/AtomSpace.h"
+#include "agent/pln/Analogy.h"
 
 namespace fetchworld::agent {
 
 class PlanVariation {
  public:
   struct Variant {
-    Handle antecedent;  // the implication's antecedent with `to` in place of `from`
-    Handle from, to;
+    Handle antecedent;  // the implication's antecedent renamed
+    pln::Renaming renaming;
   };
+  // The variant on `implication`, `renaming` applied to its antecedent.
+  static Variant of(AtomSpace& space, Handle implication, pln::Renaming renaming);
+  // "ball-1 in the place of block-1, ...".
+  static std::string describe(const AtomSpace& space, const Variant& variant);
   // The variants of `implication`'s antecedent: each instance of `at_hand` in
   // it replaced by each other instance of `at_hand` not in it, least tried
   // first, ties in random order, those tried `max_tries` times left out. None
@@ -45,13 +52,13 @@ class PlanVariation {
   std::optional<Variant> confirmed(AtomSpace& space, Handle implication,
                                    const std::vector<Handle>& given) const;
   double tries(Handle implication, const Variant& variant) const;
-  using Key = std::tuple<Handle, Handle, Handle>;  // implication, from, to
+  using Key = std::pair<Handle, pln::Renaming>;  // implication, renaming
   const std::map<Key, double>& all() const { return tries_; }
 
  private:
   std::map<Key, double> tries_;
-  // (implication, given) -> (from, to)
-  std::map<std::pair<Handle, std::vector<Handle>>, std::pair<Handle, Handle>> confirmed_;
+  // (implication, given) -> renaming
+  std::map<std::pair<Handle, std::vector<Handle>>, pln::Renaming> confirmed_;
 };
 
 }  // namespace fetchworld::agent
