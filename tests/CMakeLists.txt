@@ -46,6 +46,7 @@ add_executable(fetchworld_tests
   AgentPlanningTest.cpp
   TryCountsTest.cpp
   PlanVariationTest.cpp
+  AnalogyTest.cpp
   CurriculumTest.cpp
   TeacherSetupTest.cpp
   RewardJudgeTest.cpp

@@ -293,8 +293,9 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::Chain
   std::vector<Candidate> candidates;
   for (Handle h : implications) {
     // Knowledge, not a guess, is carried: what reaches min_strength as plans do.
+    // and knowledge that holds where it was learned (not in doubt there).
     const double s = pln::evidenceWeighted(space_.truthValue(h), config_.evidence_prior);
-    if (s < config_.min_strength) continue;
+    if (s < config_.min_strength || inDoubt(h)) continue;
     std::vector<Handle> own;
     for (Handle e : pln::antecedentElements(space_, space_.outgoing(h).front())) {
       if (isCue(e)) own.push_back(e);
@@ -706,7 +707,15 @@ void AgentMind::disappointed(Handle implication, double now, const char* why) {
                           << space_.truthValue(implication).toString();
   disappointments_.emplace_back(implication, now);
   disappointment_totals_[implication] += 1.0;
+  last_disappointed_[implication] = now;
   kinds_.disappointed(implication);
+}
+
+bool AgentMind::inDoubt(Handle implication) const {
+  const auto d = last_disappointed_.find(implication);
+  if (d == last_disappointed_.end()) return false;
+  const auto f = last_fulfilled_.find(implication);
+  return f == last_fulfilled_.end() || f->second < d->second;
 }
 
 std::unordered_map<Handle, double> AgentMind::recentDisappointments() const {
@@ -744,6 +753,7 @@ void AgentMind::checkExpectation(double now) {
   if (!expecting_) return;
   const Event* e = events_.latest(goal_);
   if (e && e->start >= expecting_->since) {
+    last_fulfilled_[expecting_->implication] = now;
     expecting_.reset();
   } else if (now - expecting_->since > config_.goal_wait) {
     disappointed(expecting_->implication, now, "the plan did not bring the goal");

@@ -217,6 +217,10 @@ class AgentMind {
   std::vector<std::pair<Handle, double>> disappointments_;
   std::unordered_map<Handle, double> recentDisappointments() const;
   std::unordered_map<Handle, double> disappointment_totals_;  // since start, for explain
+  // When each implication followed last disappointed, and last brought the goal.
+  std::unordered_map<Handle, double> last_disappointed_, last_fulfilled_;
+  // It disappointed since it last brought the goal: in doubt where it was learned.
+  bool inDoubt(Handle implication) const;
   void checkExpectation(double now);
   void awaitGoal(double now);
   // The implication the last plan's goal was concluded through, if any.

@@ -73,7 +73,8 @@ class Matcher {
 };
 
 Handle imageOf(const Renaming& renaming, Handle h) {
-  const auto it = std::lower_bound(renaming.begin(), renaming.end(), std::pair(h, Handle()));
+  const auto it = std::lower_bound(renaming.begin(), renaming.end(), h,
+                                   [](const auto& pair, Handle x) { return pair.first < x; });
   return it != renaming.end() && it->first == h ? it->second : Handle();
 }
 
