@@ -295,7 +295,7 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::Chain
     // Knowledge, not a guess, is carried: what reaches min_strength as plans do.
     // and knowledge that holds where it was learned (not in doubt there).
     const double s = pln::evidenceWeighted(space_.truthValue(h), config_.evidence_prior);
-    if (s < config_.min_strength || inDoubt(h)) continue;
+    if (inDoubt(h)) continue;
     std::vector<Handle> own;
     for (Handle e : pln::antecedentElements(space_, space_.outgoing(h).front())) {
       if (isCue(e)) own.push_back(e);
