@@ -202,3 +202,118 @@ TEST_CASE("exploring, a lift refused for full hands is taken again after a drop"
   }
   CHECK(refused >= 3);
 }
+
+namespace {
+
+// Under "block", near the block, its lift was rewarded; under "ball", the
+// ball's, seldom (a pair parallel under block -> ball, block-1 -> ball-1);
+// under "block", bringing the block to the teacher is.
+const char* kTwoWords = R"((PredictiveImplicationLink (stv 0.9 0.2)
+  (SequentialAndLink
+    (EvaluationLink (PredicateNode "Told") (ConceptNode "block"))
+    (EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode "block-1")))
+    (EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode "lift") (ConceptNode "block-1"))))
+  (EvaluationLink (PredicateNode "Reward")))
+(PredictiveImplicationLink (stv 1 0.2)
+  (SequentialAndLink
+    (EvaluationLink (PredicateNode "Told") (ConceptNode "block"))
+    (EvaluationLink (PredicateNode "holding") (ConceptNode "block-1"))
+    (EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode "person-1")))
+    (EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode "drop") (ConceptNode "block-1"))))
+  (EvaluationLink (PredicateNode "Reward")))
+)";
+const char* kBallLift = R"((PredictiveImplicationLink (stv 0.05 0.2)
+  (SequentialAndLink
+    (EvaluationLink (PredicateNode "Told") (ConceptNode "ball"))
+    (EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode "ball-1")))
+    (EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode "lift") (ConceptNode "ball-1"))))
+  (EvaluationLink (PredicateNode "Reward")))
+)";
+
+// What goto and lift bring about, and that what is held stays held on a goto.
+std::string bodyKnowledge() {
+  const auto near = [](const std::string& x) {
+    return R"((EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode ")" +
+           x + R"("))))";
+  };
+  const auto tried = [](const std::string& action, const std::string& x) {
+    return R"((EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode ")" +
+           action + R"(") (ConceptNode ")" + x + R"("))))";
+  };
+  const auto holding = [](const std::string& x) {
+    return R"((EvaluationLink (PredicateNode "holding") (ConceptNode ")" + x + R"(")))";
+  };
+  const auto implication = [](const std::string& a, const std::string& b) {
+    return "(PredictiveImplicationLink (stv 0.95 0.5) " + a + " " + b + ")\n";
+  };
+  std::string out;
+  for (const std::string x : {"ball-1", "block-1", "person-1"}) {
+    out += implication(tried("goto", x), near(x));
+  }
+  for (const std::string x : {"ball-1", "block-1"}) {
+    out += implication("(SequentialAndLink " + near(x) + tried("lift", x) + ")", holding(x));
+    out += implication("(SequentialAndLink " + holding(x) + tried("goto", "person-1") + ")",
+                       holding(x));
+  }
+  return out;
+}
+
+// The first plan AgentMind adopts from `knowledge` in a room with the ball,
+// the block and the teacher, having heard the teacher say `word`.
+pln::Schema firstPlanAfterHearing(const std::string& knowledge, const std::string& word) {
+  // The teacher ahead of the dog, in view, the ball and the block either side.
+  sim::World world(sim::WorldSpec::parse(R"({"name": "two-words", "room": {"size": [10, 10]},
+      "objects": [)" + std::string(test::kBallAt(2, 1.5, 0.1)) +
+                                             R"(, {"name": "block", "shape": "box",
+          "size": [0.2, 0.2, 0.2], "mass": 0.5, "position": [2, -1.5, 0.1]}],
+      "avatars": [{"name": "dog", "role": "agent", "position": [0, 0, 0.25], "yaw": 0,
+          "size": [0.8, 0.35, 0.5], "mass": 25, "speed": 1.5, "turn_rate": 3, "reach": 0.8},
+        {"name": "teacher", "role": "teacher", "position": [3.5, 0, 0.9],
+          "size": [0.4, 0.5, 1.8], "mass": 70}]})",
+                                         "two-words.json"),
+                   1);
+  AgentConfig config = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
+  config.weak_plan_chance = 1;  // the weak plan's variation at the first action slot
+  config.variation_chance = 1;
+  AgentMind mind(config, 1);
+  const std::string kb = "/tmp/fetchworld-analogy-" + std::to_string(getpid()) + ".scm";
+  std::ofstream(kb) << knowledge << bodyKnowledge();
+  mind.load(kb);
+  std::remove(kb.c_str());
+  const sim::PerceptBuilder builder(world);
+  const int dog = world.findAvatar("dog");
+  for (int frame = 0; frame < 40 && !mind.following(); ++frame) {
+    world.advancePercept();
+    wire::Percept p;
+    p.set_time(world.time());
+    builder.addPolygonVision(dog, p);
+    builder.addProprioception(dog, p);
+    if (frame == 1) {
+      auto* heard = p.add_heard();
+      heard->set_text(word);
+      setVec3(heard->mutable_speaker_position(), Eigen::Vector3d(3.5, 0, 1.6));
+    }
+    (void)mind.onPercept(p);
+  }
+  return mind.lastPlan();
+}
+
+}  // namespace
+
+TEST_CASE("under another word, knowledge of one word is carried by the analogy the two show") {
+  // Bringing the block under "block", renamed by the pair of lifts: the ball
+  // and "ball" together, the teacher as it was.
+  const pln::Schema plan = firstPlanAfterHearing(std::string(kTwoWords) + kBallLift, "ball");
+  REQUIRE_FALSE(plan.steps.empty());
+  CHECK(plan.steps.back().toString() == "try drop ball-1");
+  const bool to_teacher = std::any_of(plan.steps.begin(), plan.steps.end(), [](const auto& s) {
+    return s.toString() == "try goto person-1";
+  });
+  CHECK(to_teacher);
+  // Without a pair to show the analogy, what was learned under "block" says
+  // nothing of "ball": nothing to plan under it, the ball's lift aside.
+  const pln::Schema without = firstPlanAfterHearing(kTwoWords, "ball");
+  const bool drops = std::any_of(without.steps.begin(), without.steps.end(),
+                                 [](const auto& s) { return s.action == "drop"; });
+  CHECK_FALSE(drops);
+}

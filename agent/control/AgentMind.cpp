@@ -171,7 +171,14 @@ void AgentMind::planIfDue(double now) {
   pln::BackwardChainer chainer(space_, o);
   pln::ProofTree proof = chainer.prove(goal_);
   weak_plan_.reset();
-  if (!proof.found) return;
+  if (!proof.found) {
+    // Nothing known leads to the goal here; what is known of a parallel case may.
+    if (followConfirmedAnalogy(o, now)) return;
+    if (auto varied = analogize(o)) {
+      weak_plan_ = WeakPlan{{}, {}, std::move(varied), config_.weak_plan_chance};
+    }
+    return;
+  }
   pln::Schema schema = pln::schematize(space_, proof, actionPredicate());
   if (schema.steps.empty()) return;  // the goal needs no action now: nothing to plan
   for (const auto& step : schema.steps) {
@@ -202,10 +209,7 @@ void AgentMind::planIfDue(double now) {
     const bool refuted =
         implication && disappointment_totals_.count(implication) &&
         proof.nodes[proof.rootNode().premises.front()].tv.strength() < config_.min_strength;
-    if (auto confirmed = confirmedAnalogy(o)) {
-      followVariation(std::move(*confirmed), now);
-      return;
-    }
+    if (followConfirmedAnalogy(o, now)) return;
     weak_plan_ =
         WeakPlan{std::move(schema), std::move(proof), std::nullopt, config_.weak_plan_chance};
     // Knowledge carried from a parallel case is likelier than a blind variation.
@@ -328,9 +332,8 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::Chain
   return std::nullopt;
 }
 
-std::optional<AgentMind::WeakPlan::Varied> AgentMind::confirmedAnalogy(
-    const pln::ChainerOptions& o) {
-  if (expecting_variation_) return std::nullopt;
+bool AgentMind::followConfirmedAnalogy(const pln::ChainerOptions& o, double now) {
+  if (expecting_variation_) return false;
   const std::vector<Handle> given = givenFacts();
   for (Handle h : goalImplications()) {
     // Only an analogy's: a variation on an implication whose cues hold now is vary()'s.
@@ -340,10 +343,13 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::confirmedAnalogy(
     }
     if (cues_hold) continue;
     if (auto v = variation_.confirmed(space_, h, given)) {
-      if (auto varied = variedPlan(h, *v, o)) return varied;
+      if (auto varied = variedPlan(h, *v, o)) {
+        followVariation(std::move(*varied), now);
+        return true;
+      }
     }
   }
-  return std::nullopt;
+  return false;
 }
 
 void AgentMind::followVariation(WeakPlan::Varied varied, double now) {
@@ -507,7 +513,7 @@ std::optional<Intent> AgentMind::next(double now) {
     if (varied &&
         std::uniform_real_distribution<double>(0, 1)(variation_rng_) < config_.variation_chance) {
       followVariation(std::move(*varied), now);
-    } else {
+    } else if (!weak_plan_->schema.steps.empty()) {
       adopt(std::move(weak_plan_->schema), std::move(weak_plan_->proof), now);
     }
     weak_plan_.reset();
@@ -939,6 +945,9 @@ wire::Mind AgentMind::publicMind() const {
   const std::string goal = pln::shorthand(space_, goal_);
   if (following()) {
     mind.set_summary("following a plan to " + goal);
+  } else if (weak_plan_ && weak_plan_->schema.steps.empty()) {
+    mind.set_summary("exploring; no plan to " + goal + ", but knowledge of another case, varied: " +
+                     weak_plan_->varied->schema.toString());
   } else if (weak_plan_) {
     mind.set_summary("exploring; the best plan to " + goal + " is too weak (" +
                      weak_plan_->proof.rootNode().tv.toString() +

@@ -92,7 +92,8 @@ class AgentMind {
                                           double now);
   void planIfDue(double now);
   void adopt(pln::Schema schema, pln::ProofTree proof, double now);
-  // The best plan of the last planning when it fell short of min_strength.
+  // The best plan of the last planning when it fell short of min_strength
+  // (or, with no proof at all, none, with a variation carried by an analogy).
   struct WeakPlan {
     pln::Schema schema;
     pln::ProofTree proof;
@@ -105,8 +106,8 @@ class AgentMind {
       pln::Schema schema;
       pln::ProofTree proof;
     };
-    std::optional<Varied> varied;
-    double chance = 0;  // of being followed, at each action slot
+    std::optional<Varied> varied;  // (with no schema: no proof, only this)
+    double chance = 0;             // of being followed, at each action slot
   };
   std::optional<WeakPlan> weak_plan_;
   PlanVariation variation_;
@@ -122,8 +123,9 @@ class AgentMind {
   // do not all hold now and which an analogy renames into cues that do, as a
   // variation on it; least tried first, each at most variation_tries times.
   std::optional<WeakPlan::Varied> analogize(const pln::ChainerOptions& options);
-  // Such a variation that brought the goal under the words heard now, if it has not failed since.
-  std::optional<WeakPlan::Varied> confirmedAnalogy(const pln::ChainerOptions& options);
+  // Follows such a variation that brought the goal under the words heard now,
+  // if there is one that has not failed since; whether it did.
+  bool followConfirmedAnalogy(const pln::ChainerOptions& options, double now);
   pln::AnalogyFinder analogies_;
   // Implications to the goal with a truth value, in the order they were learned.
   std::vector<Handle> goalImplications() const;
