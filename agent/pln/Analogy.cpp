@@ -85,6 +85,25 @@ bool renamesAny(const AtomSpace& space, Handle h, const Renaming& renaming) {
                      [&](Handle o) { return renamesAny(space, o, renaming); });
 }
 
+// A hash of `h` with its concepts left out, in which the elements that
+// match in any order (Matcher) are taken in sorted order: atoms parallel
+// under a renaming have the same shape.
+std::uint64_t shapeOf(const AtomSpace& space, Handle h) {
+  constexpr std::uint64_t kMix = 0x9e3779b97f4a7c15ull;
+  const AtomType type = space.type(h);
+  std::uint64_t out = static_cast<std::uint64_t>(type) + 1;
+  if (space.isNode(h)) return type == AtomType::kConceptNode ? out : out * kMix + h.index() + 1;
+  std::vector<std::uint64_t> parts;
+  for (Handle o : space.outgoing(h)) parts.push_back(shapeOf(space, o));
+  if (isUnordered(type)) {
+    std::sort(parts.begin(), parts.end());
+  } else if (type == AtomType::kSequentialAndLink && parts.size() > 2) {
+    std::sort(parts.begin(), parts.end() - 1);
+  }
+  for (std::uint64_t p : parts) out = out * kMix + p;
+  return out;
+}
+
 }  // namespace
 
 std::optional<Renaming> parallelRenaming(const AtomSpace& space, Handle a, Handle b) {
@@ -117,14 +136,13 @@ std::vector<Handle> antecedentElements(const AtomSpace& space, Handle antecedent
 const std::vector<AnalogyFinder::Analogy>& AnalogyFinder::analogies(
     const AtomSpace& space, const std::vector<Handle>& implications,
     const std::function<bool(Handle)>& marked) {
-  if (implications == implications_) return analogies_;
-  implications_ = implications;
-  std::map<Renaming, std::size_t> pairs;
-  for (std::size_t i = 0; i < implications.size(); ++i) {
-    const Handle a = implications[i];
+  bool changed = false;
+  for (Handle a : implications) {
+    if (!seen_.insert(a).second) continue;
+    auto& same_shape = by_shape_[shapeOf(space, a)];
     const auto elements = antecedentElements(space, space.outgoing(a).front());
-    for (std::size_t j = i + 1; j < implications.size(); ++j) {
-      const auto r = parallelRenaming(space, a, implications[j]);
+    for (Handle b : same_shape) {
+      const auto r = parallelRenaming(space, a, b);
       if (!r || r->empty()) continue;
       // Only a renaming of what marks a case (a word heard) tells one case
       // from the other; one of objects alone is a plain variation.
@@ -135,14 +153,18 @@ const std::vector<AnalogyFinder::Analogy>& AnalogyFinder::analogies(
       Renaming inverse;
       for (const auto& [from, to] : *r) inverse.emplace_back(to, from);
       std::sort(inverse.begin(), inverse.end());
-      ++pairs[*r];
-      ++pairs[inverse];
+      ++pairs_[*r];
+      ++pairs_[inverse];
+      changed = true;
     }
+    same_shape.push_back(a);
   }
-  analogies_.clear();
-  for (auto& [renaming, n] : pairs) analogies_.push_back({renaming, n});
-  std::stable_sort(analogies_.begin(), analogies_.end(),
-                   [](const Analogy& x, const Analogy& y) { return x.pairs > y.pairs; });
+  if (changed) {
+    analogies_.clear();
+    for (const auto& [renaming, n] : pairs_) analogies_.push_back({renaming, n});
+    std::stable_sort(analogies_.begin(), analogies_.end(),
+                     [](const Analogy& x, const Analogy& y) { return x.pairs > y.pairs; });
+  }
   return analogies_;
 }
 

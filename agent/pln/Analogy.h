@@ -10,8 +10,12 @@
 // time cannot reach it, since under the other word no proof passes through
 // the knowledge of the first.
 
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -41,16 +45,20 @@ class AnalogyFinder {
     Renaming renaming;
     std::size_t pairs = 0;  // pairs of implications that show it
   };
-  // Of the pairs among `implications` that are parallel under a renaming of
-  // a concept in one of their antecedent's `marked` elements (an antecedent
-  // is a SequentialAnd of elements, or an element), each renaming both ways,
-  // most pairs first. Worked out again only when the list changes.
+  // Of the pairs among `implications` and those given before that are
+  // parallel under a renaming of a concept in one of their antecedent's
+  // `marked` elements (an antecedent is a SequentialAnd of elements, or an
+  // element), each renaming both ways, most pairs first. An implication is
+  // compared once, when it is first given, and only with those of its shape
+  // (all but its concepts the same): a pair stays evidence of its analogy.
   const std::vector<Analogy>& analogies(const AtomSpace& space,
                                         const std::vector<Handle>& implications,
                                         const std::function<bool(Handle)>& marked);
 
  private:
-  std::vector<Handle> implications_;
+  std::unordered_set<Handle> seen_;
+  std::unordered_map<std::uint64_t, std::vector<Handle>> by_shape_;
+  std::map<Renaming, std::size_t> pairs_;
   std::vector<Analogy> analogies_;
 };
 
