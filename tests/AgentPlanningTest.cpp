@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <fstream>
 #include <functional>
+#include <sstream>
 
 #include "TestPaths.h"
 #include "TestWorlds.h"
@@ -259,8 +260,12 @@ std::string bodyKnowledge() {
 }
 
 // The first plan AgentMind adopts from `knowledge` in a room with the ball,
-// the block and the teacher, having heard the teacher say `word`.
-pln::Schema firstPlanAfterHearing(const std::string& knowledge, const std::string& word) {
+// the block and the teacher, having heard the teacher say `word`; and its explanation.
+struct Adopted {
+  pln::Schema plan;
+  std::string explanation;
+};
+Adopted firstPlanAfterHearing(const std::string& knowledge, const std::string& word) {
   // The teacher ahead of the dog, in view, the ball and the block either side.
   sim::World world(sim::WorldSpec::parse(R"({"name": "two-words", "room": {"size": [10, 10]},
       "objects": [)" + std::string(test::kBallAt(2, 1.5, 0.1)) +
@@ -295,7 +300,9 @@ pln::Schema firstPlanAfterHearing(const std::string& knowledge, const std::strin
     }
     (void)mind.onPercept(p);
   }
-  return mind.lastPlan();
+  std::ostringstream explanation;
+  mind.explain(explanation);
+  return {mind.lastPlan(), explanation.str()};
 }
 
 }  // namespace
@@ -303,16 +310,21 @@ pln::Schema firstPlanAfterHearing(const std::string& knowledge, const std::strin
 TEST_CASE("under another word, knowledge of one word is carried by the analogy the two show") {
   // Bringing the block under "block", renamed by the pair of lifts: the ball
   // and "ball" together, the teacher as it was.
-  const pln::Schema plan = firstPlanAfterHearing(std::string(kTwoWords) + kBallLift, "ball");
+  const auto [plan, explanation] =
+      firstPlanAfterHearing(std::string(kTwoWords) + kBallLift, "ball");
   REQUIRE_FALSE(plan.steps.empty());
   CHECK(plan.steps.back().toString() == "try drop ball-1");
   const bool to_teacher = std::any_of(plan.steps.begin(), plan.steps.end(), [](const auto& s) {
     return s.toString() == "try goto person-1";
   });
   CHECK(to_teacher);
+  // What it carried, and why, can be read.
+  CHECK_THAT(explanation, Catch::Contains("Analogies between cases") &&
+                              Catch::Contains("  ball in the place of block, ball-1 in the place "
+                                              "of block-1 1\n"));
   // Without a pair to show the analogy, what was learned under "block" says
   // nothing of "ball": nothing to plan under it, the ball's lift aside.
-  const pln::Schema without = firstPlanAfterHearing(kTwoWords, "ball");
+  const pln::Schema without = firstPlanAfterHearing(kTwoWords, "ball").plan;
   const bool drops = std::any_of(without.steps.begin(), without.steps.end(),
                                  [](const auto& s) { return s.action == "drop"; });
   CHECK_FALSE(drops);

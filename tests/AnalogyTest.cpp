@@ -14,10 +14,12 @@ namespace {
 
 // SeqAnd(Told WORD, near(me, OBJECT), try lift OBJECT) => Reward, with the context in either order.
 std::string liftUnder(const std::string& word, const std::string& object, bool near_first = false) {
-  const std::string told = "(EvaluationLink (PredicateNode \"Told\") (ConceptNode \"" + word + "\"))";
-  const std::string near = "(EvaluationLink (PredicateNode \"near\") (ListLink (ConceptNode \"me\") "
-                           "(ConceptNode \"" +
-                           object + "\")))";
+  const std::string told =
+      "(EvaluationLink (PredicateNode \"Told\") (ConceptNode \"" + word + "\"))";
+  const std::string near =
+      "(EvaluationLink (PredicateNode \"near\") (ListLink (ConceptNode \"me\") "
+      "(ConceptNode \"" +
+      object + "\")))";
   return "(PredictiveImplicationLink (stv 0.9 0.1) (SequentialAndLink " +
          (near_first ? near + told : told + near) +
          "(EvaluationLink (PredicateNode \"try\") (ExecutionLink (GroundedSchemaNode \"lift\") "
@@ -72,7 +74,7 @@ TEST_CASE("a renaming is one to one and renames concepts only") {
       (EvaluationLink (PredicateNode "try")
         (ExecutionLink (GroundedSchemaNode "goto") (ConceptNode "block-1"))))
     (EvaluationLink (PredicateNode "Reward"))))")
-                               .front();
+                                .front();
   CHECK_FALSE(pln::parallelRenaming(space, block, goto_block));
 }
 
@@ -90,10 +92,9 @@ TEST_CASE("analogies come from pairs that differ in a marked element, both ways"
   std::sort(found.begin(), found.end());
   // block-1 -> can-1 under one word, and can-1 -> ball-1 with the word: the
   // can's implication is parallel to the ball's too.
-  CHECK(found == std::vector<std::string>{"ball->block ball-1->block-1 ",
-                                          "ball->block ball-1->can-1 ",
-                                          "block->ball block-1->ball-1 ",
-                                          "block->ball can-1->ball-1 "});
+  CHECK(found ==
+        std::vector<std::string>{"ball->block ball-1->block-1 ", "ball->block ball-1->can-1 ",
+                                 "block->ball block-1->ball-1 ", "block->ball can-1->ball-1 "});
 
   // The renaming carries knowledge of one case to the other.
   const Handle bring = readAtomese(space, R"((PredictiveImplicationLink (stv 1 0.1)

@@ -48,8 +48,8 @@ TEST_CASE("a variation puts another object at hand in the place of one the impli
                                  "SeqAnd(holding crate-1, near(me, person-1), try drop crate-1)"});
 
   // The least tried come first, and one tried twice is no longer offered.
-  const auto crate_for_person =
-      std::find_if(v.begin(), v.end(), [&](const auto& x) { return x.renaming.front().first == person; });
+  const auto crate_for_person = std::find_if(
+      v.begin(), v.end(), [&](const auto& x) { return x.renaming.front().first == person; });
   REQUIRE(crate_for_person != v.end());
   const PlanVariation::Variant tried = *crate_for_person;
   variation.tried(implication, tried, 1.0);

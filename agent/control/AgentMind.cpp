@@ -904,8 +904,16 @@ void AgentMind::explain(std::ostream& out, std::ostream* dot) const {
       out << "  " << pln::shorthand(space_, h) << " " << n << "\n";
     }
   }
+  if (!analogies_.found().empty()) {
+    out << "\nAnalogies between cases (pairs of implications parallel under the renaming):\n";
+    for (const auto& a : analogies_.found()) {
+      out << "  " << PlanVariation::describe(space_, {Handle(), a.renaming}) << " " << a.pairs
+          << "\n";
+    }
+  }
   if (!variation_.all().empty()) {
-    out << "\nVariations tried on refuted implications (tries, a failed step counting half):\n";
+    out << "\nVariations tried, on refuted implications or carried by an analogy (tries, a failed "
+           "step counting half):\n";
     for (const auto& [key, n] : variation_.all()) {
       out << "  " << pln::shorthand(space_, key.first) << ": "
           << PlanVariation::describe(space_, {Handle(), key.second}) << " " << n << "\n";

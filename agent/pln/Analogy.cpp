@@ -14,8 +14,8 @@ class Matcher {
 
   bool match(Handle a, Handle b) {
     if (space_.type(a) != space_.type(b)) return false;
-    if (space_.isNode(a)) return a == b ? bind(a, b) : space_.type(a) == AtomType::kConceptNode &&
-                                                          bind(a, b);
+    if (space_.isNode(a))
+      return a == b ? bind(a, b) : space_.type(a) == AtomType::kConceptNode && bind(a, b);
     const auto& x = space_.outgoing(a);
     const auto& y = space_.outgoing(b);
     if (x.size() != y.size()) return false;

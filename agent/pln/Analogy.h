@@ -54,6 +54,8 @@ class AnalogyFinder {
   const std::vector<Analogy>& analogies(const AtomSpace& space,
                                         const std::vector<Handle>& implications,
                                         const std::function<bool(Handle)>& marked);
+  // The same, as of the last call.
+  const std::vector<Analogy>& found() const { return analogies_; }
 
  private:
   std::unordered_set<Handle> seen_;
