@@ -174,7 +174,7 @@ void AgentMind::planIfDue(double now) {
   if (!proof.found) {
     // Nothing known leads to the goal here; what is known of a parallel case may.
     if (followConfirmedAnalogy(o, now)) return;
-    if (auto varied = analogize(o)) {
+    if (auto varied = analogize(o, now)) {
       weak_plan_ = WeakPlan{{}, {}, std::move(varied), config_.weak_plan_chance};
     }
     return;
@@ -213,7 +213,7 @@ void AgentMind::planIfDue(double now) {
     weak_plan_ =
         WeakPlan{std::move(schema), std::move(proof), std::nullopt, config_.weak_plan_chance};
     // Knowledge carried from a parallel case is likelier than a blind variation.
-    weak_plan_->varied = analogize(o);
+    weak_plan_->varied = analogize(o, now);
     if (refuted && !weak_plan_->varied) weak_plan_->varied = vary(implication, o);
     // With no variation that can be planned now, it loses its pull the more
     // it disappointed lately: its chance is divided by 1 + its recent disappointments.
@@ -276,7 +276,8 @@ std::vector<Handle> AgentMind::goalImplications() const {
   return out;
 }
 
-std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::ChainerOptions& o) {
+std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::ChainerOptions& o,
+                                                                double now) {
   std::vector<Handle> cues;
   for (Handle f : current_facts_) {
     if (isCue(f)) cues.push_back(f);
@@ -324,10 +325,27 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::Chain
     return x.tries < y.tries;
   });
   constexpr std::size_t kProofs = 4;  // as vary(): the rest wait for the next planning
-  for (std::size_t i = 0; i < candidates.size() && i < kProofs; ++i) {
-    const Candidate& c = candidates[i];
+  std::size_t proofs = 0;
+  for (const Candidate& c : candidates) {
+    if (proofs == kProofs) break;
+    // What could not be planned waits as long as a failed action is left out
+    // of plans (most often, what could not be planned needs one).
+    const PlanVariation::Key key{c.implication, c.analogy->renaming};
+    if (const auto f = unplannable_.find(key);
+        f != unplannable_.end() && now - f->second < config_.failure_memory) {
+      continue;
+    }
+    // (Nor is one worth a proof whose own try is left out now.)
+    const auto elements = pln::antecedentElements(space_, space_.outgoing(c.implication).front());
+    const bool left_out = std::any_of(elements.begin(), elements.end(), [&](Handle e) {
+      const Handle r = pln::findRenamed(space_, e, c.analogy->renaming);
+      return r && o.context.unavailable.count(r);
+    });
+    if (left_out) continue;
+    ++proofs;
     const auto v = PlanVariation::of(space_, c.implication, c.analogy->renaming);
     if (auto varied = variedPlan(c.implication, v, o)) return varied;
+    unplannable_[key] = now;
   }
   return std::nullopt;
 }

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -122,7 +123,9 @@ class AgentMind {
   // analogy (pln/Analogy.h): the strongest implication to the goal whose cues
   // do not all hold now and which an analogy renames into cues that do, as a
   // variation on it; least tried first, each at most variation_tries times.
-  std::optional<WeakPlan::Varied> analogize(const pln::ChainerOptions& options);
+  std::optional<WeakPlan::Varied> analogize(const pln::ChainerOptions& options, double now);
+  // Such variations whose proof failed, and when.
+  std::map<PlanVariation::Key, double> unplannable_;
   // Follows such a variation that brought the goal under the words heard now,
   // if there is one that has not failed since; whether it did.
   bool followConfirmedAnalogy(const pln::ChainerOptions& options, double now);
