@@ -1,6 +1,7 @@
 #include "agent/control/AgentMind.h"
 
 #include <algorithm>
+#include <deque>
 #include <cassert>
 #include <ostream>
 #include <sstream>
@@ -296,9 +297,11 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::Chain
     double tries;
   };
   std::vector<Candidate> candidates;
+  std::vector<Handle> at_hand;
+  for (const auto& obj : objects_.objects()) at_hand.push_back(predicates_.objectNode(obj.name));
+  std::deque<pln::AnalogyFinder::Analogy> exclusive;  // (stable addresses)
   for (Handle h : implications) {
-    // Knowledge, not a guess, is carried: what reaches min_strength as plans do.
-    // and knowledge that holds where it was learned (not in doubt there).
+    // What holds where it was learned (not in doubt there) is carried, the strongest first.
     const double s = pln::evidenceWeighted(space_.truthValue(h), config_.evidence_prior);
     if (inDoubt(h)) continue;
     std::vector<Handle> own;
@@ -316,6 +319,17 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::analogize(const pln::Chain
       const double t = variation_.tries(h, {Handle(), a.renaming});
       if (t >= static_cast<double>(config_.variation_tries)) continue;
       candidates.push_back({h, s, &a, t});
+    }
+    // A word heard now that no analogy pairs with anything yet: mutual exclusivity.
+    if (own.size() != 1) continue;
+    for (Handle cue : cues) {
+      for (auto& r : pln::exclusiveRenamings(space_, own.front(), cue, analogies, at_hand,
+                                             space_.outgoing(h).front())) {
+        const double t = variation_.tries(h, {Handle(), r});
+        if (t >= static_cast<double>(config_.variation_tries)) continue;
+        exclusive.push_back({std::move(r), 0});
+        candidates.push_back({h, s, &exclusive.back(), t});
+      }
     }
   }
   // The strongest knowledge first, by the analogy most pairs show, least tried first.

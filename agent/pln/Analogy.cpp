@@ -104,6 +104,13 @@ std::uint64_t shapeOf(const AtomSpace& space, Handle h) {
   return out;
 }
 
+bool occursIn(const AtomSpace& space, Handle h, Handle node) {
+  if (h == node) return true;
+  if (space.isNode(h)) return false;
+  const auto& out = space.outgoing(h);
+  return std::any_of(out.begin(), out.end(), [&](Handle o) { return occursIn(space, o, node); });
+}
+
 }  // namespace
 
 std::optional<Renaming> parallelRenaming(const AtomSpace& space, Handle a, Handle b) {
@@ -123,6 +130,59 @@ Handle findRenamed(const AtomSpace& space, Handle h, const Renaming& renaming) {
     if (!out.back()) return Handle();
   }
   return space.findLink(space.type(h), out);
+}
+
+std::vector<Renaming> exclusiveRenamings(const AtomSpace& space, Handle from, Handle to,
+                                         const std::vector<AnalogyFinder::Analogy>& analogies,
+                                         const std::vector<Handle>& candidates, Handle source) {
+  const auto base = parallelRenaming(space, from, to);
+  if (!base || base->empty()) return {};
+  std::unordered_set<Handle> claimed;
+  for (const auto& a : analogies) {
+    for (const auto& [x, y] : a.renaming) claimed.insert({x, y});
+  }
+  std::vector<Handle> bound;
+  for (const auto& [word, image] : *base) {
+    if (claimed.count(image)) return {};
+    for (const auto& a : analogies) {
+      if (!imageOf(a.renaming, word)) continue;
+      for (const auto& [x, y] : a.renaming) {
+        if (x != word && std::find(bound.begin(), bound.end(), x) == bound.end()) {
+          bound.push_back(x);
+        }
+      }
+    }
+  }
+  if (bound.empty()) return {};
+  std::vector<Handle> free;
+  for (Handle c : candidates) {
+    if (!claimed.count(c) && !imageOf(*base, c) && !occursIn(space, source, c) &&
+        std::find(free.begin(), free.end(), c) == free.end()) {
+      free.push_back(c);
+    }
+  }
+  // Each bound concept to a free one, no two to the same.
+  std::vector<Renaming> out;
+  Renaming current = *base;
+  std::vector<bool> used(free.size(), false);
+  const auto assign = [&](const auto& self, std::size_t i) -> void {
+    if (i == bound.size()) {
+      Renaming r = current;
+      std::sort(r.begin(), r.end());
+      out.push_back(std::move(r));
+      return;
+    }
+    for (std::size_t j = 0; j < free.size(); ++j) {
+      if (used[j]) continue;
+      used[j] = true;
+      current.emplace_back(bound[i], free[j]);
+      self(self, i + 1);
+      current.pop_back();
+      used[j] = false;
+    }
+  };
+  assign(assign, 0);
+  return out;
 }
 
 std::vector<Handle> antecedentElements(const AtomSpace& space, Handle antecedent) {

@@ -64,6 +64,18 @@ class AnalogyFinder {
   std::vector<Analogy> analogies_;
 };
 
+// Mutual exclusivity, for a word that no analogy pairs with anything yet:
+// the renamings of `from` (an element of a case, Told ball) into `to` (Told
+// block) that also take each concept paired with one of from's in
+// `analogies` (ball-1, which goes with "ball") to a concept among
+// `candidates` that no analogy pairs with anything and `source` (the
+// knowledge to be carried) does not name: a new word is likelier to name a
+// thing that has no name yet. None when `to`'s concepts are in an analogy
+// (what they go with is known) or from's are in none.
+std::vector<Renaming> exclusiveRenamings(const AtomSpace& space, Handle from, Handle to,
+                                         const std::vector<AnalogyFinder::Analogy>& analogies,
+                                         const std::vector<Handle>& candidates, Handle source);
+
 // The top-level elements of an antecedent: a SequentialAnd's or AndLink's
 // outgoing set, or the antecedent itself.
 std::vector<Handle> antecedentElements(const AtomSpace& space, Handle antecedent);
