@@ -115,3 +115,41 @@ TEST_CASE("analogies come from pairs that differ in a marked element, both ways"
   // Never adds: the renamed antecedent is not in the space yet.
   CHECK_FALSE(pln::findRenamed(space, space.outgoing(bring).front(), *r));
 }
+
+TEST_CASE("a word no analogy pairs yet goes with the things no word is paired with") {
+  AtomSpace space;
+  const Handle ball = readAtomese(space, liftUnder("ball", "ball-1")).front();
+  const Handle can = readAtomese(space, liftUnder("can", "can-1")).front();
+  pln::AnalogyFinder finder;
+  const auto& analogies =
+      finder.analogies(space, {ball, can}, [&](Handle h) { return isTold(space, h); });
+  REQUIRE(analogies.size() == 2);  // ball <-> can, with ball-1 <-> can-1
+  const auto told = [&](const std::string& word) {
+    return readAtomese(space,
+                       "(EvaluationLink (PredicateNode \"Told\") (ConceptNode \"" + word + "\"))")
+        .front();
+  };
+  const auto node = [&](const std::string& name) {
+    return space.addNode(AtomType::kConceptNode, name);
+  };
+  const std::vector<Handle> at_hand = {node("ball-1"), node("can-1"), node("block-1"),
+                                       node("crate-1"), node("me")};
+  const Handle source = space.outgoing(ball).front();
+  std::vector<std::string> found;
+  for (const auto& r :
+       pln::exclusiveRenamings(space, told("ball"), told("block"), analogies, at_hand, source)) {
+    found.push_back(text(space, r));
+  }
+  std::sort(found.begin(), found.end());
+  // ball-1 goes with "ball", can-1 with "can", and "me" is in what is carried.
+  CHECK(found ==
+        std::vector<std::string>{"ball->block ball-1->block-1 ", "ball->block ball-1->crate-1 "});
+  // A word paired already is left to its analogy.
+  CHECK(pln::exclusiveRenamings(space, told("ball"), told("can"), analogies, at_hand, source)
+            .empty());
+  // Nor is anything known of a word in no analogy ("sit"): which of its concepts would go?
+  const Handle sit = readAtomese(space, liftUnder("sit", "ball-1")).front();
+  CHECK(pln::exclusiveRenamings(space, told("sit"), told("block"), analogies, at_hand,
+                                space.outgoing(sit).front())
+            .empty());
+}

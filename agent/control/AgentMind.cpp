@@ -1,8 +1,8 @@
 #include "agent/control/AgentMind.h"
 
 #include <algorithm>
-#include <deque>
 #include <cassert>
+#include <deque>
 #include <ostream>
 #include <sstream>
 
