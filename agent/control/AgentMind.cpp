@@ -265,14 +265,17 @@ bool AgentMind::isCue(Handle atom) const {
   return !named(config_.miner.targets) && !named(config_.miner.actions);
 }
 
-std::vector<Handle> AgentMind::goalImplications() const {
-  std::vector<Handle> out;
-  for (Handle h : space_.ofType(AtomType::kPredictiveImplicationLink)) {
+std::vector<Handle> AgentMind::goalImplications() {
+  // Links are never removed: only those added since the last call are new.
+  const auto& all = space_.ofType(AtomType::kPredictiveImplicationLink);
+  for (; goal_links_seen_ < all.size(); ++goal_links_seen_) {
+    const Handle h = all[goal_links_seen_];
     const auto& parts = space_.outgoing(h);
-    if (parts.size() == 2 && parts[1] == goal_ && !space_.truthValue(h).isUnknown() &&
-        !space_.hasVariables(h)) {
-      out.push_back(h);
-    }
+    if (parts.size() == 2 && parts[1] == goal_ && !space_.hasVariables(h)) goal_links_.push_back(h);
+  }
+  std::vector<Handle> out;
+  for (Handle h : goal_links_) {
+    if (!space_.truthValue(h).isUnknown()) out.push_back(h);
   }
   return out;
 }

@@ -131,7 +131,9 @@ class AgentMind {
   bool followConfirmedAnalogy(const pln::ChainerOptions& options, double now);
   pln::AnalogyFinder analogies_;
   // Implications to the goal with a truth value, in the order they were learned.
-  std::vector<Handle> goalImplications() const;
+  std::vector<Handle> goalImplications();
+  std::vector<Handle> goal_links_;  // every PredictiveImplication to the goal, with a value or not
+  std::size_t goal_links_seen_ = 0;
   // An atom that marks a case rather than being brought about: of a context
   // predicate that is neither a target nor an action of the miner's (a word heard).
   bool isCue(Handle atom) const;
