@@ -13,6 +13,7 @@
 
 #include "TestPaths.h"
 #include "TestWorlds.h"
+#include "WordedCases.h"
 #include "agent/control/AgentMind.h"
 #include "common/WireGeometry.h"
 #include "simserver/PerceptBuilder.h"
@@ -209,38 +210,12 @@ namespace {
 // Under "block", near the block, its lift was rewarded; under "ball", the
 // ball's, seldom (a pair parallel under block -> ball, block-1 -> ball-1);
 // under "block", bringing the block to the teacher is.
-const char* kTwoWords = R"((PredictiveImplicationLink (stv 0.9 0.2)
-  (SequentialAndLink
-    (EvaluationLink (PredicateNode "Told") (ConceptNode "block"))
-    (EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode "block-1")))
-    (EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode "lift") (ConceptNode "block-1"))))
-  (EvaluationLink (PredicateNode "Reward")))
-(PredictiveImplicationLink (stv 1 0.2)
-  (SequentialAndLink
-    (EvaluationLink (PredicateNode "Told") (ConceptNode "block"))
-    (EvaluationLink (PredicateNode "holding") (ConceptNode "block-1"))
-    (EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode "person-1")))
-    (EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode "drop") (ConceptNode "block-1"))))
-  (EvaluationLink (PredicateNode "Reward")))
-)";
-const char* kBallLift = R"((PredictiveImplicationLink (stv 0.05 0.2)
-  (SequentialAndLink
-    (EvaluationLink (PredicateNode "Told") (ConceptNode "ball"))
-    (EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode "ball-1")))
-    (EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode "lift") (ConceptNode "ball-1"))))
-  (EvaluationLink (PredicateNode "Reward")))
-)";
+const std::string kTwoWords =
+    test::liftUnder("block", "block-1", "0.9 0.2") + test::bringUnder("block", "block-1", "1 0.2");
+const std::string kBallLift = test::liftUnder("ball", "ball-1", "0.05 0.2");
 
 // What goto and lift bring about, and that what is held stays held on a goto.
 std::string bodyKnowledge() {
-  const auto near = [](const std::string& x) {
-    return R"((EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode ")" +
-           x + R"("))))";
-  };
-  const auto tried = [](const std::string& action, const std::string& x) {
-    return R"((EvaluationLink (PredicateNode "try") (ExecutionLink (GroundedSchemaNode ")" +
-           action + R"(") (ConceptNode ")" + x + R"("))))";
-  };
   const auto holding = [](const std::string& x) {
     return R"((EvaluationLink (PredicateNode "holding") (ConceptNode ")" + x + R"(")))";
   };
@@ -249,11 +224,12 @@ std::string bodyKnowledge() {
   };
   std::string out;
   for (const std::string x : {"ball-1", "block-1", "person-1"}) {
-    out += implication(tried("goto", x), near(x));
+    out += implication(test::tried("goto", x), test::nearMe(x));
   }
   for (const std::string x : {"ball-1", "block-1"}) {
-    out += implication("(SequentialAndLink " + near(x) + tried("lift", x) + ")", holding(x));
-    out += implication("(SequentialAndLink " + holding(x) + tried("goto", "person-1") + ")",
+    out += implication("(SequentialAndLink " + test::nearMe(x) + test::tried("lift", x) + ")",
+                       holding(x));
+    out += implication("(SequentialAndLink " + holding(x) + test::tried("goto", "person-1") + ")",
                        holding(x));
   }
   return out;
@@ -310,8 +286,7 @@ Adopted firstPlanAfterHearing(const std::string& knowledge, const std::string& w
 TEST_CASE("under another word, knowledge of one word is carried by the analogy the two show") {
   // Bringing the block under "block", renamed by the pair of lifts: the ball
   // and "ball" together, the teacher as it was.
-  const auto [plan, explanation] =
-      firstPlanAfterHearing(std::string(kTwoWords) + kBallLift, "ball");
+  const auto [plan, explanation] = firstPlanAfterHearing(kTwoWords + kBallLift, "ball");
   REQUIRE_FALSE(plan.steps.empty());
   CHECK(plan.steps.back().toString() == "try drop ball-1");
   const bool to_teacher = std::any_of(plan.steps.begin(), plan.steps.end(), [](const auto& s) {

@@ -4,28 +4,15 @@
 
 #include <string>
 
+#include "WordedCases.h"
 #include "agent/atoms/Atomese.h"
 #include "agent/pln/Analogy.h"
 #include "agent/pln/TrajectoryPrinter.h"
 
 using namespace fetchworld::agent;
+using fetchworld::test::liftUnder;
 
 namespace {
-
-// SeqAnd(Told WORD, near(me, OBJECT), try lift OBJECT) => Reward, with the context in either order.
-std::string liftUnder(const std::string& word, const std::string& object, bool near_first = false) {
-  const std::string told =
-      "(EvaluationLink (PredicateNode \"Told\") (ConceptNode \"" + word + "\"))";
-  const std::string near =
-      "(EvaluationLink (PredicateNode \"near\") (ListLink (ConceptNode \"me\") "
-      "(ConceptNode \"" +
-      object + "\")))";
-  return "(PredictiveImplicationLink (stv 0.9 0.1) (SequentialAndLink " +
-         (near_first ? near + told : told + near) +
-         "(EvaluationLink (PredicateNode \"try\") (ExecutionLink (GroundedSchemaNode \"lift\") "
-         "(ConceptNode \"" +
-         object + "\")))) (EvaluationLink (PredicateNode \"Reward\")))";
-}
 
 std::string text(const AtomSpace& space, const pln::Renaming& r) {
   std::string out;
@@ -48,7 +35,8 @@ TEST_CASE("two implications parallel under a renaming of concepts give that rena
   REQUIRE(r);
   CHECK(text(space, *r) == "block->ball block-1->ball-1 ");
   // The context is a set: the order its states began in does not matter.
-  const Handle ball_near_first = readAtomese(space, liftUnder("ball", "ball-1", true)).front();
+  const Handle ball_near_first =
+      readAtomese(space, liftUnder("ball", "ball-1", "0.9 0.1", true)).front();
   const auto s = pln::parallelRenaming(space, block, ball_near_first);
   REQUIRE(s);
   CHECK(*s == *r);
@@ -67,14 +55,13 @@ TEST_CASE("a renaming is one to one and renames concepts only") {
   // The other way round too.
   CHECK_FALSE(pln::parallelRenaming(space, same, block));
   // A different action (a GroundedSchemaNode) is no renaming of a concept.
-  const Handle goto_block = readAtomese(space, R"((PredictiveImplicationLink (stv 0.9 0.1)
-    (SequentialAndLink
-      (EvaluationLink (PredicateNode "Told") (ConceptNode "block"))
-      (EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode "block-1")))
-      (EvaluationLink (PredicateNode "try")
-        (ExecutionLink (GroundedSchemaNode "goto") (ConceptNode "block-1"))))
-    (EvaluationLink (PredicateNode "Reward"))))")
-                                .front();
+  const Handle goto_block =
+      readAtomese(space, "(PredictiveImplicationLink (stv 0.9 0.1) (SequentialAndLink " +
+                             fetchworld::test::toldAtom("block") +
+                             fetchworld::test::nearMe("block-1") +
+                             fetchworld::test::tried("goto", "block-1") +
+                             ") (EvaluationLink (PredicateNode \"Reward\")))")
+          .front();
   CHECK_FALSE(pln::parallelRenaming(space, block, goto_block));
 }
 
@@ -97,15 +84,7 @@ TEST_CASE("analogies come from pairs that differ in a marked element, both ways"
                                  "block->ball block-1->ball-1 ", "block->ball can-1->ball-1 "});
 
   // The renaming carries knowledge of one case to the other.
-  const Handle bring = readAtomese(space, R"((PredictiveImplicationLink (stv 1 0.1)
-    (SequentialAndLink
-      (EvaluationLink (PredicateNode "Told") (ConceptNode "block"))
-      (EvaluationLink (PredicateNode "holding") (ConceptNode "block-1"))
-      (EvaluationLink (PredicateNode "near") (ListLink (ConceptNode "me") (ConceptNode "person-1")))
-      (EvaluationLink (PredicateNode "try")
-        (ExecutionLink (GroundedSchemaNode "drop") (ConceptNode "block-1"))))
-    (EvaluationLink (PredicateNode "Reward"))))")
-                           .front();
+  const Handle bring = readAtomese(space, fetchworld::test::bringUnder("block", "block-1")).front();
   const auto r = pln::parallelRenaming(space, block, ball);
   REQUIRE(r);
   const Handle told_block = space.outgoing(space.outgoing(bring).front()).front();
@@ -125,9 +104,7 @@ TEST_CASE("a word no analogy pairs yet goes with the things no word is paired wi
       finder.analogies(space, {ball, can}, [&](Handle h) { return isTold(space, h); });
   REQUIRE(analogies.size() == 2);  // ball <-> can, with ball-1 <-> can-1
   const auto told = [&](const std::string& word) {
-    return readAtomese(space,
-                       "(EvaluationLink (PredicateNode \"Told\") (ConceptNode \"" + word + "\"))")
-        .front();
+    return readAtomese(space, fetchworld::test::toldAtom(word)).front();
   };
   const auto node = [&](const std::string& name) {
     return space.addNode(AtomType::kConceptNode, name);
