@@ -50,9 +50,9 @@ struct AgentConfig {
   double salience = 0.6;       // chance to aim at the object that moved last
   double salience_memory = 30;    // seconds after it moved or spoke that it holds attention
   double weak_plan_chance = 0.3;  // chance, per exploratory action, to follow a weak plan instead
-  // ...and, when the weak plan's implication has disappointed, the chance to
-  // follow a variation on it instead (PlanVariation: another object in one's place; or
-  // knowledge learned under other words, carried by an analogy, pln/Analogy.h).
+  // ...and the chance to follow a variation instead: knowledge learned under
+  // other words, carried by an analogy (pln/Analogy.h), or, when the weak plan's
+  // implication has disappointed, it with another object in one's place (PlanVariation).
   double variation_chance = 0.5;
   std::size_t variation_tries = 2;  // times each variation is tried, at most
   // An exploratory action's object, when not the salient one, is drawn with
