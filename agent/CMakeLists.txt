@@ -14,7 +14,7 @@ fetchworld_agent_layer(atoms
 fetchworld_agent_layer(pln
   SOURCES pln/Formulas.cpp pln/TemporalFormulas.cpp pln/Unifier.cpp pln/ProofTree.cpp
           pln/BackwardChainer.cpp pln/Schematizer.cpp pln/TrajectoryPrinter.cpp
-          pln/KindAbstraction.cpp pln/Analogy.cpp
+          pln/KindAbstraction.cpp pln/Analogy.cpp pln/ImplicationIndex.cpp
   DEPENDS fetchworld_agent_atoms)
 fetchworld_agent_layer(events
   SOURCES events/EventStore.cpp

@@ -2,6 +2,7 @@
 // paper's fetch knowledge base (tests/data/fetch-kb.scm).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 #include "KnowledgeBases.h"
@@ -396,6 +397,28 @@ TEST_CASE("an implication is used for what it says of the present case (Exceptio
     CHECK(n.tv.count() == Approx(8).margin(0.1));
   }
   CHECK(exception);
+}
+
+TEST_CASE("an index kept between searches reads the implications learned since") {
+  // As above, the implication seen while holding X learned only after a first search.
+  AtomSpace s;
+  load(s, kAtoms);
+  load(s, means());
+  load(s, implication("0.64 0.0291262", seq({nearOf("T"), tryOf("drop", "X")}), kReward));
+  ImplicationIndex index(s);
+  const auto exceptions = [](const ProofTree& proof) {
+    return std::count_if(proof.nodes.begin(), proof.nodes.end(),
+                         [](const auto& n) { return n.rule == pln::Rule::kException; });
+  };
+  const ProofTree before = BackwardChainer(s, {}, &index).prove(rewardGoal(s));
+  REQUIRE(before.found);
+  CHECK(plan(s, before) == "try goto T\ntry drop X\n");
+  CHECK(exceptions(before) == 0);
+  load(s, implication("0.91 0.0196078", seq({kHolding, nearOf("T"), tryOf("drop", "X")}), kReward));
+  const ProofTree after = BackwardChainer(s, {}, &index).prove(rewardGoal(s));
+  REQUIRE(after.found);
+  CHECK(plan(s, after) == "try goto X\ntry lift X\ntry goto T\ntry drop X\n");
+  CHECK(exceptions(after) > 0);
 }
 
 TEST_CASE("an implication whose evidence all had a condition that does not hold is not used") {

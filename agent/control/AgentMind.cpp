@@ -169,7 +169,7 @@ void AgentMind::planIfDue(double now) {
   o.action_predicate = actionPredicate();
   o.context = currentContext(now);
   findAvoided(o);
-  pln::BackwardChainer chainer(space_, o);
+  pln::BackwardChainer chainer(space_, o, &implication_index_);
   pln::ProofTree proof = chainer.prove(goal_);
   weak_plan_.reset();
   if (!proof.found) {
@@ -245,7 +245,7 @@ std::optional<AgentMind::WeakPlan::Varied> AgentMind::vary(Handle implication,
 std::optional<AgentMind::WeakPlan::Varied> AgentMind::variedPlan(Handle implication,
                                                                  const PlanVariation::Variant& v,
                                                                  const pln::ChainerOptions& o) {
-  pln::BackwardChainer chainer(space_, o);
+  pln::BackwardChainer chainer(space_, o, &implication_index_);
   pln::ProofTree proof = chainer.prove(v.antecedent);
   if (!proof.found) return std::nullopt;
   pln::Schema schema = pln::schematize(space_, proof, actionPredicate());
@@ -414,7 +414,7 @@ void AgentMind::findAvoided(pln::ChainerOptions& o) {
   // The likeliest way to what is to be avoided, then the next without its
   // first action, and so on: each first action is what not to do now.
   for (std::size_t i = 0; i < config_.avoid_paths; ++i) {
-    pln::BackwardChainer chainer(space_, o);
+    pln::BackwardChainer chainer(space_, o, &implication_index_);
     const pln::ProofTree proof = chainer.prove(avoid_);
     // Thin evidence is no reason to avoid anything: a single coincidence
     // would rule out an action for good.

@@ -26,6 +26,7 @@
 #include "agent/perception/ObjectSearch.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "agent/pln/BackwardChainer.h"
+#include "agent/pln/ImplicationIndex.h"
 #include "agent/pln/KindAbstraction.h"
 #include "agent/pln/Overlay.h"
 #include "agent/pln/ProofTree.h"
@@ -163,6 +164,8 @@ class AgentMind {
   // agent acts as it would without.
   std::mt19937_64 variation_rng_;
   AtomSpace space_;
+  // What every planning's searches look up about the implications, kept between them.
+  pln::ImplicationIndex implication_index_{space_};
   EventStore events_;
   ObjectRecognizer objects_;
   PredicateEvaluator predicates_;

@@ -1,6 +1,7 @@
 #include "agent/pln/BackwardChainer.h"
 
 #include <algorithm>
+#include <cassert>
 #include <limits>
 #include <utility>
 
@@ -9,21 +10,21 @@
 
 namespace fetchworld::agent::pln {
 
-BackwardChainer::BackwardChainer(AtomSpace& space, ChainerOptions options)
-    : space_(space), options_(std::move(options)) {}
+BackwardChainer::BackwardChainer(AtomSpace& space, ChainerOptions options, ImplicationIndex* index)
+    : space_(space), options_(std::move(options)), index_(index) {
+  if (!index_) index_ = &own_index_.emplace(space_);
+  assert(&index_->space() == &space_);
+}
 
 void BackwardChainer::collectQuantified() {
-  quantified_facts_.clear();
-  quantified_implications_.clear();
-  for (Handle h : space_.withVariables()) {
-    const AtomType type = space_.type(h);
-    if (type == AtomType::kVariableNode || tvOf(h).isUnknown()) continue;
-    if (isImplication(type) && space_.hasVariables(space_.outgoing(h, 1))) {
-      quantified_implications_.push_back(h);
-    } else if (!isImplication(type)) {
-      quantified_facts_.push_back(h);
+  const auto known = [&](const std::vector<Handle>& all, std::vector<Handle>& out) {
+    out.clear();
+    for (Handle h : all) {
+      if (!tvOf(h).isUnknown()) out.push_back(h);
     }
-  }
+  };
+  known(index_->quantifiedFacts(), quantified_facts_);
+  known(index_->quantifiedImplications(), quantified_implications_);
 }
 
 ProofTree BackwardChainer::prove(Handle target) {
@@ -37,7 +38,6 @@ ProofTree BackwardChainer::prove(Handle target) {
   cuts_.clear();
   axiom_nodes_.clear();
   implication_nodes_.clear();
-  specialisations_.clear();
   collectQuantified();
   action_predicate_ = space_.findNode(AtomType::kPredicateNode, options_.action_predicate);
 
@@ -192,36 +192,13 @@ std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
   return node;
 }
 
-const BackwardChainer::SpecialisationIndex& BackwardChainer::specialisations(Handle consequent) {
-  auto [it, inserted] = specialisations_.try_emplace(consequent);
-  if (!inserted) return it->second;
-  for (Handle s : space_.incoming(consequent)) {
-    if (!isImplication(space_.type(s)) || space_.outgoing(s, 1) != consequent) continue;
-    const Handle sa = space_.outgoing(s, 0);
-    if (space_.type(sa) != AtomType::kSequentialAndLink) continue;
-    const auto& more = space_.outgoing(sa);
-    if (more.size() < 2) continue;
-    for (std::size_t e = 0; e < more.size(); ++e) {
-      std::vector<Handle> less;
-      less.reserve(more.size() - 1);
-      for (std::size_t k = 0; k < more.size(); ++k) {
-        if (k != e) less.push_back(more[k]);
-      }
-      auto& list = it->second[std::move(less)];
-      // A repeated condition gives the same shorter sequence twice: one entry.
-      if (list.empty() || list.back().implication != s) list.push_back({s, more[e]});
-    }
-  }
-  return it->second;
-}
-
 std::optional<std::size_t> BackwardChainer::applicableNode(Handle l) {
   const std::size_t general = axiomNode(l);
   const Handle antecedent = space_.outgoing(l, 0), consequent = space_.outgoing(l, 1);
   const AtomType type = space_.type(l);
   std::vector<Handle> parts = {antecedent};
   if (space_.type(antecedent) == AtomType::kSequentialAndLink) parts = space_.outgoing(antecedent);
-  const SpecialisationIndex& index = specialisations(consequent);
+  const ImplicationIndex::Specialisations& index = index_->specialisations(consequent);
   const auto found = index.find(parts);
   if (found == index.end()) return general;
   std::size_t best = general;

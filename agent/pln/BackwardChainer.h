@@ -37,6 +37,7 @@
 
 #include "agent/atoms/AtomSpace.h"
 #include "agent/pln/Formulas.h"
+#include "agent/pln/ImplicationIndex.h"
 #include "agent/pln/Overlay.h"
 #include "agent/pln/ProofTree.h"
 
@@ -69,7 +70,11 @@ struct ChainerStats {
 
 class BackwardChainer {
  public:
-  explicit BackwardChainer(AtomSpace& space, ChainerOptions options = {});
+  // `index` (if given, over `space`) is kept by the caller between searches,
+  // so that each reads only the atoms added since the last; otherwise the
+  // chainer keeps its own.
+  explicit BackwardChainer(AtomSpace& space, ChainerOptions options = {},
+                           ImplicationIndex* index = nullptr);
 
   // Proves `target`: a ground atom such as (EvaluationLink (PredicateNode
   // "Reward")), which must be derived by a rule rather than looked up; or an
@@ -119,17 +124,6 @@ class BackwardChainer {
   // None when its evidence all had a condition that does not hold now.
   std::optional<std::size_t> implicationNode(Handle l);
   std::optional<std::size_t> applicableNode(Handle l);
-  // The implications to `consequent` whose antecedent is a SequentialAnd, by
-  // that sequence less one of its conditions: (the implication, the
-  // condition). Built once per search and consequent, so that finding the
-  // ExceptionRule's more specific implications costs a lookup, not a scan.
-  struct Specialisation {
-    Handle implication;
-    Handle extra;
-  };
-  using SpecialisationIndex =
-      std::unordered_map<std::vector<Handle>, std::vector<Specialisation>, HandleSequenceHash>;
-  const SpecialisationIndex& specialisations(Handle consequent);
   bool overBudget();
   void collectQuantified();
 
@@ -146,8 +140,9 @@ class BackwardChainer {
   std::vector<Handle> cuts_;  // goals on the path that cycles below the current goal cut
   std::unordered_map<Handle, std::size_t> axiom_nodes_;
   std::unordered_map<Handle, std::optional<std::size_t>> implication_nodes_;
-  std::unordered_map<Handle, SpecialisationIndex> specialisations_;  // by consequent
-  std::vector<Handle> quantified_facts_;                             // known atoms with variables
+  std::optional<ImplicationIndex> own_index_;
+  ImplicationIndex* index_;
+  std::vector<Handle> quantified_facts_;         // known atoms with variables
   std::vector<Handle> quantified_implications_;  // known implications with a variable consequent
   std::chrono::steady_clock::time_point deadline_;
   Handle action_predicate_;

@@ -1,0 +1,54 @@
+#pragma once
+// What a backward-chaining search looks up about the implications of an
+// AtomSpace, kept between searches: atoms are never removed from an
+// AtomSpace and never change their outgoing sets, so what was indexed stays
+// true and only atoms added since are read. Truth values are not indexed
+// (they change with every frame's evidence, and a search's Overlay changes
+// them again): a search filters what it finds here by its own.
+
+#include <cstddef>
+#include <unordered_map>
+#include <vector>
+
+#include "agent/atoms/AtomSpace.h"
+
+namespace fetchworld::agent::pln {
+
+class ImplicationIndex {
+ public:
+  struct Specialisation {
+    Handle implication;
+    Handle extra;  // the condition it has beyond the shorter sequence
+  };
+  using Specialisations =
+      std::unordered_map<std::vector<Handle>, std::vector<Specialisation>, HandleSequenceHash>;
+
+  explicit ImplicationIndex(const AtomSpace& space) : space_(space) {}
+
+  // The implications to `consequent` whose antecedent is a SequentialAnd of
+  // two or more conditions, by that sequence less one of them, in the order
+  // the implications were added: what the ExceptionRule looks up to find the
+  // implications more specific than one.
+  const Specialisations& specialisations(Handle consequent);
+
+  // The atoms with variables other than VariableNodes, in the order added:
+  // quantified facts, and implications whose consequent has variables.
+  const std::vector<Handle>& quantifiedFacts();
+  const std::vector<Handle>& quantifiedImplications();
+
+  const AtomSpace& space() const { return space_; }
+
+ private:
+  struct ByConsequent {
+    std::size_t read = 0;  // of the consequent's incoming set
+    Specialisations index;
+  };
+  void readQuantified();
+
+  const AtomSpace& space_;
+  std::unordered_map<Handle, ByConsequent> by_consequent_;
+  std::size_t with_variables_read_ = 0;
+  std::vector<Handle> quantified_facts_, quantified_implications_;
+};
+
+}  // namespace fetchworld::agent::pln
