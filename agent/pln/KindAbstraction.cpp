@@ -117,6 +117,7 @@ void KindAbstraction::update(AtomSpace& space) {
   // truth values are derived again (they change with every frame's evidence).
   if (scoped || instances != instances_) {
     instances_ = std::move(instances);
+    indexConsequents(space);
     implications_.clear();
     by_atom_.clear();
     for (Handle h : instances_) {
@@ -165,6 +166,24 @@ void KindAbstraction::update(AtomSpace& space) {
     }
   }
   applyFailures();
+}
+
+void KindAbstraction::indexConsequents(const AtomSpace& space) {
+  // Implications are learned, rarely unlearned: most often only the new ones are read.
+  const std::size_t still = static_cast<std::size_t>(std::count_if(
+      instances_.begin(), instances_.end(), [&](Handle h) { return indexed_.count(h) > 0; }));
+  if (still != indexed_.size()) {
+    indexed_.clear();
+    consequents_of_.clear();
+  }
+  for (Handle h : instances_) {
+    if (!indexed_.insert(h).second) continue;
+    const Handle consequent = space.outgoing(h, 1);
+    for (Handle node : nodesOf(space, h)) {
+      auto& mine = consequents_of_[node];
+      if (std::find(mine.begin(), mine.end(), consequent) == mine.end()) mine.push_back(consequent);
+    }
+  }
 }
 
 void KindAbstraction::applyFailures() {
@@ -264,15 +283,12 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
   std::unordered_map<Handle, std::vector<std::size_t>> here;  // instance node -> where in `at`
   for (std::size_t i = 0; i < at.size(); ++i) here[at[i].node].push_back(i);
   std::vector<std::vector<Handle>> leads_to(at.size());
-  for (Handle h : instances_) {
-    const Handle outcome = space.outgoing(h, 1);
-    if (std::find(outcomes.begin(), outcomes.end(), outcome) == outcomes.end()) continue;
-    for (Handle node : nodesOf(space, h)) {
-      const auto found = here.find(node);
-      if (found == here.end()) continue;
-      for (std::size_t i : found->second) {
-        auto& mine = leads_to[i];
-        if (std::find(mine.begin(), mine.end(), outcome) == mine.end()) mine.push_back(outcome);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const auto found = consequents_of_.find(at[i].node);
+    if (found == consequents_of_.end()) continue;
+    for (Handle consequent : found->second) {
+      if (std::find(outcomes.begin(), outcomes.end(), consequent) != outcomes.end()) {
+        leads_to[i].push_back(consequent);
       }
     }
   }

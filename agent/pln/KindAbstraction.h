@@ -135,6 +135,8 @@ class KindAbstraction {
   bool readScoped(AtomSpace& space, Handle scope, KindImplication& out) const;
   // The nodes in `link`, at any depth (an atom never changes: found once).
   const std::vector<Handle>& nodesOf(const AtomSpace& space, Handle link);
+  // consequents_of_ for the instance implications of the latest update.
+  void indexConsequents(const AtomSpace& space);
   // Its own failures into each kind-level implication's truth value.
   void applyFailures();
 
@@ -143,6 +145,9 @@ class KindAbstraction {
   std::unordered_map<Handle, Form> forms_;  // of instance implications, by implication
   std::vector<Handle> instances_;           // the instance implications of the latest update
   std::unordered_map<Handle, std::vector<Handle>> nodes_of_;  // nodesOf, by link
+  // By node, the consequents of the instance implications it is in (what it is known to lead to).
+  std::unordered_map<Handle, std::vector<Handle>> consequents_of_;
+  std::unordered_set<Handle> indexed_;  // the instance implications read into consequents_of_
   std::vector<KindImplication> implications_;
   std::unordered_map<Handle, std::size_t> by_atom_;       // kind-level atom -> index
   std::unordered_map<Handle, double> failures_;           // by kind-level atom, kept across updates
