@@ -77,6 +77,16 @@ Handle AtomSpace::addLink(AtomType type, std::vector<Handle> outgoing) {
   return h;
 }
 
+void AtomSpace::setTruthValue(Handle h, const TruthValue& tv) {
+  Atom& atom = atoms_.at(h.index());
+  if (atom.has_variables && !tv.isUnknown()) {
+    const auto at =
+        std::lower_bound(with_variables_valued_.begin(), with_variables_valued_.end(), h);
+    if (at == with_variables_valued_.end() || *at != h) with_variables_valued_.insert(at, h);
+  }
+  atom.tv = tv;
+}
+
 Handle AtomSpace::findNode(AtomType type, std::string_view name) const {
   auto it = nodes_.find(nodeKey(type, name));
   return it == nodes_.end() ? Handle() : it->second;

@@ -61,7 +61,7 @@ class AtomSpace {
   bool hasVariables(Handle h) const { return atoms_.at(h.index()).has_variables; }
 
   const TruthValue& truthValue(Handle h) const { return atoms_.at(h.index()).tv; }
-  void setTruthValue(Handle h, const TruthValue& tv) { atoms_.at(h.index()).tv = tv; }
+  void setTruthValue(Handle h, const TruthValue& tv);
   AttentionValue& attention(Handle h) { return atoms_.at(h.index()).av; }
 
   const std::vector<Handle>& ofType(AtomType type) const {
@@ -69,6 +69,9 @@ class AtomSpace {
   }
   // Atoms that contain a VariableNode (quantified knowledge), in insertion order.
   const std::vector<Handle>& withVariables() const { return with_variables_; }
+  // Those of them that were ever given a truth value (most never are: the
+  // forms of kind-level knowledge, say), in insertion order.
+  const std::vector<Handle>& withVariablesValued() const { return with_variables_valued_; }
   std::size_t size() const { return atoms_.size(); }
   // Every atom in insertion order; an atom's outgoing atoms come before it.
   std::vector<Handle> all() const;
@@ -101,6 +104,7 @@ class AtomSpace {
   std::unordered_map<LinkKey, Handle, LinkKeyHash> links_;
   std::vector<Handle> by_type_[kAtomTypeCount];
   std::vector<Handle> with_variables_;
+  std::vector<Handle> with_variables_valued_;  // sorted, as handles are made in order
 };
 
 }  // namespace fetchworld::agent

@@ -17,14 +17,18 @@ BackwardChainer::BackwardChainer(AtomSpace& space, ChainerOptions options, Impli
 }
 
 void BackwardChainer::collectQuantified() {
-  const auto known = [&](const std::vector<Handle>& all, std::vector<Handle>& out) {
-    out.clear();
-    for (Handle h : all) {
-      if (!tvOf(h).isUnknown()) out.push_back(h);
+  quantified_facts_.clear();
+  quantified_implications_.clear();
+  // (What holds now, the Overlay's facts, is ground: only the space's are quantified.)
+  for (Handle h : space_.withVariablesValued()) {
+    const AtomType type = space_.type(h);
+    if (type == AtomType::kVariableNode || tvOf(h).isUnknown()) continue;
+    if (isImplication(type) && space_.hasVariables(space_.outgoing(h, 1))) {
+      quantified_implications_.push_back(h);
+    } else if (!isImplication(type)) {
+      quantified_facts_.push_back(h);
     }
-  };
-  known(index_->quantifiedFacts(), quantified_facts_);
-  known(index_->quantifiedImplications(), quantified_implications_);
+  }
 }
 
 ProofTree BackwardChainer::prove(Handle target) {
@@ -346,8 +350,8 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     double bound;
   };
   std::vector<Option> options;
-  for (Handle l : std::vector<Handle>(space_.incoming(goal))) {
-    if (!isImplication(space_.type(l)) || space_.outgoing(l, 1) != goal) continue;
+  // (A copy: implicationNode reads the index, which may grow meanwhile.)
+  for (Handle l : std::vector<Handle>(index_->implicationsTo(goal))) {
     if (tvOf(l).isUnknown()) continue;
     // What needs the goal already (what an action leaves as it was) brings nothing about.
     const Handle antecedent = space_.outgoing(l, 0);

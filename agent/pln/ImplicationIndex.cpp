@@ -2,12 +2,13 @@
 
 namespace fetchworld::agent::pln {
 
-const ImplicationIndex::Specialisations& ImplicationIndex::specialisations(Handle consequent) {
+ImplicationIndex::ByConsequent& ImplicationIndex::read(Handle consequent) {
   ByConsequent& entry = by_consequent_[consequent];
   const auto& incoming = space_.incoming(consequent);
   for (; entry.read < incoming.size(); ++entry.read) {
     const Handle s = incoming[entry.read];
     if (!isImplication(space_.type(s)) || space_.outgoing(s, 1) != consequent) continue;
+    entry.to.push_back(s);
     const Handle sa = space_.outgoing(s, 0);
     if (space_.type(sa) != AtomType::kSequentialAndLink) continue;
     const auto& more = space_.outgoing(sa);
@@ -23,31 +24,7 @@ const ImplicationIndex::Specialisations& ImplicationIndex::specialisations(Handl
       if (list.empty() || list.back().implication != s) list.push_back({s, more[e]});
     }
   }
-  return entry.index;
-}
-
-void ImplicationIndex::readQuantified() {
-  const auto& all = space_.withVariables();
-  for (; with_variables_read_ < all.size(); ++with_variables_read_) {
-    const Handle h = all[with_variables_read_];
-    const AtomType type = space_.type(h);
-    if (type == AtomType::kVariableNode) continue;
-    if (!isImplication(type)) {
-      quantified_facts_.push_back(h);
-    } else if (space_.hasVariables(space_.outgoing(h, 1))) {
-      quantified_implications_.push_back(h);
-    }
-  }
-}
-
-const std::vector<Handle>& ImplicationIndex::quantifiedFacts() {
-  readQuantified();
-  return quantified_facts_;
-}
-
-const std::vector<Handle>& ImplicationIndex::quantifiedImplications() {
-  readQuantified();
-  return quantified_implications_;
+  return entry;
 }
 
 }  // namespace fetchworld::agent::pln

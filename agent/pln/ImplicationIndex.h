@@ -29,26 +29,24 @@ class ImplicationIndex {
   // two or more conditions, by that sequence less one of them, in the order
   // the implications were added: what the ExceptionRule looks up to find the
   // implications more specific than one.
-  const Specialisations& specialisations(Handle consequent);
+  const Specialisations& specialisations(Handle consequent) { return read(consequent).index; }
 
-  // The atoms with variables other than VariableNodes, in the order added:
-  // quantified facts, and implications whose consequent has variables.
-  const std::vector<Handle>& quantifiedFacts();
-  const std::vector<Handle>& quantifiedImplications();
+  // The implications whose consequent is `consequent`, in the order added.
+  const std::vector<Handle>& implicationsTo(Handle consequent) { return read(consequent).to; }
 
   const AtomSpace& space() const { return space_; }
 
  private:
   struct ByConsequent {
     std::size_t read = 0;  // of the consequent's incoming set
+    std::vector<Handle> to;
     Specialisations index;
   };
-  void readQuantified();
+  // The entry of `consequent`, with the atoms added since it was last read.
+  ByConsequent& read(Handle consequent);
 
   const AtomSpace& space_;
   std::unordered_map<Handle, ByConsequent> by_consequent_;
-  std::size_t with_variables_read_ = 0;
-  std::vector<Handle> quantified_facts_, quantified_implications_;
 };
 
 }  // namespace fetchworld::agent::pln
