@@ -12,7 +12,7 @@ std::string nodeKey(AtomType type, std::string_view name) {
 }
 }  // namespace
 
-std::size_t AtomSpace::LinkKeyHash::operator()(const LinkKey& k) const {
+std::size_t AtomSpace::LinkKeyHash::operator()(LinkKeyView k) const {
   std::size_t h = static_cast<std::size_t>(k.type) * 0x9e3779b97f4a7c15ull;
   for (Handle o : k.outgoing) h = (h ^ o.index()) * 0x100000001b3ull;
   return h;
@@ -46,7 +46,7 @@ void AtomSpace::canonicalize(AtomType type, std::vector<Handle>& outgoing) const
   }
 }
 
-bool AtomSpace::needsCanonical(AtomType type, const std::vector<Handle>& outgoing) const {
+bool AtomSpace::needsCanonical(AtomType type, std::span<const Handle> outgoing) const {
   return isUnordered(type) || (type == AtomType::kEvaluationLink && outgoing.size() == 2 &&
                                atoms_[outgoing[1].index()].type == AtomType::kListLink);
 }
@@ -92,17 +92,17 @@ Handle AtomSpace::findNode(AtomType type, std::string_view name) const {
   return it == nodes_.end() ? Handle() : it->second;
 }
 
-Handle AtomSpace::findLink(AtomType type, const std::vector<Handle>& outgoing) const {
+Handle AtomSpace::findLink(AtomType type, std::span<const Handle> outgoing) const {
   for (Handle o : outgoing) {
     if (!o.valid() || o.index() >= atoms_.size()) return Handle();
   }
   if (needsCanonical(type, outgoing)) {
-    std::vector<Handle> canonical = outgoing;
+    std::vector<Handle> canonical(outgoing.begin(), outgoing.end());
     canonicalize(type, canonical);
-    auto it = links_.find(LinkKey{type, std::move(canonical)});
+    auto it = links_.find(LinkKeyView(type, canonical));
     return it == links_.end() ? Handle() : it->second;
   }
-  auto it = links_.find(LinkKey{type, outgoing});
+  auto it = links_.find(LinkKeyView(type, outgoing));
   return it == links_.end() ? Handle() : it->second;
 }
 

@@ -5,9 +5,12 @@
 // A one-argument evaluation is stored without a ListLink around the argument. Atoms are never
 // removed during a run, so a Handle stays valid for the AtomSpace's lifetime.
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -49,7 +52,13 @@ class AtomSpace {
 
   // Lookups that never add; an invalid Handle when absent.
   Handle findNode(AtomType type, std::string_view name) const;
-  Handle findLink(AtomType type, const std::vector<Handle>& outgoing) const;
+  Handle findLink(AtomType type, std::span<const Handle> outgoing) const;
+  Handle findLink(AtomType type, const std::vector<Handle>& outgoing) const {
+    return findLink(type, std::span<const Handle>(outgoing));
+  }
+  Handle findLink(AtomType type, std::initializer_list<Handle> outgoing) const {
+    return findLink(type, std::span<const Handle>(outgoing.begin(), outgoing.size()));
+  }
 
   AtomType type(Handle h) const { return atoms_.at(h.index()).type; }
   bool isNode(Handle h) const { return agent::isNode(type(h)); }
@@ -79,7 +88,7 @@ class AtomSpace {
  private:
   // The one form a link is stored in (see the top of this file).
   void canonicalize(AtomType type, std::vector<Handle>& outgoing) const;
-  bool needsCanonical(AtomType type, const std::vector<Handle>& outgoing) const;
+  bool needsCanonical(AtomType type, std::span<const Handle> outgoing) const;
 
   struct Atom {
     AtomType type;
@@ -93,15 +102,29 @@ class AtomSpace {
   struct LinkKey {
     AtomType type;
     std::vector<Handle> outgoing;
-    bool operator==(const LinkKey&) const = default;
+  };
+  // A key looked up without copying its outgoing set (findLink is called often).
+  struct LinkKeyView {
+    AtomType type;
+    std::span<const Handle> outgoing;
+    LinkKeyView(AtomType t, std::span<const Handle> o) : type(t), outgoing(o) {}
+    LinkKeyView(const LinkKey& k) : type(k.type), outgoing(k.outgoing) {}  // NOLINT: implicit
   };
   struct LinkKeyHash {
-    std::size_t operator()(const LinkKey& k) const;
+    using is_transparent = void;
+    std::size_t operator()(LinkKeyView k) const;
+  };
+  struct LinkKeyEqual {
+    using is_transparent = void;
+    bool operator()(LinkKeyView a, LinkKeyView b) const {
+      return a.type == b.type &&
+             std::equal(a.outgoing.begin(), a.outgoing.end(), b.outgoing.begin(), b.outgoing.end());
+    }
   };
 
   std::deque<Atom> atoms_;  // a deque: references to atoms stay valid as atoms are added
   std::unordered_map<std::string, Handle> nodes_;  // key: type byte + name
-  std::unordered_map<LinkKey, Handle, LinkKeyHash> links_;
+  std::unordered_map<LinkKey, Handle, LinkKeyHash, LinkKeyEqual> links_;
   std::vector<Handle> by_type_[kAtomTypeCount];
   std::vector<Handle> with_variables_;
   std::vector<Handle> with_variables_valued_;  // sorted, as handles are made in order

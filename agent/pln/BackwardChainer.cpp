@@ -200,7 +200,7 @@ std::optional<std::size_t> BackwardChainer::applicableNode(Handle l) {
   const std::size_t general = axiomNode(l);
   const Handle antecedent = space_.outgoing(l, 0), consequent = space_.outgoing(l, 1);
   const AtomType type = space_.type(l);
-  std::vector<Handle> parts = {antecedent};
+  std::span<const Handle> parts(&antecedent, 1);
   if (space_.type(antecedent) == AtomType::kSequentialAndLink) parts = space_.outgoing(antecedent);
   const ImplicationIndex::Specialisations& index = index_->specialisations(consequent);
   const auto found = index.find(parts);

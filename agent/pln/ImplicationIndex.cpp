@@ -2,6 +2,12 @@
 
 namespace fetchworld::agent::pln {
 
+std::size_t ImplicationIndex::SequenceHash::operator()(std::span<const Handle> v) const noexcept {
+  std::size_t h = v.size();
+  for (Handle x : v) h = h * 0x9e3779b97f4a7c15ull + x.index();
+  return h;
+}
+
 ImplicationIndex::ByConsequent& ImplicationIndex::read(Handle consequent) {
   ByConsequent& entry = by_consequent_[consequent];
   const auto& incoming = space_.incoming(consequent);

@@ -6,7 +6,9 @@
 // (they change with every frame's evidence, and a search's Overlay changes
 // them again): a search filters what it finds here by its own.
 
+#include <algorithm>
 #include <cstddef>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -20,8 +22,19 @@ class ImplicationIndex {
     Handle implication;
     Handle extra;  // the condition it has beyond the shorter sequence
   };
-  using Specialisations =
-      std::unordered_map<std::vector<Handle>, std::vector<Specialisation>, HandleSequenceHash>;
+  // (Looked up by a span of the antecedent's outgoing set: no copy.)
+  struct SequenceHash {
+    using is_transparent = void;
+    std::size_t operator()(std::span<const Handle> v) const noexcept;
+  };
+  struct SequenceEqual {
+    using is_transparent = void;
+    bool operator()(std::span<const Handle> a, std::span<const Handle> b) const noexcept {
+      return std::equal(a.begin(), a.end(), b.begin(), b.end());
+    }
+  };
+  using Specialisations = std::unordered_map<std::vector<Handle>, std::vector<Specialisation>,
+                                             SequenceHash, SequenceEqual>;
 
   explicit ImplicationIndex(const AtomSpace& space) : space_(space) {}
 

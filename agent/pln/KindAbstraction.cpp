@@ -334,7 +334,10 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
     return known == 1;
   };
   std::size_t made = 0;
-  std::vector<Candidates> candidates;  // (one buffer for every implication)
+  // (Buffers for every implication.)
+  std::vector<Candidates> candidates;
+  std::vector<std::size_t> originals, chosen;
+  std::vector<Handle> key;
   for (const KindImplication& k : implications_) {
     if (k.tv.isUnknown()) continue;
     // Each variable's candidates, with how much of its kind theirs inherits.
@@ -342,14 +345,19 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
     for (auto& c : candidates) c.clear();
     bool none = false;
     for (std::size_t v = 0; v < k.variables.size() && !none; ++v) {
+      const Candidates& of_its_kind = candidatesOf(k.kinds[v]);
+      if (of_its_kind.empty()) {
+        none = true;
+        break;
+      }
       // The instances it came from that are at hand: the look of the thing meant.
-      std::vector<std::size_t> originals;
+      originals.clear();
       if (looks_alike && v < k.sources.size()) {
         for (Handle s : k.sources[v]) {
           if (auto h = here.find(s); h != here.end()) originals.push_back(h->second.front());
         }
       }
-      for (const auto& candidate : candidatesOf(k.kinds[v])) {
+      for (const auto& candidate : of_its_kind) {
         const std::size_t i =
             candidate.first;  // (no structured binding: clang 14 cannot capture one)
         const bool unlike =
@@ -362,23 +370,23 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
     }
     if (none) continue;
     // Distinct instances for distinct variables, as in the instances generalised.
-    std::vector<std::size_t> chosen;
+    chosen.clear();
     std::size_t bindings = 0;
     // (Recursive through `self`: no std::function to allocate per implication.)
     const auto bind = [&](const auto& self, std::size_t v, double w) -> void {
       if (bindings >= parameters_.max_bindings) return;
       if (v == k.variables.size()) {
         ++bindings;
-        std::vector<Handle> key = {k.atom};
+        key.assign(1, k.atom);
         for (std::size_t c : chosen) key.push_back(at[c].node);
         // The same binding gives the same atom: built once, not every planning.
-        auto [cached, fresh] = grounds_.try_emplace(std::move(key), Handle());
-        if (fresh) {
+        auto cached = grounds_.find(key);
+        if (cached == grounds_.end()) {
           Bindings values;
           for (std::size_t j = 0; j < chosen.size(); ++j) {
             values.emplace(k.variables[j], at[chosen[j]].node);
           }
-          cached->second = substitute(space, k.atom, values);
+          cached = grounds_.emplace(key, substitute(space, k.atom, values)).first;
         }
         const Handle ground = cached->second;
         // What is known of these instances themselves is not overridden.
