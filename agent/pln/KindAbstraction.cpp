@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -98,10 +99,16 @@ const std::vector<Handle>& KindAbstraction::nodesOf(const AtomSpace& space, Hand
 void KindAbstraction::update(AtomSpace& space) {
   // The instance implications: those with a truth value and no variable.
   // (formOf adds atoms of these types: only those there before are instances.)
+  // (An atom never gains or loses a variable: the ground ones are read once.)
+  constexpr AtomType kTypes[] = {AtomType::kPredictiveImplicationLink, AtomType::kImplicationLink};
   std::vector<Handle> instances;
-  for (AtomType type : {AtomType::kPredictiveImplicationLink, AtomType::kImplicationLink}) {
-    for (Handle h : space.ofType(type)) {
-      if (!space.truthValue(h).isUnknown() && !space.hasVariables(h)) instances.push_back(h);
+  for (std::size_t t = 0; t < std::size(kTypes); ++t) {
+    const auto& all = space.ofType(kTypes[t]);
+    for (; ground_read_[t] < all.size(); ++ground_read_[t]) {
+      if (!space.hasVariables(all[ground_read_[t]])) ground_[t].push_back(all[ground_read_[t]]);
+    }
+    for (Handle h : ground_[t]) {
+      if (!space.truthValue(h).isUnknown()) instances.push_back(h);
     }
   }
   const auto scoped = [&] {

@@ -76,6 +76,7 @@ struct KindImplication {
 class KindAbstraction {
  public:
   // `kinds`: the kind nodes' names (a node inheriting from one is an instance).
+  // One KindAbstraction serves one AtomSpace: what it derives is kept by Handle.
   explicit KindAbstraction(std::vector<std::string> kinds, AbstractionParameters parameters = {});
 
   // Re-derives the kind-level implications from the instance implications
@@ -144,6 +145,10 @@ class KindAbstraction {
   AbstractionParameters parameters_;
   std::unordered_map<Handle, Form> forms_;  // of instance implications, by implication
   std::vector<Handle> instances_;           // the instance implications of the latest update
+  // The implications without variables (PredictiveImplications, then
+  // Implications), and how far into each type's atoms they were read.
+  std::vector<Handle> ground_[2];
+  std::size_t ground_read_[2] = {0, 0};
   std::unordered_map<Handle, std::vector<Handle>> nodes_of_;  // nodesOf, by link
   // By node, the consequents of the instance implications it is in (what it is known to lead to).
   std::unordered_map<Handle, std::vector<Handle>> consequents_of_;
