@@ -384,6 +384,15 @@ std::size_t KindAbstraction::instantiate(AtomSpace& space, const std::vector<Han
       if (bindings >= parameters_.max_bindings) return;
       if (v == k.variables.size()) {
         ++bindings;
+        // Bound back to the instances of its one instance implication: that
+        // implication, known of these instances themselves (so not applied).
+        if (k.instances.size() == 1 && k.sources.size() == chosen.size() &&
+            std::equal(chosen.begin(), chosen.end(), k.sources.begin(),
+                       [&](std::size_t c, const std::vector<Handle>& s) {
+                         return s.size() == 1 && s.front() == at[c].node;
+                       })) {
+          return;
+        }
         key.assign(1, k.atom);
         for (std::size_t c : chosen) key.push_back(at[c].node);
         // The same binding gives the same atom: built once, not every planning.
