@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <span>
 #include <sstream>
+#include <vector>
 
 #include "agent/atoms/Atomese.h"
 
@@ -32,6 +34,38 @@ TEST_CASE("atoms are unique by type and name, or type and outgoing set") {
   CHECK(s.hasVariables(s.addLink(AtomType::kListLink, {s.addLink(AtomType::kListLink, {x})})));
   CHECK_THROWS_AS(s.addLink(AtomType::kConceptNode, {ball}), std::invalid_argument);
   CHECK_THROWS_AS(s.addLink(AtomType::kListLink, {Handle(999)}), std::invalid_argument);
+}
+
+TEST_CASE("a link is found by its outgoing set however it is given") {
+  AtomSpace s;
+  const Handle a = s.addNode(AtomType::kConceptNode, "a");
+  const Handle b = s.addNode(AtomType::kConceptNode, "b");
+  const Handle seq = s.addLink(AtomType::kSequentialAndLink, {a, b});
+  const Handle both = s.addLink(AtomType::kAndLink, {b, a});
+  const std::vector<Handle> ab = {a, b};
+  CHECK(s.findLink(AtomType::kSequentialAndLink, ab) == seq);
+  CHECK(s.findLink(AtomType::kSequentialAndLink, std::span<const Handle>(ab)) == seq);
+  CHECK(s.findLink(AtomType::kSequentialAndLink, {b, a}) == Handle());  // ordered
+  CHECK(s.findLink(AtomType::kAndLink, {a, b}) == both);                // unordered
+  CHECK(s.findLink(AtomType::kSequentialAndLink, {a}) == Handle());
+  CHECK(s.findLink(AtomType::kSequentialAndLink, {a, Handle(999)}) == Handle());
+}
+
+TEST_CASE("the atoms with variables ever given a truth value are listed in insertion order") {
+  AtomSpace s;
+  const Handle x = s.addNode(AtomType::kVariableNode, "$X");
+  const Handle p = s.addNode(AtomType::kPredicateNode, "p");
+  const Handle px = s.addLink(AtomType::kEvaluationLink, {p, x});
+  const Handle lx = s.addLink(AtomType::kListLink, {x});
+  const Handle ground = s.addLink(AtomType::kEvaluationLink, {p, p});
+  CHECK(s.withVariablesValued().empty());
+  s.setTruthValue(lx, {1.0, 0.9});
+  s.setTruthValue(ground, {1.0, 0.9});  // (no variable: not listed)
+  s.setTruthValue(px, TruthValue::unknown());
+  CHECK(s.withVariablesValued() == std::vector<Handle>{lx});
+  s.setTruthValue(px, {0.5, 0.5});
+  s.setTruthValue(lx, {0.2, 0.5});  // (listed once)
+  CHECK(s.withVariablesValued() == std::vector<Handle>{px, lx});
 }
 
 TEST_CASE("Atomese text in OpenCog's form is read and written") {
