@@ -350,8 +350,10 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     double bound;
   };
   std::vector<Option> options;
-  // (A copy: implicationNode reads the index, which may grow meanwhile.)
-  for (Handle l : std::vector<Handle>(index_->implicationsTo(goal))) {
+  // (By position, not iterator: implicationNode reads the index, which may grow meanwhile.)
+  const std::vector<Handle>& implications = index_->implicationsTo(goal);
+  for (std::size_t i = 0, n = implications.size(); i < n; ++i) {
+    const Handle l = implications[i];
     if (tvOf(l).isUnknown()) continue;
     // What needs the goal already (what an action leaves as it was) brings nothing about.
     const Handle antecedent = space_.outgoing(l, 0);

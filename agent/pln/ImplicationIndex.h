@@ -45,6 +45,7 @@ class ImplicationIndex {
   const Specialisations& specialisations(Handle consequent) { return read(consequent).index; }
 
   // The implications whose consequent is `consequent`, in the order added.
+  // (The vector stays the same object as the index grows; its elements may move.)
   const std::vector<Handle>& implicationsTo(Handle consequent) { return read(consequent).to; }
 
   const AtomSpace& space() const { return space_; }
