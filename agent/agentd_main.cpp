@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
         mind.load(vm["load"].as<std::string>());
       } catch (const std::runtime_error& e) {
         FW_LOG(kError, "agentd") << "--load: " << e.what();
-        return kExitUsage;  // a bad input file, as the README promises
+        return kExitUsage;  // a bad input file, as docs/executables.md promises
       }
     }
     Client client;

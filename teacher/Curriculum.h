@@ -4,7 +4,7 @@
 // Reward, as section 6.1 of the paper writes them), how each episode is set
 // up (throws, placements, hiding, the teacher's place, spoken cues), when a
 // stage ends (after N episodes, or sooner when its own criterion is met), the
-// episode timeout and the success criterion. README "The teaching language"
+// episode timeout and the success criterion. docs/teaching-language.md
 // documents the file.
 
 #include <cstdint>

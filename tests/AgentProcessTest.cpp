@@ -1,5 +1,5 @@
 // agentd as a process: how it ends on bad input files and when the world goes
-// away (the exit codes the README promises: 1 failure, 2 bad usage or input).
+// away (the exit codes docs/executables.md promises: 1 failure, 2 bad usage or input).
 #include <catch2/catch.hpp>
 
 #include <chrono>

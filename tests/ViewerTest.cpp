@@ -377,7 +377,7 @@ TEST_CASE("the page draws the world in a real browser, and its reward button rea
   CHECK(browser.evaluate("document.getElementById('proof').textContent")
             .get<std::string>()
             .find("KindInstantiationRule") != std::string::npos);
-  // The page as a person sees it now (the README's picture is one of these).
+  // The page as a person sees it now (docs/viewer.md's picture is one of these).
   std::ofstream(std::string(FETCHWORLD_BUILD_DIR) + "/viewer-screenshot.png", std::ios::binary)
       << browser.screenshot();
   CHECK(server.stop() == 0);

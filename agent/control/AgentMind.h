@@ -219,7 +219,7 @@ class AgentMind {
   // The facts of the last planning that the agent does not learn to bring
   // about (of context predicates that are none of the miner's targets: the
   // words heard, and the try running, if one is: leaving it out was measured
-  // and not kept, see README), sorted.
+  // and not kept, see CHANGELOG.md), sorted.
   std::vector<Handle> givenFacts() const;
   std::optional<VariationExpectation> expecting_variation_;
   // Each (implication, when). They stand in, for disappointment_memory

@@ -1,6 +1,6 @@
 """Tests proto/python/fetchworld_client.py against the real simserver process:
 the handshake, lockstep steps, replies and rejections, a bad frame, and the
-random agent of the README. Run by ctest with Debian's python3:
+random agent of docs/protocol.md. Run by ctest with Debian's python3:
     test_client.py SIMSERVER PYTHONPATH...
 """
 import os
