@@ -1,6 +1,7 @@
 # The agent's mind, one library per layer, each depending only downward:
-# atoms; pln and events over atoms; perception over events; mining over
-# events and pln; control over all of them.
+# atoms; pln and events over atoms; perception over events; actions (the
+# body's vocabulary) over perception; mining over events and pln; control
+# over all of them.
 function(fetchworld_agent_layer name)
   cmake_parse_arguments(PARSE_ARGV 1 LAYER "" "" "SOURCES;DEPENDS")
   add_library(fetchworld_agent_${name} STATIC ${LAYER_SOURCES})
@@ -21,14 +22,20 @@ fetchworld_agent_layer(events
   DEPENDS fetchworld_agent_atoms)
 fetchworld_agent_layer(perception
   SOURCES perception/Prototypes.cpp perception/ObjectRecognizer.cpp
-          perception/PerceptualPredicates.cpp perception/ObjectSearch.cpp
+          perception/PerceptualPredicates.cpp perception/ObjectSearch.cpp perception/Attention.cpp
   DEPENDS fetchworld_agent_events)
+fetchworld_agent_layer(actions
+  SOURCES actions/ActionVocabulary.cpp actions/ActionCommand.cpp actions/Intent.cpp
+  DEPENDS fetchworld_agent_perception)
 fetchworld_agent_layer(mining
   SOURCES mining/MinerOptions.cpp mining/SchematicMiner.cpp
   DEPENDS fetchworld_agent_events fetchworld_agent_pln)
 fetchworld_agent_layer(control
-  SOURCES control/AgentConfig.cpp control/ActionCommand.cpp control/AgentMind.cpp control/TryCounts.cpp control/PlanVariation.cpp
-  DEPENDS fetchworld_agent_perception fetchworld_agent_mining)
+  SOURCES control/AgentConfig.cpp control/Present.cpp control/Expectations.cpp
+          control/PlanVariation.cpp control/Variations.cpp control/Planner.cpp
+          control/TryCounts.cpp control/Explorer.cpp control/StepExecutor.cpp
+          control/AgentMind.cpp control/MindReport.cpp
+  DEPENDS fetchworld_agent_actions fetchworld_agent_mining)
 
 # Baseline learners for comparisons, over the same perception and actions.
 fetchworld_agent_layer(baselines

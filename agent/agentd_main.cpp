@@ -13,6 +13,7 @@
 
 #include "agent/atoms/Atomese.h"
 #include "agent/control/AgentMind.h"
+#include "agent/control/MindReport.h"
 #include "common/AgentLoop.h"
 #include "common/Client.h"
 #include "common/CommandLine.h"
@@ -58,7 +59,7 @@ class MindPublisher {
     if (since < 1.0 / rate_ && !(changed && since >= 0.1)) return;
     wire::Envelope envelope;
     envelope.set_protocol_major(kProtocolMajor);
-    *envelope.mutable_mind() = mind.publicMind();
+    *envelope.mutable_mind() = agent::publicMind(mind);
     if (!recent_ms_.empty()) {
       std::vector<double> sorted = recent_ms_;
       std::sort(sorted.begin(), sorted.end());
@@ -85,7 +86,7 @@ class MindPublisher {
 void writeExplanation(const agent::AgentMind& mind, const std::string& path) {
   std::ofstream text(path);
   std::ofstream dot(path + ".dot");
-  mind.explain(text, &dot);
+  agent::explain(mind, text, &dot);
 }
 }  // namespace
 
@@ -106,11 +107,27 @@ int main(int argc, char** argv) {
   add("mind-rate", po::value<double>()->default_value(2),
       "times a wall second, at most, that the agent publishes its plan and beliefs to observers "
       "(wire::Mind; at once when the plan changes); 0 publishes nothing");
+  add("print-config", po::bool_switch(),
+      "print every value of the configuration in force, with where it comes from, and exit");
   po::variables_map vm;
   if (auto exit = parseCommandLine(argc, argv, "agentd",
                                    "The learning agent: perception, mining, PLN, schema execution.",
                                    options, vm)) {
     return *exit;
+  }
+  if (vm["print-config"].as<bool>()) {
+    try {
+      agent::AgentConfig::load(vm["config"].as<std::string>()).print(std::cout);
+      return kExitOk;
+    } catch (const ConfigError& e) {
+      FW_LOG(kError, "agentd") << e.what();
+      return kExitUsage;
+    }
+  }
+  const double mind_rate = vm["mind-rate"].as<double>();
+  if (!(mind_rate >= 0 && mind_rate <= 1000)) {
+    FW_LOG(kError, "agentd") << "--mind-rate must be from 0 to 1000, not " << mind_rate;
+    return kExitUsage;
   }
   const auto port = serverPort(vm, "agentd");
   if (!port) return kExitUsage;
@@ -137,11 +154,6 @@ int main(int argc, char** argv) {
     const wire::Welcome welcome = client.hello(wire::ROLE_AGENT, "agentd");
     FW_LOG(kInfo, "agentd") << "controlling '" << welcome.avatar() << "' in world '"
                             << welcome.world().name() << "'";
-    const double mind_rate = vm["mind-rate"].as<double>();
-    if (!(mind_rate >= 0 && mind_rate <= 1000)) {
-      FW_LOG(kError, "agentd") << "--mind-rate must be from 0 to 1000, not " << mind_rate;
-      return kExitUsage;
-    }
     MindPublisher publisher(mind_rate);
     auto last_save = Clock::now();
     std::optional<agent::Intent> intent;  // the decision of the latest percept

@@ -15,6 +15,7 @@
 #include "TestWorlds.h"
 #include "WordedCases.h"
 #include "agent/control/AgentMind.h"
+#include "agent/control/MindReport.h"
 #include "common/WireGeometry.h"
 #include "simserver/PerceptBuilder.h"
 #include "simserver/WireConversion.h"
@@ -28,7 +29,7 @@ namespace {
 // The plan AgentMind adopts from `knowledge` on one empty percept.
 pln::Schema planFrom(const std::string& knowledge) {
   AgentConfig config = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
-  config.weak_plan_chance = 0;  // no exploring on weak plans here
+  config.planning.weak_plan_chance = 0;  // no exploring on weak plans here
   AgentMind mind(config, 1);
   const std::string kb = "/tmp/fetchworld-planning-" + std::to_string(getpid()) + ".scm";
   std::ofstream(kb) << knowledge;
@@ -105,11 +106,11 @@ std::vector<Sent> act(sim::World& world, AgentMind& mind, int frames,
 // The configured agent with only the actions of these commands.
 AgentConfig withCommands(const std::vector<std::string>& commands) {
   AgentConfig config = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
-  std::erase_if(config.actions, [&](const ActionDefinition& a) {
+  std::erase_if(config.actions.all(), [&](const ActionDefinition& a) {
     return std::find(commands.begin(), commands.end(), a.command) == commands.end();
   });
-  REQUIRE(config.actions.size() == commands.size());
-  config.salience = 0;
+  REQUIRE(config.actions.all().size() == commands.size());
+  config.exploration.salience = 0;
   return config;
 }
 
@@ -128,8 +129,8 @@ TEST_CASE("a plan's step near its object but out of reach goes to the object fir
   // The ball 1.1 m ahead: near (1.2 m) but beyond the dog's reach (0.8 m).
   sim::World world(test::roomWith(test::kBallAt(1.1, 0, 0.1)), 1);
   AgentConfig config = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
-  config.weak_plan_chance = 0;
-  config.action_period = 1000;  // no exploring: only the plan acts
+  config.planning.weak_plan_chance = 0;
+  config.exploration.action_period = 1000;  // no exploring: only the plan acts
   AgentMind mind(config, 1);
   const std::string kb = "/tmp/fetchworld-reach-" + std::to_string(getpid()) + ".scm";
   std::ofstream(kb) << R"((PredictiveImplicationLink (stv 0.95 0.9)
@@ -254,8 +255,8 @@ Adopted firstPlanAfterHearing(const std::string& knowledge, const std::string& w
                                          "two-words.json"),
                    1);
   AgentConfig config = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
-  config.weak_plan_chance = 1;  // the weak plan's variation at the first action slot
-  config.variation_chance = 1;
+  config.planning.weak_plan_chance = 1;  // the weak plan's variation at the first action slot
+  config.variation.chance = 1;
   AgentMind mind(config, 1);
   const std::string kb = "/tmp/fetchworld-analogy-" + std::to_string(getpid()) + ".scm";
   std::ofstream(kb) << knowledge << bodyKnowledge();
@@ -277,7 +278,7 @@ Adopted firstPlanAfterHearing(const std::string& knowledge, const std::string& w
     (void)mind.onPercept(p);
   }
   std::ostringstream explanation;
-  mind.explain(explanation);
+  explain(mind, explanation);
   return {mind.lastPlan(), explanation.str()};
 }
 

@@ -160,7 +160,7 @@ TEST_CASE("a crate walked up to is not seen to move as more of it comes into vie
   }
   CHECK(frames_seen > 20);
   CHECK((world.objectState(crate).position - at).norm() < 0.01);  // it did not move
-  CHECK(fastest < 0.3);  // the agent's "moving" (AgentMind's kMovingSpeed)
+  CHECK(fastest < 0.3);  // the agent's "moving" (perception/Attention's kMovingSpeed)
 }
 
 TEST_CASE("an object out of sight for a while keeps its identity") {

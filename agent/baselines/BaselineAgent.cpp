@@ -1,8 +1,8 @@
 #include "agent/baselines/BaselineAgent.h"
 
+#include "agent/actions/ActionCommand.h"
 #include "agent/baselines/QLearner.h"
 #include "agent/baselines/RandomLearner.h"
-#include "agent/control/ActionCommand.h"
 #include "common/Commands.h"
 #include "common/Log.h"
 
@@ -28,7 +28,7 @@ BaselineAgent::BaselineAgent(BaselineConfig config, std::uint64_t seed)
 
 std::vector<BaselineAgent::Choice> BaselineAgent::applicable() const {
   std::vector<Choice> out;
-  for (const auto& action : config_.agent.actions) {
+  for (const auto& action : config_.agent.actions.all()) {
     switch (action.argument) {
       case ActionDefinition::Argument::kNone:
         out.push_back({action.name, &action, nullptr});

@@ -1,25 +1,98 @@
 #include "agent/control/AgentConfig.h"
 
-#include "common/Commands.h"
+#include <limits>
+#include <ostream>
+#include <variant>
+
 #include "common/ConfigReader.h"
 
 namespace fetchworld::agent {
 namespace {
-// The server's commands an agent can send from a perceived object or at random.
-std::vector<std::string> agentCommands() {
-  std::vector<std::string> out;
-  for (const auto& c : commandTable()) {
-    if (!c.teacher_only && makeCommand(c, Eigen::Vector3d::Zero(), 0)) out.emplace_back(c.name);
-  }
-  return out;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One value of a section: where it lives, and what it must be. Reading and
+// printing go through the same table, so that a key is named once.
+struct Field {
+  const char* key;
+  std::variant<double*, bool*, std::size_t*> value;
+  double low = -kInf, high = kInf;  // a number's range (a whole number's, for counts)
+  bool open_low = false;            // the low end excluded
+  const char* expected = "";        // the error when out of range (counts: ConfigReader's)
+};
+
+struct Section {
+  const char* name;
+  std::vector<Field> fields;
+};
+
+std::vector<Section> sections(AgentConfig& c) {
+  auto& p = c.planning;
+  auto& v = c.variation;
+  auto& x = c.expectation;
+  auto& e = c.exploration;
+  const char* kProbability = "expected a probability, from 0 to 1";
+  return {
+      {"planning",
+       {{"period", &p.period},
+        {"min_strength", &p.min_strength},
+        {"weigh_evidence", &p.weigh_evidence},
+        {"weak_premise", &p.weak_premise, 0, 1, false, "expected a strength, from 0 to 1"},
+        {"evidence_prior", &p.evidence_prior, 0, kInf, false, "expected a number of at least 0"},
+        {"max_steps", &p.max_steps, 1, 100000000},
+        {"avoid_paths", &p.avoid_paths, 0, 100},
+        {"instant_memory", &p.instant_memory, 0, kInf, false, "expected seconds, at least 0"},
+        {"weak_plan_chance", &p.weak_plan_chance, 0, 1, false, kProbability}}},
+      {"variation",
+       {{"chance", &v.chance, 0, 1, false, kProbability},
+        {"tries", &v.tries, 0, 1000},
+        {"proofs", &v.proofs, 0, 1000},
+        {"unplannable_wait", &v.unplannable_wait, 0, kInf, false, "expected seconds, at least 0"}}},
+      {"expectation",
+       {{"goal_wait", &x.goal_wait},
+        {"disappointment_memory", &x.disappointment_memory},
+        {"failure_memory", &x.failure_memory}}},
+      {"exploration",
+       {{"action_period", &e.action_period},
+        {"salience", &e.salience},
+        {"salience_memory", &e.salience_memory, 0, kInf, true, "expected seconds, more than 0"},
+        {"novelty", &e.novelty, 0, 4, false, "expected a number from 0 to 4"}}},
+      {"execution", {{"remedy_chance", &c.execution.remedy_chance, 0, 1, false, kProbability}}},
+  };
 }
+
+void read(const ConfigReader& r, const Field& f) {
+  if (auto* d = std::get_if<double*>(&f.value)) {
+    const double value = r.number(f.key, **d);
+    const bool low_ok = f.open_low ? value > f.low : value >= f.low;
+    if (!(low_ok && value <= f.high)) r.fail(f.key, f.expected);
+    **d = value;
+  } else if (auto* b = std::get_if<bool*>(&f.value)) {
+    **b = r.boolean(f.key, **b);
+  } else {
+    std::size_t* n = std::get<std::size_t*>(f.value);
+    *n = static_cast<std::size_t>(r.whole(f.key, static_cast<std::int64_t>(*n),
+                                          static_cast<std::int64_t>(f.low),
+                                          static_cast<std::int64_t>(f.high)));
+  }
+}
+
+std::string text(const Field& f) {
+  if (auto* d = std::get_if<double*>(&f.value)) return nlohmann::json(**d).dump();
+  if (auto* b = std::get_if<bool*>(&f.value)) return **b ? "true" : "false";
+  return std::to_string(*std::get<std::size_t*>(f.value));
+}
+
 }  // namespace
 
 AgentConfig AgentConfig::load(const std::string& path) {
   const nlohmann::json doc = ConfigReader::parseObject(ConfigReader::readFile(path), path);
   const ConfigReader r(doc, path);
-  r.allowOnly({"comment", "prototypes", "predicates", "miner", "axioms", "goal", "avoid", "actions",
-               "planning", "exploration", "save_period"});
+  AgentConfig c;
+  std::vector<std::string> known = {"comment", "prototypes", "predicates", "miner",      "axioms",
+                                    "goal",    "avoid",      "actions",    "save_period"};
+  for (const Section& s : sections(c)) known.emplace_back(s.name);
+  r.allowOnly(known);
   const std::string dir = path.find('/') == std::string::npos
                               ? std::string(".")
                               : path.substr(0, path.find_last_of('/'));
@@ -27,71 +100,53 @@ AgentConfig AgentConfig::load(const std::string& path) {
     const std::string f = r.string(key);
     return f.empty() || f[0] == '/' ? f : dir + "/" + f;
   };
-  AgentConfig c;
+  c.source = path;
   c.prototypes = PrototypeSet::load(file("prototypes"));
   c.predicates = PredicateSet::load(file("predicates"));
   c.miner = MinerOptions::load(file("miner"));
   c.axioms_path = file("axioms");
-  c.goal = r.string("goal", c.goal);
+  c.goal = r.string("goal");
   c.avoid = r.string("avoid", c.avoid);
-  for (const ConfigReader& a : r.array("actions")) {
-    a.allowOnly({"name", "command", "argument"});
-    ActionDefinition d;
-    d.name = a.string("name");
-    d.command = a.choice("command", agentCommands());
-    const std::string arg = a.choice("argument", {"none", "object", "held"});
-    d.argument = arg == "object" ? ActionDefinition::Argument::kObject
-                 : arg == "held" ? ActionDefinition::Argument::kHeld
-                                 : ActionDefinition::Argument::kNone;
-    c.actions.push_back(std::move(d));
-  }
-  if (c.actions.empty()) r.fail("actions", "expected at least one action");
-  if (auto p = r.optionalChild("planning")) {
-    p->allowOnly({"period", "min_strength", "evidence_prior", "max_steps", "failure_memory",
-                  "disappointment_memory", "goal_wait", "avoid_paths", "instant_memory",
-                  "weak_premise", "weigh_evidence"});
-    c.plan_period = p->number("period", c.plan_period);
-    c.min_strength = p->number("min_strength", c.min_strength);
-    c.weigh_evidence = p->boolean("weigh_evidence", c.weigh_evidence);
-    c.weak_premise = p->number("weak_premise", c.weak_premise);
-    if (!(c.weak_premise >= 0 && c.weak_premise <= 1)) {
-      p->fail("weak_premise", "expected a strength, from 0 to 1");
+  c.actions = ActionVocabulary::load(r, "actions");
+  for (const Section& s : sections(c)) {
+    const auto section = r.optionalChild(s.name);
+    if (!section) continue;
+    std::vector<std::string> keys;
+    for (const Field& f : s.fields) keys.emplace_back(f.key);
+    section->allowOnly(keys);
+    for (const Field& f : s.fields) {
+      read(*section, f);
+      if (section->has(f.key)) c.stated.push_back(std::string(s.name) + "." + f.key);
     }
-    c.evidence_prior = p->number("evidence_prior", c.evidence_prior);
-    if (c.evidence_prior < 0) p->fail("evidence_prior", "expected a number of at least 0");
-    c.max_steps = static_cast<std::size_t>(
-        p->whole("max_steps", static_cast<std::int64_t>(c.max_steps), 1, 100000000));
-    c.failure_memory = p->number("failure_memory", c.failure_memory);
-    c.disappointment_memory = p->number("disappointment_memory", c.disappointment_memory);
-    c.goal_wait = p->number("goal_wait", c.goal_wait);
-    c.instant_memory = p->number("instant_memory", c.instant_memory);
-    if (!(c.instant_memory >= 0)) p->fail("instant_memory", "expected seconds, at least 0");
-    c.avoid_paths = static_cast<std::size_t>(
-        p->whole("avoid_paths", static_cast<std::int64_t>(c.avoid_paths), 0, 100));
-  }
-  if (auto e = r.optionalChild("exploration")) {
-    e->allowOnly({"action_period", "salience", "salience_memory", "weak_plan_chance",
-                  "variation_chance", "variation_tries", "novelty", "remedy_chance"});
-    c.action_period = e->number("action_period", c.action_period);
-    c.salience = e->number("salience", c.salience);
-    c.salience_memory = e->number("salience_memory", c.salience_memory);
-    if (!(c.salience_memory > 0)) e->fail("salience_memory", "expected seconds, more than 0");
-    c.weak_plan_chance = e->number("weak_plan_chance", c.weak_plan_chance);
-    if (c.weak_plan_chance < 0 || c.weak_plan_chance > 1)
-      e->fail("weak_plan_chance", "expected a probability, from 0 to 1");
-    c.variation_chance = e->number("variation_chance", c.variation_chance);
-    if (!(c.variation_chance >= 0 && c.variation_chance <= 1))
-      e->fail("variation_chance", "expected a probability, from 0 to 1");
-    c.variation_tries = static_cast<std::size_t>(
-        e->whole("variation_tries", static_cast<std::int64_t>(c.variation_tries), 0, 1000));
-    c.novelty = e->number("novelty", c.novelty);
-    if (!(c.novelty >= 0 && c.novelty <= 4)) e->fail("novelty", "expected a number from 0 to 4");
-    c.remedy_chance = e->number("remedy_chance", c.remedy_chance);
-    if (!(c.remedy_chance >= 0 && c.remedy_chance <= 1))
-      e->fail("remedy_chance", "expected a probability, from 0 to 1");
   }
   c.save_period = r.number("save_period", c.save_period);
+  if (r.has("save_period")) c.stated.emplace_back("save_period");
   return c;
+}
+
+void AgentConfig::print(std::ostream& out) const {
+  const auto from = [&](const std::string& key) {
+    return std::find(stated.begin(), stated.end(), key) != stated.end()
+               ? source
+               : std::string("default, agent/control/AgentConfig.h");
+  };
+  out << "goal = " << goal << "  (" << source << ")\n";
+  out << "avoid = " << (avoid.empty() ? "(nothing)" : avoid) << "  ("
+      << (avoid.empty() ? "default" : source) << ")\n";
+  out << "actions =";
+  for (const auto& a : actions.all()) out << " " << a.name << " (" << a.command << ")";
+  out << "  (" << source << ")\n";
+  out << "prototypes, predicates, miner, axioms: files named by " << source
+      << " (the miner's defaults: agent/mining/MinerOptions.h)\n";
+  AgentConfig copy = *this;
+  for (const Section& s : sections(copy)) {
+    for (const Field& f : s.fields) {
+      const std::string key = std::string(s.name) + "." + f.key;
+      out << key << " = " << text(f) << "  (" << from(key) << ")\n";
+    }
+  }
+  out << "save_period = " << nlohmann::json(save_period).dump() << "  (" << from("save_period")
+      << ")\n";
 }
 
 }  // namespace fetchworld::agent

@@ -1,25 +1,76 @@
 #pragma once
 // The agent daemon's configuration (agent/data/agent.json): its data files,
-// the actions it may take and how they map onto the world server's commands,
-// and the planning and exploration settings. The defaults below are the
-// tuned values, and the only place they are written: a configuration file
+// the actions it may take, the goal, and one section for each part of the
+// mind, which reads only its own (the JSON sections mirror these structs).
+// The defaults below are the tuned values, and the only place they are
+// written (the chainer's own from pln::ChainerOptions): a configuration file
 // names only what it changes.
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
+#include "agent/actions/ActionVocabulary.h"
 #include "agent/mining/MinerOptions.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "agent/perception/Prototypes.h"
+#include "agent/pln/BackwardChainer.h"
 
 namespace fetchworld::agent {
 
-struct ActionDefinition {
-  enum class Argument { kNone, kObject, kHeld };
-  std::string name;  // as the agent reasons with it: (GroundedSchemaNode name)
-  std::string
-      command;  // the server command (common/Commands.h) that takes at most a point or a number
-  Argument argument = Argument::kNone;
+// "planning": Planner.
+struct PlanningOptions {
+  double period = 0.5;        // simulated seconds between planning attempts
+  double min_strength = 0.2;  // a plan is followed when its goal strength reaches this
+  // ...that strength weighed by its evidence, s n / (n + evidence_prior), so
+  // that a plan on a single case is a weak plan (see Planner::plan).
+  bool weigh_evidence = true;
+  double weak_premise = 0.1;  // ...unless it rests on a premise this weak (see restsOnDefault)
+  // Imagined failures when proofs are compared.
+  double evidence_prior = pln::ChainerOptions{}.evidence_prior;
+  std::size_t max_steps = pln::ChainerOptions{}.max_steps;  // chainer budget
+  std::size_t avoid_paths = 3;  // ways to what is to be avoided looked for, each planning
+  double instant_memory =
+      3.0;  // seconds a heard word (an instant of a context predicate) is a fact
+  double weak_plan_chance = 0.3;  // chance, per exploratory action, to follow a weak plan instead
+};
+
+// "variation": Variations, knowledge varied or carried by an analogy.
+struct VariationOptions {
+  // The chance to follow a variation instead of a weak plan: knowledge learned
+  // under other words, carried by an analogy (pln/Analogy.h), or, when the weak
+  // plan's implication has disappointed, it with another object in one's place
+  // (PlanVariation).
+  double chance = 0.5;
+  std::size_t tries = 2;   // times each variation is tried, at most
+  std::size_t proofs = 4;  // variations proved per planning, at most: the rest wait for the next
+  // Seconds a variation that could not be planned waits before it is proved again.
+  double unplannable_wait = 10.0;
+};
+
+// "expectation": Expectations, what plans promised and what failed.
+struct ExpectationOptions {
+  double goal_wait = 3.0;  // seconds after a plan's last step within which the goal must come
+  double disappointment_memory = 20.0;  // seconds a plan that did not bring the goal counts against
+  double failure_memory = 10.0;  // seconds an action that failed in a plan is left out of plans
+};
+
+// "exploration": Explorer.
+struct ExplorationOptions {
+  double action_period = 1.0;   // seconds between exploratory actions
+  double salience = 0.6;        // chance to aim at the object that moved last
+  double salience_memory = 30;  // seconds after it moved or spoke that it holds attention
+  // An exploratory action's object, when not the salient one, is drawn with
+  // weight (1 + its tries in the present context)^-novelty (0: uniformly).
+  double novelty = 0.0;
+};
+
+// "execution": StepExecutor.
+struct ExecutionOptions {
+  // Chance that an exploratory try the world refused for want of a remedy it
+  // names (out of reach: a goto to the object; hands full: a drop) is taken
+  // again after the remedy.
+  double remedy_chance = 1.0;
 };
 
 struct AgentConfig {
@@ -27,45 +78,25 @@ struct AgentConfig {
   PredicateSet predicates;
   MinerOptions miner;
   std::string axioms_path;  // Atomese loaded at start: the action semantics
-  std::string goal = "(EvaluationLink (PredicateNode \"Reward\"))";
+  std::string goal;         // Atomese: what the agent acts for (required)
   // What to keep from happening (Atomese; empty: nothing): the first action of
   // each of the likeliest ways to it is left out of plans and exploration.
   std::string avoid;
-  std::size_t avoid_paths = 3;  // ways to it looked for, each planning
-  std::vector<ActionDefinition> actions;
-  double plan_period = 0.5;   // simulated seconds between planning attempts
-  double min_strength = 0.2;  // a plan is followed when its goal strength reaches this
-  // ...that strength weighed by its evidence, s n / (n + evidence_prior), so
-  // that a plan on a single case is a weak plan (see AgentMind::planIfDue).
-  bool weigh_evidence = true;
-  double weak_premise = 0.1;      // ...unless it rests on a premise this weak (see restsOnDefault)
-  double evidence_prior = 4.0;    // imagined failures when proofs are compared (ChainerOptions)
-  std::size_t max_steps = 20000;  // chainer budget
-  double failure_memory = 10.0;   // seconds an action that failed in a plan is left out of plans
-  double disappointment_memory = 20.0;  // seconds a plan that did not bring the goal counts against
-  double instant_memory =
-      3.0;                     // seconds a heard word (an instant of a context predicate) is a fact
-  double goal_wait = 3.0;      // seconds after a plan's last step within which the goal must come
-  double action_period = 1.0;  // seconds between exploratory actions
-  double salience = 0.6;       // chance to aim at the object that moved last
-  double salience_memory = 30;    // seconds after it moved or spoke that it holds attention
-  double weak_plan_chance = 0.3;  // chance, per exploratory action, to follow a weak plan instead
-  // ...and the chance to follow a variation instead: knowledge learned under
-  // other words, carried by an analogy (pln/Analogy.h), or, when the weak plan's
-  // implication has disappointed, it with another object in one's place (PlanVariation).
-  double variation_chance = 0.5;
-  std::size_t variation_tries = 2;  // times each variation is tried, at most
-  // An exploratory action's object, when not the salient one, is drawn with
-  // weight (1 + its tries in the present context)^-novelty (0: uniformly).
-  double novelty = 0.0;
-  // Chance that an exploratory try the world refused for want of a remedy it
-  // names (out of reach: a goto to the object; hands full: a drop) is taken
-  // again after the remedy.
-  double remedy_chance = 1.0;
+  ActionVocabulary actions;
+  PlanningOptions planning;
+  VariationOptions variation;
+  ExpectationOptions expectation;
+  ExplorationOptions exploration;
+  ExecutionOptions execution;
   double save_period = 30.0;  // wall seconds between saves of the knowledge
+
+  std::string source;               // the file it was read from
+  std::vector<std::string> stated;  // the values the file names ("planning.period", ...)
 
   // Throws ConfigError naming the file and field.
   static AgentConfig load(const std::string& path);
+  // Every value in force, a line each, with where it comes from (the file or the default).
+  void print(std::ostream& out) const;
 };
 
 }  // namespace fetchworld::agent

@@ -1,4 +1,4 @@
-#include "agent/control/ActionCommand.h"
+#include "agent/actions/ActionCommand.h"
 
 #include <cassert>
 
@@ -9,7 +9,7 @@ namespace fetchworld::agent {
 std::optional<wire::Command> actionCommand(const ActionDefinition& action,
                                            const Eigen::Vector3d& point, std::mt19937_64& rng) {
   const CommandInfo* info = findCommand(action.command);
-  assert(info);  // AgentConfig admits only the table's commands
+  assert(info);  // ActionVocabulary::load admits only the table's commands
   double number = 0;
   if (info->argument == CommandInfo::Argument::kAngle) {
     number = std::uniform_real_distribution<double>(-3, 3)(rng);

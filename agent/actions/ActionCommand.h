@@ -2,14 +2,14 @@
 // The server command that carries out one of the agent's actions (an
 // ActionDefinition of agent.json) at a point: a goto or a lift at the
 // object's position; a turn or a step, being exploratory, by a random amount.
-// Shared by agentd's mind and the baseline learners, so that both act alike.
+// Shared by agentd's mind and the baseline learners.
 
 #include <optional>
 #include <random>
 
 #include <Eigen/Core>
 
-#include "agent/control/AgentConfig.h"
+#include "agent/actions/ActionVocabulary.h"
 #include "fetchworld.pb.h"
 
 namespace fetchworld::agent {
