@@ -16,6 +16,9 @@ fetchworld_agent_layer(pln
   SOURCES pln/Formulas.cpp pln/TemporalFormulas.cpp pln/Unifier.cpp pln/ProofTree.cpp
           pln/BackwardChainer.cpp pln/Schematizer.cpp pln/TrajectoryPrinter.cpp
           pln/KindAbstraction.cpp pln/Analogy.cpp pln/ImplicationIndex.cpp
+          pln/rules/RuleSet.cpp pln/rules/StoredFact.cpp pln/rules/CrispUnification.cpp
+          pln/rules/Conjunction.cpp pln/rules/ModusPonens.cpp pln/rules/Exception.cpp
+          pln/rules/Deduction.cpp
   DEPENDS fetchworld_agent_atoms)
 fetchworld_agent_layer(events
   SOURCES events/EventStore.cpp

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "agent/pln/Schematizer.h"
-#include "agent/pln/Unifier.h"
+#include "agent/pln/rules/Rules.h"
 
 namespace fetchworld::agent::pln {
 
@@ -174,71 +174,12 @@ void BackwardChainer::consider(Candidate& best, const TruthValue& tv, Rule rule,
   best.premises = std::move(premises);
 }
 
-void BackwardChainer::tryImplication(std::size_t implication_node, Handle antecedent,
-                                     Candidate& best) {
-  const Result a = solve(antecedent, false);
-  if (!a.ok) return;
-  const TruthValue itv = tree_.nodes[implication_node].tv;
-  const bool crisp = itv.strength() >= 1.0 && itv.confidence() >= options_.rules.crisp_confidence;
-  if (crisp) {
-    consider(best, rewriting(a.tv), Rule::kRewriting, {implication_node, a.node});
-  } else {
-    consider(best, modusPonens(itv, a.tv, options_.rules.modus_ponens_default), Rule::kModusPonens,
-             {implication_node, a.node});
-  }
-}
-
 std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
   // The same within a search: what holds now does not change.
   if (auto it = implication_nodes_.find(l); it != implication_nodes_.end()) return it->second;
-  const std::optional<std::size_t> node = applicableNode(l);
+  const std::optional<std::size_t> node = rules::exception(*this, l);
   implication_nodes_.emplace(l, node);
   return node;
-}
-
-std::optional<std::size_t> BackwardChainer::applicableNode(Handle l) {
-  const std::size_t general = axiomNode(l);
-  const Handle antecedent = space_.outgoing(l, 0), consequent = space_.outgoing(l, 1);
-  const AtomType type = space_.type(l);
-  std::span<const Handle> parts(&antecedent, 1);
-  if (space_.type(antecedent) == AtomType::kSequentialAndLink) parts = space_.outgoing(antecedent);
-  const ImplicationIndex::Specialisations& index = index_->specialisations(consequent);
-  const auto found = index.find(parts);
-  if (found == index.end()) return general;
-  std::size_t best = general;
-  // Each implication whose antecedent is `parts` in order with one extra condition.
-  for (const auto& [s, extra] : found->second) {
-    if (s == l || space_.type(s) != type) continue;
-    // (Not what an action leaves as it was: those cases are not among the first's.)
-    if (extra == consequent) continue;
-    const TruthValue& holds = tvOf(extra);
-    if (!holds.isUnknown() && holds.strength() >= 0.5) continue;
-    const std::size_t specific = axiomNode(s);
-    const TruthValue tv = remainder(tree_.nodes[general].tv, tree_.nodes[specific].tv);
-    // All its evidence had the condition: none speaks for the present case.
-    if (tv.isUnknown()) return std::nullopt;
-    if (tv.strength() >= tree_.nodes[best].tv.strength()) continue;
-    best = addNode(l, tv, Rule::kException, {general, specific});
-  }
-  return best;
-}
-
-void BackwardChainer::tryDeduction(Handle goal, Candidate& best) {
-  const AtomType type = space_.type(goal);
-  const Handle a = space_.outgoing(goal, 0), c = space_.outgoing(goal, 1);
-  const TruthValue& ta = tvOf(a);
-  const TruthValue& tc = tvOf(c);
-  if (ta.isUnknown() || tc.isUnknown()) return;  // deduction needs the node probabilities
-  for (Handle ab : space_.incoming(a)) {
-    if (space_.type(ab) != type || space_.outgoing(ab, 0) != a) continue;
-    const Handle b = space_.outgoing(ab, 1);
-    if (b == c || tvOf(ab).isUnknown() || tvOf(b).isUnknown()) continue;
-    const Handle bc = space_.findLink(type, {b, c});
-    if (!bc || tvOf(bc).isUnknown()) continue;
-    const auto tv = deduction(tvOf(ab), tvOf(bc), ta.strength(), tvOf(b).strength(), tc.strength(),
-                              options_.rules.deduction_confidence_factor);
-    if (tv) consider(best, *tv, Rule::kDeduction, {axiomNode(ab), axiomNode(bc)});
-  }
 }
 
 BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool after_action) {
@@ -260,131 +201,8 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
   std::vector<Handle> outer_cuts = std::exchange(cuts_, {});
   Candidate best;
   best.require_action = is_target && options_.require_action;
-  const AtomType type = space_.type(goal);
-
-  // A stored fact (the target itself must be derived, or nothing would be planned).
-  if (!is_target && !after_action && !space_.hasVariables(goal) && !tvOf(goal).isUnknown()) {
-    consider(best, tvOf(goal), Rule::kAxiom, {});
-  }
-  // CrispUnification with a quantified fact, e.g. (EvaluationLink try $X).
-  for (Handle q : quantified_facts_) {
-    Bindings b;
-    if (space_.type(q) == type && unify(space_, q, goal, b)) {
-      consider(best, crispUnification(tvOf(q)), Rule::kCrispUnification, {axiomNode(q)});
-    }
-  }
-  // SimpleAND over the conjuncts.
-  if (isConjunction(type)) {
-    std::vector<TruthValue> tvs;
-    std::vector<std::size_t> premises;
-    bool all = true;
-    bool acted = false;
-    const bool sequential = type == AtomType::kSequentialAndLink;
-    const std::vector<Handle> children = space_.outgoing(goal);
-    std::vector<std::size_t> lasting;  // persistence implications used
-    // The tries of the conjuncts before this one, each once: needed only when
-    // there are facts of the present for a later conjunct's proof to rest on.
-    const bool with_facts = sequential && !options_.context.facts.empty();
-    std::vector<Handle> earlier_tries;
-    std::unordered_set<Handle> earlier_seen;
-    // `state` lasts through `t`, as far as is known: its strength is multiplied in.
-    auto outlast = [&](TruthValue& tv, Handle state, Handle t) {
-      const Handle seq = space_.findLink(AtomType::kSequentialAndLink, {state, t});
-      const Handle keeps =
-          seq ? space_.findLink(AtomType::kPredictiveImplicationLink, {seq, state}) : Handle();
-      if (!keeps || tvOf(keeps).isUnknown()) return;
-      const std::size_t node = axiomNode(keeps);
-      tv = TruthValue(tv.strength() * tree_.nodes[node].tv.strength(),
-                      std::min(tv.confidence(), tree_.nodes[node].tv.confidence()));
-      lasting.push_back(node);
-    };
-    for (std::size_t i = 0; i < children.size(); ++i) {
-      const Result r = solve(children[i], false, acted && sequential);
-      if (!r.ok) {
-        all = false;
-        break;
-      }
-      acted = acted || tree_.nodes[r.node].acts;
-      tvs.push_back(r.tv);
-      premises.push_back(r.node);
-      // (The first conjunct has nothing before it to outlast its actions.)
-      if (!sequential || !tree_.nodes[r.node].acts || (i == 0 && !with_facts)) continue;
-      // The tries that bring this conjunct about, each once.
-      std::vector<Handle> tries;
-      std::unordered_set<Handle> seen;
-      for (Handle x : triedActions(space_, tree_.nodes, r.node, action_predicate_)) {
-        const Handle t = space_.findLink(AtomType::kEvaluationLink, {action_predicate_, x});
-        if (seen.insert(t).second) tries.push_back(t);
-      }
-      for (std::size_t j = 0; j < i; ++j) {
-        for (Handle t : tries) {
-          if (t == children[i]) continue;  // the action itself: what held as it began counts
-          outlast(tvs[j], children[j], t);
-        }
-      }
-      // What holds now, on which this conjunct's proof rests, must still hold
-      // once the earlier conjuncts' actions are done: near the ball now is
-      // not near it after going to the teacher first.
-      if (!with_facts) continue;
-      if (!earlier_tries.empty()) {
-        for (Handle fact : factsUsed(r.node)) {
-          for (Handle t : earlier_tries) outlast(tvs[i], fact, t);
-        }
-      }
-      for (Handle t : tries) {
-        if (earlier_seen.insert(t).second) earlier_tries.push_back(t);
-      }
-    }
-    if (all) {
-      const Rule rule = lasting.empty() ? Rule::kSimpleAnd : Rule::kSequentialAnd;
-      premises.insert(premises.end(), lasting.begin(), lasting.end());
-      consider(best, simpleAnd(tvs), rule, std::move(premises));
-    }
-  }
-  // Modus ponens (or rewriting) through ground implications with this consequent,
-  // the most promising first: one that cannot beat the best proof so far, whatever
-  // its antecedent's proof, is not explored (branch and bound).
-  struct Option {
-    std::size_t node;
-    Handle antecedent;
-    double bound;
-  };
-  std::vector<Option> options;
-  // (By position, not iterator: implicationNode reads the index, which may grow meanwhile.)
-  const std::vector<Handle>& implications = index_->implicationsTo(goal);
-  for (std::size_t i = 0, n = implications.size(); i < n; ++i) {
-    const Handle l = implications[i];
-    if (tvOf(l).isUnknown()) continue;
-    // What needs the goal already (what an action leaves as it was) brings nothing about.
-    const Handle antecedent = space_.outgoing(l, 0);
-    const auto& parts = space_.outgoing(antecedent);
-    if (isConjunction(space_.type(antecedent)) &&
-        std::find(parts.begin(), parts.end(), goal) != parts.end()) {
-      continue;
-    }
-    if (const auto node = implicationNode(l)) {
-      options.push_back({*node, antecedent, bestThrough(tree_.nodes[*node].tv)});
-    }
-  }
-  std::stable_sort(options.begin(), options.end(),
-                   [](const Option& a, const Option& b) { return a.bound > b.bound; });
-  for (const Option& o : options) {
-    if (best.ok && o.bound <= score(best.tv)) break;
-    tryImplication(o.node, o.antecedent, best);
-  }
-  // ...and through quantified ones, instantiated by CrispUnification.
-  for (Handle l : quantified_implications_) {
-    Bindings b;
-    if (!unify(space_, space_.outgoing(l, 1), goal, b)) continue;
-    const Handle instance = substitute(space_, l, b);
-    const std::size_t node =
-        addNode(instance, crispUnification(tvOf(l)), Rule::kCrispUnification, {axiomNode(l)});
-    tryImplication(node, space_.outgoing(instance, 0), best);
-  }
-  // Deduction over implications and over inheritance (ball-1 -> ball -> toy) alike.
-  if ((isImplication(type) || type == AtomType::kInheritanceLink) && !space_.hasVariables(goal)) {
-    tryDeduction(goal, best);
-  }
+  const Goal g{goal, space_.type(goal), is_target, after_action};
+  for (const rules::RuleStep& rule : rules::standardRules()) rule.apply(*this, g, best);
 
   path_.erase(goal);
   std::erase(cuts_, goal);

@@ -89,7 +89,8 @@ class BackwardChainer {
   // The best score a proof through an implication of this value can have.
   double bestThrough(const TruthValue& implication) const;
 
- private:
+  // What the rules (agent/pln/rules/) ask of the search, each rule a step of
+  // a goal's expansion that may offer `best` a proof.
   struct Result {
     bool ok = false;
     std::size_t node = 0;
@@ -102,9 +103,15 @@ class BackwardChainer {
     Rule rule = Rule::kAxiom;
     std::vector<std::size_t> premises;
   };
-
-  // `after_action`: the goal comes after a tried action in a SequentialAnd.
+  struct Goal {
+    Handle atom;
+    AtomType type;
+    bool is_target = false;     // the search's target, which must be derived
+    bool after_action = false;  // comes after a tried action in a SequentialAnd
+  };
+  // A sub-goal. `after_action`: it comes after a tried action in a SequentialAnd.
   Result solve(Handle goal, bool is_target, bool after_action = false);
+  // Offers `best` this proof; kept if it scores higher (and tries an action, where required).
   void consider(Candidate& best, const TruthValue& tv, Rule rule,
                 std::vector<std::size_t> premises) const;
   std::size_t axiomNode(Handle atom);
@@ -112,18 +119,24 @@ class BackwardChainer {
                       std::vector<std::size_t> premises);
   // An atom's truth value in this search's context.
   const TruthValue& tvOf(Handle h) const { return options_.context.truthValue(space_, h); }
-  // Modus ponens, or rewriting when the implication is crisp.
-  void tryImplication(std::size_t implication_node, Handle antecedent, Candidate& best);
-  void tryDeduction(Handle goal, Candidate& best);
+  AtomSpace& space() { return space_; }
+  const ChainerOptions& options() const { return options_; }
+  const ProofTree& tree() const { return tree_; }
+  ImplicationIndex& index() { return *index_; }
+  Handle actionPredicate() const { return action_predicate_; }
+  // Known atoms with variables, and known implications with a variable consequent.
+  const std::vector<Handle>& quantifiedFacts() const { return quantified_facts_; }
+  const std::vector<Handle>& quantifiedImplications() const { return quantified_implications_; }
   // A ground tried action, (EvaluationLink try X).
   bool isTry(Handle atom) const;
   // The facts of the present context (states, not implications) on which the
   // proof at `node` rests.
   std::vector<Handle> factsUsed(std::size_t node) const;
-  // The node of implication `l` as it applies now (see ExceptionRule above).
-  // None when its evidence all had a condition that does not hold now.
+  // The node of implication `l` as it applies now (see the ExceptionRule,
+  // rules/Exception.cpp). None when its evidence all had a condition that does not hold now.
   std::optional<std::size_t> implicationNode(Handle l);
-  std::optional<std::size_t> applicableNode(Handle l);
+
+ private:
   bool overBudget();
   void collectQuantified();
 
