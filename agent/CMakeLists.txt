@@ -31,13 +31,14 @@ fetchworld_agent_layer(actions
   SOURCES actions/ActionVocabulary.cpp actions/ActionCommand.cpp actions/Intent.cpp
   DEPENDS fetchworld_agent_perception)
 fetchworld_agent_layer(mining
-  SOURCES mining/MinerOptions.cpp mining/SchematicMiner.cpp
+  SOURCES mining/MinerOptions.cpp mining/SchematicMiner.cpp mining/PatternEvaluation.cpp
   DEPENDS fetchworld_agent_events fetchworld_agent_pln)
 fetchworld_agent_layer(control
   SOURCES control/AgentConfig.cpp control/Present.cpp control/Expectations.cpp
           control/PlanVariation.cpp control/Variations.cpp control/Planner.cpp
           control/TryCounts.cpp control/Explorer.cpp control/StepExecutor.cpp
-          control/AgentMind.cpp control/MindReport.cpp
+          control/AgentMind.cpp control/MindReport.cpp control/MindPublisher.cpp
+          control/AgentDaemon.cpp
   DEPENDS fetchworld_agent_actions fetchworld_agent_mining)
 
 # Baseline learners for comparisons, over the same perception and actions.

@@ -4,12 +4,14 @@
 #include <iostream>
 
 #include "agent/atoms/Atomese.h"
+#include "agent/control/AgentConfig.h"
 #include "agent/perception/Prototypes.h"
 #include "agent/pln/BackwardChainer.h"
 #include "agent/pln/KindAbstraction.h"
 #include "agent/pln/Schematizer.h"
 #include "agent/pln/TrajectoryPrinter.h"
 #include "common/CommandLine.h"
+#include "common/ConfigReader.h"
 #include "common/DataPaths.h"
 #include "common/Log.h"
 
@@ -17,16 +19,70 @@ namespace po = boost::program_options;
 using namespace fetchworld;
 using namespace fetchworld::agent;
 
+namespace {
+
+// Kind-level knowledge for the objects `names` at hand, in `o`'s context, as
+// agentd plans; false (with a message) when one is no known object.
+bool applyKinds(AtomSpace& space, const std::vector<std::string>& names,
+                const std::string& prototypes_path, Handle target, pln::ChainerOptions& o) {
+  const PrototypeSet prototypes = PrototypeSet::load(prototypes_path);
+  addKindProperties(space, prototypes);
+  pln::KindAbstraction kinds(prototypes.kinds());
+  kinds.update(space);
+  std::vector<Handle> at_hand;
+  for (const auto& name : names) {
+    const Handle x = space.findNode(AtomType::kConceptNode, name);
+    if (!x || !kinds.kindOf(space, x)) {
+      std::cerr << "pln-query: --at-hand " << name
+                << ": no such object (a ConceptNode with an InheritanceLink to a kind)\n";
+      return false;
+    }
+    at_hand.push_back(x);
+  }
+  const std::size_t applied = kinds.instantiate(space, at_hand, {target}, o.context);
+  kinds.leaveOutAbsent(space, at_hand, o.action_predicate, o.context);
+  std::cout << "kinds: " << kinds.implications().size() << " kind-level implications, " << applied
+            << " applied to the objects at hand\n";
+  o.require_action = true;
+  return true;
+}
+
+int prove(AtomSpace& space, Handle target, const pln::ChainerOptions& o, const std::string& dot) {
+  pln::BackwardChainer chainer(space, o);
+  const pln::ProofTree proof = chainer.prove(target);
+  const auto& st = chainer.stats();
+  std::cout << "target: " << pln::shorthand(space, target) << "\n";
+  std::cout << "chainer: " << st.steps << " steps, " << st.goals << " goals, " << st.seconds * 1e3
+            << " ms" << (st.budget_exhausted ? ", budget exhausted" : "") << "\n";
+  if (!proof.found) {
+    std::cout << "no proof found\n";
+    return kExitFailure;
+  }
+  std::cout << "\nplan:\n" << pln::schematize(space, proof).toString() << "\ntrajectory:\n";
+  pln::writeTrajectory(space, proof, std::cout);
+  if (!dot.empty()) {
+    std::ofstream out(dot);
+    pln::writeTrajectoryDot(space, proof, out);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   po::options_description options("Options");
+  const pln::ChainerOptions defaults;
   options.add_options()("kb", po::value<std::vector<std::string>>()->composing(),
                         "Atomese file(s) to load (repeatable)")(
-      "target",
-      po::value<std::string>()->default_value("(EvaluationLink (PredicateNode \"Reward\"))"),
-      "the atom to prove, in Atomese; an implication with a VariableNode antecedent asks for the "
-      "action sequence that fills it")("max-steps", po::value<std::size_t>()->default_value(20000),
-                                       "chainer step budget")(
-      "max-seconds", po::value<double>()->default_value(1.0), "chainer time budget")(
+      "target", po::value<std::string>(),
+      "the atom to prove, in Atomese (default: the goal of --config); an implication with a "
+      "VariableNode antecedent asks for the action sequence that fills it")(
+      "config", po::value<std::string>()->default_value(dataFile("agent/agent.json")),
+      "the agent configuration whose goal is the default target")(
+      "max-steps", po::value<std::size_t>()->default_value(defaults.max_steps),
+      "chainer step budget")("max-seconds",
+                             po::value<double>()->default_value(defaults.max_seconds),
+                             "chainer time budget")(
       "dot", po::value<std::string>(), "also write the trajectory as Graphviz DOT to this file")(
       "at-hand", po::value<std::vector<std::string>>()->composing(),
       "an object at hand (repeatable): plan with kind-level knowledge, generalised from the "
@@ -47,7 +103,10 @@ int main(int argc, char** argv) {
   try {
     AtomSpace space;
     for (const auto& path : vm["kb"].as<std::vector<std::string>>()) loadAtomeseFile(space, path);
-    const auto targets = readAtomese(space, vm["target"].as<std::string>(), "--target");
+    const std::string target = vm.count("target")
+                                   ? vm["target"].as<std::string>()
+                                   : AgentConfig::load(vm["config"].as<std::string>()).goal;
+    const auto targets = readAtomese(space, target, "--target");
     if (targets.size() != 1) {
       std::cerr << "pln-query: --target must be exactly one atom\n";
       return kExitUsage;
@@ -55,45 +114,15 @@ int main(int argc, char** argv) {
     pln::ChainerOptions o;
     o.max_steps = vm["max-steps"].as<std::size_t>();
     o.max_seconds = vm["max-seconds"].as<double>();
-    if (vm.count("at-hand")) {
-      const PrototypeSet prototypes = PrototypeSet::load(vm["prototypes"].as<std::string>());
-      addKindProperties(space, prototypes);
-      pln::KindAbstraction kinds(prototypes.kinds());
-      kinds.update(space);
-      std::vector<Handle> at_hand;
-      for (const auto& name : vm["at-hand"].as<std::vector<std::string>>()) {
-        const Handle x = space.findNode(AtomType::kConceptNode, name);
-        if (!x || !kinds.kindOf(space, x)) {
-          std::cerr << "pln-query: --at-hand " << name
-                    << ": no such object (a ConceptNode with an InheritanceLink to a kind)\n";
-          return kExitUsage;
-        }
-        at_hand.push_back(x);
-      }
-      const std::size_t applied = kinds.instantiate(space, at_hand, {targets[0]}, o.context);
-      kinds.leaveOutAbsent(space, at_hand, o.action_predicate, o.context);
-      std::cout << "kinds: " << kinds.implications().size() << " kind-level implications, "
-                << applied << " applied to the objects at hand\n";
-      o.require_action = true;
+    if (vm.count("at-hand") && !applyKinds(space, vm["at-hand"].as<std::vector<std::string>>(),
+                                           vm["prototypes"].as<std::string>(), targets[0], o)) {
+      return kExitUsage;
     }
-    pln::BackwardChainer chainer(space, o);
-    const pln::ProofTree proof = chainer.prove(targets[0]);
-    const auto& st = chainer.stats();
-    std::cout << "target: " << pln::shorthand(space, targets[0]) << "\n";
-    std::cout << "chainer: " << st.steps << " steps, " << st.goals << " goals, " << st.seconds * 1e3
-              << " ms" << (st.budget_exhausted ? ", budget exhausted" : "") << "\n";
-    if (!proof.found) {
-      std::cout << "no proof found\n";
-      return kExitFailure;
-    }
-    std::cout << "\nplan:\n" << pln::schematize(space, proof).toString() << "\ntrajectory:\n";
-    pln::writeTrajectory(space, proof, std::cout);
-    if (vm.count("dot")) {
-      std::ofstream dot(vm["dot"].as<std::string>());
-      pln::writeTrajectoryDot(space, proof, dot);
-    }
-    return kExitOk;
+    return prove(space, targets[0], o, vm.count("dot") ? vm["dot"].as<std::string>() : "");
   } catch (const AtomeseError& e) {
+    FW_LOG(kError, "pln-query") << e.what();
+    return kExitUsage;
+  } catch (const ConfigError& e) {
     FW_LOG(kError, "pln-query") << e.what();
     return kExitUsage;
   } catch (const std::exception& e) {

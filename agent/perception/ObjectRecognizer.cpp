@@ -35,13 +35,27 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
   const double now = percept.time();
   const double dt = std::max(1e-3, now - last_time_);
   last_time_ = now;
+  const std::vector<Observation> seen = observe(percept);
+  std::vector<int> object_of = match(seen, dt);
+  for (auto& o : objects_) o.visible = false;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (object_of[i] < 0) {
+      object_of[i] = static_cast<int>(objects_.size());
+      newObject(seen[i], now);
+    }
+    integrate(objects_[static_cast<std::size_t>(object_of[i])], seen[i], percept, dt);
+  }
+  // Unseen objects coast to a stop, and are forgotten after a while.
+  for (auto& o : objects_) {
+    if (!o.visible) o.velocity *= 0.5;
+  }
+  std::erase_if(objects_, [&](const PerceivedObject& o) {
+    return now - o.last_seen > options_.permanence_seconds;
+  });
+  findHeld(percept);
+}
 
-  struct Observation {
-    Eigen::Vector3d position;
-    ShapeFeatures features;
-    std::string kind;
-    Eigen::Vector3d extent;
-  };
+std::vector<ObjectRecognizer::Observation> ObjectRecognizer::observe(const wire::Percept& percept) {
   std::vector<Observation> seen;
   for (const PolygonCluster& c : clusterer_.cluster(percept)) {
     const Eigen::Vector3d extent = c.max - c.min;
@@ -54,24 +68,12 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     f.colour = c.colour;
     seen.push_back({c.centroid, f, prototypes_.classify(f), extent});
   }
+  return seen;
+}
 
-  // Greedy assignment in three passes. First, near pairs: an object seen last
-  // frame and an observation within where its speed could take it, found
-  // through a grid so the cost stays linear. Then, for what is left, any
-  // same-coloured object within the reacquisition distance, so that an object
-  // that jumps (taken into a hand, thrown) or comes back into view keeps its
-  // identity. Nearest pairs first in each pass.
-  struct Pair {
-    double distance;
-    std::size_t observation;
-    std::size_t object;
-  };
-  auto sameColour = [&](const PerceivedObject& o, const Observation& s) {
-    return sameColourFeatures(o.features, s.features);
-  };
-  auto predicted = [&](const PerceivedObject& o) -> Eigen::Vector3d {
-    return o.position + o.velocity * dt;
-  };
+std::vector<ObjectRecognizer::Pair> ObjectRecognizer::nearPairs(
+    const std::vector<Observation>& seen, double dt) const {
+  // Found through a grid, so that the cost stays linear.
   constexpr double kCell = 1.0;
   auto cellOf = [](const Eigen::Vector3d& p) {
     return std::pair<long, long>(std::lround(std::floor(p.x() / kCell)),
@@ -83,10 +85,41 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
              static_cast<std::size_t>(c.second) * 19349663u;
     }
   };
+  auto predicted = [&](const PerceivedObject& o) -> Eigen::Vector3d {
+    return o.position + o.velocity * dt;
+  };
   std::unordered_map<std::pair<long, long>, std::vector<std::size_t>, CellHash> grid;
   for (std::size_t j = 0; j < objects_.size(); ++j) {
     if (objects_[j].visible) grid[cellOf(predicted(objects_[j]))].push_back(j);
   }
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    const auto [cx, cy] = cellOf(seen[i].position);
+    for (long dx = -1; dx <= 1; ++dx) {
+      for (long dy = -1; dy <= 1; ++dy) {
+        auto it = grid.find({cx + dx, cy + dy});
+        if (it == grid.end()) continue;
+        for (std::size_t j : it->second) {
+          const PerceivedObject& o = objects_[j];
+          if (!sameColourFeatures(o.features, seen[i].features)) continue;
+          const double d = (seen[i].position - predicted(o)).norm();
+          if (d <= options_.match_distance + o.velocity.norm() * dt) pairs.push_back({d, i, j});
+        }
+      }
+    }
+  }
+  return pairs;
+}
+
+std::vector<int> ObjectRecognizer::match(const std::vector<Observation>& seen, double dt) const {
+  // Greedy assignment in three passes. First, near pairs: an object seen last
+  // frame and an observation within where its speed could take it. Then, for
+  // what is left, any same-coloured object within the reacquisition distance,
+  // so that an object that jumps (taken into a hand, thrown) or comes back into
+  // view keeps its identity. Nearest pairs first in each pass.
+  auto sameColour = [&](const PerceivedObject& o, const Observation& s) {
+    return sameColourFeatures(o.features, s.features);
+  };
   std::vector<int> object_of(seen.size(), -1);
   std::vector<bool> taken(objects_.size(), false);
   auto assign = [&](std::vector<Pair>& pairs) {
@@ -97,30 +130,16 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
       object_of[p.observation] = static_cast<int>(p.object);
       taken[p.object] = true;
     }
+    pairs.clear();
   };
-  std::vector<Pair> pairs;
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    const auto [cx, cy] = cellOf(seen[i].position);
-    for (long dx = -1; dx <= 1; ++dx) {
-      for (long dy = -1; dy <= 1; ++dy) {
-        auto it = grid.find({cx + dx, cy + dy});
-        if (it == grid.end()) continue;
-        for (std::size_t j : it->second) {
-          const PerceivedObject& o = objects_[j];
-          if (!sameColour(o, seen[i])) continue;
-          const double d = (seen[i].position - predicted(o)).norm();
-          if (d <= options_.match_distance + o.velocity.norm() * dt) pairs.push_back({d, i, j});
-        }
-      }
-    }
-  }
+  std::vector<Pair> pairs = nearPairs(seen, dt);
   assign(pairs);
-  pairs.clear();
   for (std::size_t i = 0; i < seen.size(); ++i) {
     if (object_of[i] >= 0) continue;
     for (std::size_t j = 0; j < objects_.size(); ++j) {
       if (taken[j] || !sameColour(objects_[j], seen[i])) continue;
-      const double d = (seen[i].position - predicted(objects_[j])).norm();
+      const PerceivedObject& o = objects_[j];
+      const double d = (seen[i].position - (o.position + o.velocity * dt)).norm();
       if (d <= options_.reacquire_distance) pairs.push_back({d, i, j});
     }
   }
@@ -128,7 +147,6 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
   // Object permanence by appearance: an object out of sight, or gone from
   // where it was (put somewhere else in an instant), is still the same one
   // when it looks the same, wherever it turns up.
-  pairs.clear();
   for (std::size_t i = 0; i < seen.size(); ++i) {
     if (object_of[i] >= 0) continue;
     for (std::size_t j = 0; j < objects_.size(); ++j) {
@@ -138,71 +156,65 @@ void ObjectRecognizer::update(const wire::Percept& percept) {
     }
   }
   assign(pairs);
-  for (auto& o : objects_) o.visible = false;
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    const Observation& s = seen[i];
-    if (object_of[i] < 0) {
-      PerceivedObject o;
-      o.id = next_id_++;
-      o.kind = s.kind.empty() ? "thing" : s.kind;
-      auto it = std::find_if(kind_counts_.begin(), kind_counts_.end(),
-                             [&](const auto& k) { return k.first == o.kind; });
-      if (it == kind_counts_.end()) it = kind_counts_.insert(kind_counts_.end(), {o.kind, 0});
-      do {
-        o.name = o.kind + "-" + std::to_string(++it->second);
-      } while (taken_ && taken_(o.name));
-      o.position = s.position;
-      o.first_seen = now;
-      FW_LOG(kDebug, "recognizer") << "t=" << now << " new object " << o.name << " at "
-                                   << s.position.transpose() << " size " << s.features.size;
-      object_of[i] = static_cast<int>(objects_.size());
-      objects_.push_back(std::move(o));
-    }
-    PerceivedObject& o = objects_[static_cast<std::size_t>(object_of[i])];
-    const bool same_view = s.features.facets == o.view_facets &&
-                           (s.extent - o.view_extent).cwiseAbs().maxCoeff() <= kSameExtent;
-    if (o.frames_seen > 0 && now - o.last_seen <= 2 * dt) {
-      // A shift that a change of view explains is no motion.
-      const Eigen::Vector3d shift =
-          same_view ? Eigen::Vector3d(s.position - o.position) : Eigen::Vector3d::Zero();
-      o.velocity = 0.5 * o.velocity + 0.5 * shift / (now - o.last_seen);
-    } else {
-      o.velocity.setZero();
-    }
-    o.view_facets = s.features.facets;
-    o.view_extent = s.extent;
-    o.position = s.position;
-    // A partial view can look like another kind; a larger view is more telling.
-    if (s.features.facets >= o.features.facets || o.kind == "thing") {
-      if (!s.kind.empty()) o.kind = s.kind;
-      o.features = s.features;
-    }
-    o.last_seen = now;
-    o.seen_from = toEigen(percept.self().position());
-    o.visible = true;
-    ++o.frames_seen;
-  }
-  // Unseen objects coast to a stop, and are forgotten after a while.
-  for (auto& o : objects_) {
-    if (!o.visible) o.velocity *= 0.5;
-  }
-  objects_.erase(std::remove_if(objects_.begin(), objects_.end(),
-                                [&](const PerceivedObject& o) {
-                                  return now - o.last_seen > options_.permanence_seconds;
-                                }),
-                 objects_.end());
+  return object_of;
+}
 
+PerceivedObject& ObjectRecognizer::newObject(const Observation& s, double now) {
+  PerceivedObject o;
+  o.id = next_id_++;
+  o.kind = s.kind.empty() ? "thing" : s.kind;
+  auto it = std::find_if(kind_counts_.begin(), kind_counts_.end(),
+                         [&](const auto& k) { return k.first == o.kind; });
+  if (it == kind_counts_.end()) it = kind_counts_.insert(kind_counts_.end(), {o.kind, 0});
+  do {
+    o.name = o.kind + "-" + std::to_string(++it->second);
+  } while (taken_ && taken_(o.name));
+  o.position = s.position;
+  o.first_seen = now;
+  FW_LOG(kDebug, "recognizer") << "t=" << now << " new object " << o.name << " at "
+                               << s.position.transpose() << " size " << s.features.size;
+  objects_.push_back(std::move(o));
+  return objects_.back();
+}
+
+void ObjectRecognizer::integrate(PerceivedObject& o, const Observation& s,
+                                 const wire::Percept& percept, double dt) {
+  const double now = percept.time();
+  const bool same_view = s.features.facets == o.view_facets &&
+                         (s.extent - o.view_extent).cwiseAbs().maxCoeff() <= kSameExtent;
+  if (o.frames_seen > 0 && now - o.last_seen <= 2 * dt) {
+    // A shift that a change of view explains is no motion.
+    const Eigen::Vector3d shift =
+        same_view ? Eigen::Vector3d(s.position - o.position) : Eigen::Vector3d::Zero();
+    o.velocity = 0.5 * o.velocity + 0.5 * shift / (now - o.last_seen);
+  } else {
+    o.velocity.setZero();
+  }
+  o.view_facets = s.features.facets;
+  o.view_extent = s.extent;
+  o.position = s.position;
+  // A partial view can look like another kind; a larger view is more telling.
+  if (s.features.facets >= o.features.facets || o.kind == "thing") {
+    if (!s.kind.empty()) o.kind = s.kind;
+    o.features = s.features;
+  }
+  o.last_seen = now;
+  o.seen_from = toEigen(percept.self().position());
+  o.visible = true;
+  ++o.frames_seen;
+}
+
+void ObjectRecognizer::findHeld(const wire::Percept& percept) {
+  constexpr double kHandReach = 0.4;  // m from the hand: the object carried
   held_ = -1;
-  if (percept.self().holding()) {
-    const Eigen::Vector3d hand(percept.self().hand().x(), percept.self().hand().y(),
-                               percept.self().hand().z());
-    double best = 0.4;
-    for (std::size_t j = 0; j < objects_.size(); ++j) {
-      const double d = (objects_[j].position - hand).norm();
-      if (objects_[j].visible && d < best) {
-        best = d;
-        held_ = static_cast<int>(j);
-      }
+  if (!percept.self().holding()) return;
+  const Eigen::Vector3d hand = toEigen(percept.self().hand());
+  double best = kHandReach;
+  for (std::size_t j = 0; j < objects_.size(); ++j) {
+    const double d = (objects_[j].position - hand).norm();
+    if (objects_[j].visible && d < best) {
+      best = d;
+      held_ = static_cast<int>(j);
     }
   }
 }

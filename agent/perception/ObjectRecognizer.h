@@ -64,7 +64,27 @@ class ObjectRecognizer {
   const PerceivedObject* held() const { return held_ >= 0 ? &objects_[held_] : nullptr; }
 
  private:
+  // One object as one frame shows it: a cluster of polygons.
+  struct Observation {
+    Eigen::Vector3d position;
+    ShapeFeatures features;
+    std::string kind;
+    Eigen::Vector3d extent;
+  };
   bool sameColourFeatures(const ShapeFeatures& a, const ShapeFeatures& b) const;
+  std::vector<Observation> observe(const wire::Percept& percept);
+  // For each observation, the index of the object it is (-1: a new one).
+  std::vector<int> match(const std::vector<Observation>& seen, double dt) const;
+  struct Pair {
+    double distance;
+    std::size_t observation;
+    std::size_t object;
+  };
+  // Each visible object and each observation of its colour within where its speed could take it.
+  std::vector<Pair> nearPairs(const std::vector<Observation>& seen, double dt) const;
+  PerceivedObject& newObject(const Observation& s, double now);
+  void integrate(PerceivedObject& o, const Observation& s, const wire::Percept& percept, double dt);
+  void findHeld(const wire::Percept& percept);
 
   PrototypeSet prototypes_;
   RecognizerOptions options_;
