@@ -28,7 +28,7 @@ fetchworld_agent_layer(perception
           perception/PerceptualPredicates.cpp perception/ObjectSearch.cpp perception/Attention.cpp
   DEPENDS fetchworld_agent_events)
 fetchworld_agent_layer(actions
-  SOURCES actions/ActionVocabulary.cpp actions/ActionCommand.cpp actions/Intent.cpp
+  SOURCES actions/ActionVocabulary.cpp actions/ActionCommand.cpp actions/Intent.cpp actions/Body.cpp
   DEPENDS fetchworld_agent_perception)
 fetchworld_agent_layer(mining
   SOURCES mining/MinerOptions.cpp mining/SchematicMiner.cpp mining/PatternEvaluation.cpp
@@ -45,7 +45,7 @@ fetchworld_agent_layer(control
 fetchworld_agent_layer(baselines
   SOURCES baselines/BaselineConfig.cpp baselines/StateAbstraction.cpp baselines/QLearner.cpp
           baselines/RandomLearner.cpp baselines/BaselineAgent.cpp
-  DEPENDS fetchworld_agent_control)
+  DEPENDS fetchworld_agent_actions)
 
 # The whole mind, for the executables and the tests.
 add_library(fetchworld_agent INTERFACE)

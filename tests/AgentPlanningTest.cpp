@@ -106,10 +106,10 @@ std::vector<Sent> act(sim::World& world, AgentMind& mind, int frames,
 // The configured agent with only the actions of these commands.
 AgentConfig withCommands(const std::vector<std::string>& commands) {
   AgentConfig config = AgentConfig::load(FETCHWORLD_AGENT_DATA_DIR "/agent.json");
-  std::erase_if(config.actions.all(), [&](const ActionDefinition& a) {
+  std::erase_if(config.body.actions.all(), [&](const ActionDefinition& a) {
     return std::find(commands.begin(), commands.end(), a.command) == commands.end();
   });
-  REQUIRE(config.actions.all().size() == commands.size());
+  REQUIRE(config.body.actions.all().size() == commands.size());
   config.exploration.salience = 0;
   return config;
 }

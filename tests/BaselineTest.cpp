@@ -72,10 +72,16 @@ TEST_CASE("the baselines' configuration files load, and a bad one names its file
           "[baseline][config]") {
   const auto q = agent::BaselineConfig::load(FETCHWORLD_AGENT_DATA_DIR "/q-learning.json");
   CHECK(q.learner == agent::BaselineConfig::Learner::kQLearning);
-  CHECK(q.q_learning.alpha > 0);
+  // The shipped files name no parameter: each is its default, written once in the code.
+  CHECK(q.q_learning.alpha == Approx(0.1));
+  CHECK(q.q_learning.gamma == Approx(0.9));
+  CHECK(q.q_learning.epsilon == Approx(0.1));
+  CHECK(q.decision_period == Approx(1.0));
+  CHECK(q.word_memory == Approx(60.0));
   CHECK_FALSE(q.agent.actions.empty());
   const auto r = agent::BaselineConfig::load(FETCHWORLD_AGENT_DATA_DIR "/random.json");
   CHECK(r.learner == agent::BaselineConfig::Learner::kRandom);
+  CHECK(r.action_timeout == Approx(10.0));
 
   const std::string path = "/tmp/fetchworld-test-baseline-" + std::to_string(getpid()) + ".json";
   auto failsWith = [&](const std::string& text, const std::string& what) {
@@ -88,14 +94,15 @@ TEST_CASE("the baselines' configuration files load, and a bad one names its file
       R"("agent": ")" FETCHWORLD_AGENT_DATA_DIR
       R"(/agent.json", "decision_period": 1, "action_timeout": 10, "word_memory": 60)";
   failsWith(R"({"learner": "sarsa", )" + common + "}", "learner");
-  failsWith(R"({"learner": "q-learning", )" + common + "}", "q_learning");
   failsWith(
       R"({"learner": "q-learning", )" + common +
           R"(, "q_learning": {"alpha": 0, "gamma": 0.9, "epsilon": 0.1, "initial_value": 0}})",
       "q_learning.alpha");
-  failsWith(R"({"learner": "q-learning", )" + common +
-                R"(, "q_learning": {"alpha": 0.1, "gamma": 0.9, "epsilon": 0.1}})",
-            "q_learning.initial_value");
+  failsWith(
+      R"({"learner": "q-learning", )" + common + R"(, "q_learning": {"alpha": 0.1, "lambda": 1}})",
+      "q_learning.lambda");
+  failsWith(R"({"learner": "q-learning", )" + common + R"(, "q_learning": {"gamma": 2}})",
+            "q_learning.gamma");
   failsWith(R"({"learner": "random", "agent": ")" FETCHWORLD_AGENT_DATA_DIR
             R"(/agent.json", "decision_period": -1, "action_timeout": 10, "word_memory": 60})",
             "decision_period");

@@ -15,12 +15,12 @@
 
 namespace fetchworld::agent {
 
-// The values are the data file's (BaselineConfig); none is assumed here.
+// The defaults of agent/data/q-learning.json (BaselineConfig), written only here.
 struct QLearnerOptions {
-  double alpha = 0;
-  double gamma = 0;
-  double epsilon = 0;
-  double initial_value = 0;
+  double alpha = 0.1;    // learning rate
+  double gamma = 0.9;    // discount
+  double epsilon = 0.1;  // chance of a random action
+  double initial_value = 0.0;
 };
 
 class QLearner : public Learner {

@@ -93,21 +93,13 @@ AgentConfig AgentConfig::load(const std::string& path) {
                                     "goal",    "avoid",      "actions",    "save_period"};
   for (const Section& s : sections(c)) known.emplace_back(s.name);
   r.allowOnly(known);
-  const std::string dir = path.find('/') == std::string::npos
-                              ? std::string(".")
-                              : path.substr(0, path.find_last_of('/'));
-  auto file = [&](const std::string& key) {
-    const std::string f = r.string(key);
-    return f.empty() || f[0] == '/' ? f : dir + "/" + f;
-  };
+  const std::string dir = folderOf(path);
   c.source = path;
-  c.prototypes = PrototypeSet::load(file("prototypes"));
-  c.predicates = PredicateSet::load(file("predicates"));
-  c.miner = MinerOptions::load(file("miner"));
-  c.axioms_path = file("axioms");
+  c.body = Body::read(r, dir);
+  c.miner = MinerOptions::load(resolvedIn(dir, r.string("miner")));
+  c.axioms_path = resolvedIn(dir, r.string("axioms"));
   c.goal = r.string("goal");
   c.avoid = r.string("avoid", c.avoid);
-  c.actions = ActionVocabulary::load(r, "actions");
   for (const Section& s : sections(c)) {
     const auto section = r.optionalChild(s.name);
     if (!section) continue;
@@ -134,7 +126,7 @@ void AgentConfig::print(std::ostream& out) const {
   out << "avoid = " << (avoid.empty() ? "(nothing)" : avoid) << "  ("
       << (avoid.empty() ? "default" : source) << ")\n";
   out << "actions =";
-  for (const auto& a : actions.all()) out << " " << a.name << " (" << a.command << ")";
+  for (const auto& a : body.actions.all()) out << " " << a.name << " (" << a.command << ")";
   out << "  (" << source << ")\n";
   out << "prototypes, predicates, miner, axioms: files named by " << source
       << " (the miner's defaults: agent/mining/MinerOptions.h)\n";

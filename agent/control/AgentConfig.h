@@ -10,10 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "agent/actions/ActionVocabulary.h"
+#include "agent/actions/Body.h"
 #include "agent/mining/MinerOptions.h"
-#include "agent/perception/PerceptualPredicates.h"
-#include "agent/perception/Prototypes.h"
 #include "agent/pln/BackwardChainer.h"
 
 namespace fetchworld::agent {
@@ -74,15 +72,13 @@ struct ExecutionOptions {
 };
 
 struct AgentConfig {
-  PrototypeSet prototypes;
-  PredicateSet predicates;
+  Body body;  // perception and the action vocabulary
   MinerOptions miner;
   std::string axioms_path;  // Atomese loaded at start: the action semantics
   std::string goal;         // Atomese: what the agent acts for (required)
   // What to keep from happening (Atomese; empty: nothing): the first action of
   // each of the likeliest ways to it is left out of plans and exploration.
   std::string avoid;
-  ActionVocabulary actions;
   PlanningOptions planning;
   VariationOptions variation;
   ExpectationOptions expectation;

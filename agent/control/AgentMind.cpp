@@ -19,29 +19,29 @@ std::string actionPredicateOf(const PredicateSet& predicates) {
 AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
     : config_(std::move(config)),
       rng_(seed),
-      objects_(config_.prototypes),
-      predicates_(config_.predicates, space_, events_),
+      objects_(config_.body.prototypes),
+      predicates_(config_.body.predicates, space_, events_),
       miner_(space_, events_, config_.miner),
-      kinds_(config_.prototypes.kinds()),
+      kinds_(config_.body.prototypes.kinds()),
       present_(space_, events_, config_.miner, config_.planning.instant_memory),
       expectations_(config_.expectation),
       variations_(config_.variation,
-                  {space_, implication_index_, config_.actions, present_, expectations_},
+                  {space_, implication_index_, config_.body.actions, present_, expectations_},
                   seed ^ 0x9e3779b97f4a7c15ULL),
       planner_(config_.planning,
-               {space_, implication_index_, events_, objects_, predicates_, kinds_, config_.actions,
+               {space_, implication_index_, events_, objects_, predicates_, kinds_, config_.body.actions,
                 present_, expectations_, variations_},
-               actionPredicateOf(config_.predicates)),
+               actionPredicateOf(config_.body.predicates)),
       explorer_(config_.exploration,
-                {space_, objects_, predicates_, attention_, config_.actions, present_, rng_},
-                actionPredicateOf(config_.predicates)),
-      executor_(config_.execution, {space_, objects_, predicates_, config_.actions, rng_}) {
+                {space_, objects_, predicates_, attention_, config_.body.actions, present_, rng_},
+                actionPredicateOf(config_.body.predicates)),
+      executor_(config_.execution, {space_, objects_, predicates_, config_.body.actions, rng_}) {
   loadAtomeseFile(space_, config_.axioms_path);
   objects_.setNameTaken([this](const std::string& name) {
     const Handle node = space_.findNode(AtomType::kConceptNode, name);
     return node && kinds_.kindOf(space_, node);
   });
-  addKindProperties(space_, config_.prototypes);
+  addKindProperties(space_, config_.body.prototypes);
   goal_ = readAtomese(space_, config_.goal, "goal").at(0);
   if (!config_.avoid.empty()) avoid_ = readAtomese(space_, config_.avoid, "avoid").at(0);
   present_.setOutcomes(goal_, avoid_);
@@ -143,7 +143,7 @@ std::optional<Intent> AgentMind::next(double now) {
 
 std::optional<Intent> AgentMind::planStep(double now) {
   const pln::SchemaStep step = plan_.steps.front();
-  const ActionDefinition* action = config_.actions.named(step.action);
+  const ActionDefinition* action = config_.body.actions.named(step.action);
   const PerceivedObject* object =
       step.arguments.empty() ? nullptr : objects_.find(step.arguments.front());
   auto intent = action ? intentFor(*action, object, space_, predicates_, rng_) : std::nullopt;
