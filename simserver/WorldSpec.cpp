@@ -47,13 +47,14 @@ RoomSpec parseRoom(const ConfigReader& r) {
   r.allowOnly({"size", "wall_height", "wall_thickness", "floor_colour", "wall_colour", "friction",
                "restitution"});
   RoomSpec room;
-  if (!r.has("size")) r.fail("size", "missing (required)");
-  const auto& size = r.json().at("size");
-  if (!size.is_array() || size.size() != 2 || !size[0].is_number() || !size[1].is_number() ||
-      !(size[0].get<double>() > 0) || !(size[1].get<double>() > 0)) {
-    r.fail("size", "expected two positive numbers [x, y]");
+  if (r.has("size")) {
+    const auto& size = r.json().at("size");
+    if (!size.is_array() || size.size() != 2 || !size[0].is_number() || !size[1].is_number() ||
+        !(size[0].get<double>() > 0) || !(size[1].get<double>() > 0)) {
+      r.fail("size", "expected two positive numbers [x, y]");
+    }
+    room.size = {size[0].get<double>(), size[1].get<double>()};
   }
-  room.size = {size[0].get<double>(), size[1].get<double>()};
   room.wall_height = positive(r, "wall_height", room.wall_height);
   room.wall_thickness = positive(r, "wall_thickness", room.wall_thickness);
   room.floor_colour = colour(r, "floor_colour", room.floor_colour);
@@ -307,7 +308,7 @@ WorldSpec WorldSpec::parse(const std::string& json_text, const std::string& sour
   r.allowOnly({"name", "room", "physics", "perception", "actions", "objects", "avatars"});
   WorldSpec w;
   w.name = r.string("name", w.name);
-  w.room = parseRoom(r.child("room"));
+  if (auto p = r.optionalChild("room")) w.room = parseRoom(*p);
   if (auto p = r.optionalChild("physics")) w.physics = parsePhysics(*p);
   if (auto p = r.optionalChild("perception")) w.perception = parsePerception(*p);
   if (auto p = r.optionalChild("actions")) w.actions = parseActions(*p);

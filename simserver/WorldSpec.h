@@ -55,6 +55,8 @@ struct RoomSpec {
   Eigen::Vector3f wall_colour{0.85f, 0.85f, 0.8f};
   double friction = 0.8;
   double restitution = 0.3;
+
+  bool operator==(const RoomSpec&) const = default;
 };
 
 struct PhysicsSpec {
@@ -71,6 +73,8 @@ struct PhysicsSpec {
   double bounce_velocity = 0.2;                  // m/s below which nothing bounces (bounce_vel)
   int max_contacts = 8;                          // contact points per pair of geoms
   double avatar_friction = 0.5;                  // mu of an avatar against objects
+
+  bool operator==(const PhysicsSpec&) const = default;
 };
 
 // The most contact points per pair a world file may ask for.
@@ -83,6 +87,8 @@ struct PerceptionSpec {
   double hearing_range = 20.0;
   bool occlusion = true;
   int sphere_segments = 8;
+
+  bool operator==(const PerceptionSpec&) const = default;
 };
 
 struct ActionSpec {
@@ -93,6 +99,8 @@ struct ActionSpec {
   double jump_speed = 2.5;
   std::size_t max_say_length = 256;
   double max_reward = 1000;  // a reward or punishment is at most this large
+
+  bool operator==(const ActionSpec&) const = default;
 };
 
 struct WorldSpec {

@@ -80,6 +80,11 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
                     path + ": execution.remedy_chance: expected a probability, from 0 to 1");
   with("execution", "remedy_chance", 0.25);
   CHECK(AgentConfig::load(path).execution.remedy_chance == Approx(0.25));
+  with("kinds", "min_inheritance", 1.5);
+  CHECK_THROWS_WITH(AgentConfig::load(path),
+                    path + ": kinds.min_inheritance: expected a degree, from 0 to 1");
+  with("kinds", "max_bindings", 8);
+  CHECK(AgentConfig::load(path).kinds.max_bindings == 8);
   with("expectation", "goal_wait", 5);
   CHECK(AgentConfig::load(path).expectation.goal_wait == Approx(5));
   with("planning", "max_steps", 2.5);
@@ -109,7 +114,8 @@ TEST_CASE("the agent's configuration loads, and its mistakes name the file and f
   changed.print(printed);
   CHECK_THAT(printed.str(), Catch::Contains("planning.min_strength = 0.4  (" + path + ")"));
   CHECK_THAT(printed.str(),
-             Catch::Contains("planning.period = 0.5  (default, agent/control/AgentConfig.h)"));
+             Catch::Contains("planning.period = 0.5  (default)"));
+  CHECK_THAT(printed.str(), Catch::Contains("kinds.max_bindings = 32  (default)"));
   CHECK_THAT(printed.str(), Catch::Contains("execution.remedy_chance = 1.0  (default"));
   std::filesystem::remove_all(dir);
 }

@@ -82,7 +82,9 @@ TEST_CASE("world-file errors name the file, the field and what was expected") {
                        "w.json"),
       "w.json: avatars[0].role: expected agent or teacher, got 'dog'");
   CHECK_THROWS_WITH(WorldSpec::parse(R"({"objects": []})", "w.json"),
-                    "w.json: room: missing (required)");
+                    "w.json: avatars: missing (required)");
+  CHECK_THROWS_WITH(WorldSpec::parse(R"({"room": {"size": [10]}, "avatars": []})", "w.json"),
+                    "w.json: room.size: expected two positive numbers [x, y]");
   CHECK_THROWS_WITH(WorldSpec::parse(R"([1, 2])", "w.json"),
                     "w.json: expected a JSON object at the top level");
   CHECK_THROWS_WITH(

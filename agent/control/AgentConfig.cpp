@@ -58,6 +58,12 @@ std::vector<Section> sections(AgentConfig& c) {
         {"salience_memory", &e.salience_memory, 0, kInf, true, "expected seconds, more than 0"},
         {"novelty", &e.novelty, 0, 4, false, "expected a number from 0 to 4"}}},
       {"execution", {{"remedy_chance", &c.execution.remedy_chance, 0, 1, false, kProbability}}},
+      {"kinds",
+       {{"generalisation_prior", &c.kinds.generalisation_prior, 0, kInf, false,
+         "expected a number of at least 0"},
+        {"min_inheritance", &c.kinds.min_inheritance, 0, 1, false,
+         "expected a degree, from 0 to 1"},
+        {"max_bindings", &c.kinds.max_bindings, 1, 100000}}},
   };
 }
 
@@ -118,9 +124,8 @@ AgentConfig AgentConfig::load(const std::string& path) {
 
 void AgentConfig::print(std::ostream& out) const {
   const auto from = [&](const std::string& key) {
-    return std::find(stated.begin(), stated.end(), key) != stated.end()
-               ? source
-               : std::string("default, agent/control/AgentConfig.h");
+    return std::find(stated.begin(), stated.end(), key) != stated.end() ? source
+                                                                        : std::string("default");
   };
   out << "goal = " << goal << "  (" << source << ")\n";
   out << "avoid = " << (avoid.empty() ? "(nothing)" : avoid) << "  ("

@@ -13,6 +13,7 @@
 #include "agent/actions/Body.h"
 #include "agent/mining/MinerOptions.h"
 #include "agent/pln/BackwardChainer.h"
+#include "agent/pln/KindAbstraction.h"
 
 namespace fetchworld::agent {
 
@@ -84,7 +85,8 @@ struct AgentConfig {
   ExpectationOptions expectation;
   ExplorationOptions exploration;
   ExecutionOptions execution;
-  double save_period = 30.0;  // wall seconds between saves of the knowledge
+  pln::AbstractionParameters kinds;  // "kinds": KindAbstraction (its defaults are its own)
+  double save_period = 30.0;         // wall seconds between saves of the knowledge
 
   std::string source;               // the file it was read from
   std::vector<std::string> stated;  // the values the file names ("planning.period", ...)

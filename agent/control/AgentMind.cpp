@@ -22,7 +22,7 @@ AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
       objects_(config_.body.prototypes),
       predicates_(config_.body.predicates, space_, events_),
       miner_(space_, events_, config_.miner),
-      kinds_(config_.body.prototypes.kinds()),
+      kinds_(config_.body.prototypes.kinds(), config_.kinds),
       present_(space_, events_, config_.miner, config_.planning.instant_memory),
       expectations_(config_.expectation),
       variations_(config_.variation,

@@ -35,6 +35,8 @@ struct MinerOptions {
   double base_sample_period = 1.0;  // seconds between the random moments of the base rate
   std::size_t max_patterns = 20000;
 
+  bool operator==(const MinerOptions&) const = default;
+
   // Throws ConfigError naming the file and field.
   static MinerOptions load(const std::string& path);
   static MinerOptions parse(const std::string& json_text, const std::string& source);
