@@ -17,6 +17,10 @@ add_library(fetchworld_simserver STATIC
   StaticFiles.cpp
   WebSocketLink.cpp
   HttpServer.cpp
+  Inbox.cpp
+  Handshake.cpp
+  LockstepGate.cpp
+  CommandRouting.cpp
   Simulation.cpp
   Recording.cpp
   Replay.cpp

@@ -5,6 +5,7 @@
 #include "common/Frame.h"
 #include "common/Log.h"
 #include "common/Version.h"
+#include "simserver/Handshake.h"
 
 namespace fetchworld::sim {
 
@@ -14,57 +15,31 @@ Replay::Replay(Recording recording, double speed, int wait_clients, Outbox outbo
       wait_clients_(wait_clients),
       outbox_(std::move(outbox)) {}
 
-void Replay::push(Incoming item) {
-  std::lock_guard lock(mutex_);
-  inbox_.push_back(std::move(item));
-  wake_.notify_one();
-}
-
 void Replay::connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) {
-  push({Incoming::Kind::kConnected, client, {}, std::move(counters)});
+  inbox_.connected(client, std::move(counters));
 }
 void Replay::received(std::uint64_t client, wire::Envelope&& envelope) {
-  push({Incoming::Kind::kEnvelope, client, std::move(envelope), nullptr});
+  inbox_.received(client, std::move(envelope));
 }
 void Replay::disconnected(std::uint64_t client) {
-  push({Incoming::Kind::kDisconnected, client, {}, nullptr});
+  inbox_.disconnected(client);
 }
 void Replay::requestStop() {
-  std::lock_guard lock(mutex_);
-  stop_ = true;
-  wake_.notify_one();
+  inbox_.requestStop();
 }
 SimulationStats Replay::stats() const {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(stats_mutex_);
   return stats_;
 }
 
 void Replay::error(std::uint64_t id, std::uint64_t request_id, wire::ErrorCode code,
                    const std::string& message, bool fatal) {
-  wire::Error e;
-  e.set_code(code);
-  e.set_message(message);
-  e.set_fatal(fatal);
-  if (fatal) {
-    outbox_.fatal(id, e);
-    return;
-  }
-  wire::Envelope envelope;
-  envelope.set_protocol_major(kProtocolMajor);
-  envelope.set_request_id(request_id);
-  *envelope.mutable_error() = e;
-  outbox_.send(id, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+  sendError(outbox_, id, request_id, {code, message, fatal});
 }
 
 void Replay::reply(std::uint64_t id, std::uint64_t request_id, bool accepted, wire::RejectCode code,
                    const std::string& reason) {
-  wire::Envelope envelope;
-  envelope.set_protocol_major(kProtocolMajor);
-  envelope.set_request_id(request_id);
-  envelope.mutable_reply()->set_accepted(accepted);
-  envelope.mutable_reply()->set_code(code);
-  envelope.mutable_reply()->set_reason(reason);
-  outbox_.send(id, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+  sendReply(outbox_, id, request_id, accepted, code, reason);
 }
 
 void Replay::handle(Incoming& item) {
@@ -105,15 +80,8 @@ void Replay::handle(Incoming& item) {
 
 void Replay::handleHello(std::uint64_t id, Client& c, const wire::Envelope& e) {
   const wire::Hello& hello = e.hello();
-  if (c.welcomed) {
-    error(id, e.request_id(), wire::ERROR_BAD_HELLO, "Hello was already accepted", false);
-    return;
-  }
-  if (hello.protocol_major() != kProtocolMajor) {
-    error(id, e.request_id(), wire::ERROR_VERSION_MISMATCH,
-          "server speaks protocol " + std::to_string(kProtocolMajor) + ", client sent " +
-              std::to_string(hello.protocol_major()),
-          true);
+  if (const auto refusal = checkHello(hello, c.welcomed)) {
+    error(id, e.request_id(), refusal->code, refusal->message, refusal->fatal);
     return;
   }
   if (hello.role() != wire::ROLE_OBSERVER) {
@@ -212,17 +180,10 @@ void Replay::run() {
   bool announced_end = false;
   std::vector<Incoming> batch;
   while (true) {
-    {
-      std::unique_lock lock(mutex_);
-      auto ready = [&] { return stop_ || !inbox_.empty(); };
-      if (!paused_ && wait_clients_ <= 0 && position_ < last) {
-        wake_.wait_until(lock, due(position_ + 1), ready);
-      } else {
-        wake_.wait(lock, ready);
-      }
-      if (stop_) break;
-      batch.swap(inbox_);
-    }
+    const bool playing = !paused_ && wait_clients_ <= 0 && position_ < last;
+    const bool running = playing ? inbox_.take(batch, Inbox::Wait::kUntil, due(position_ + 1))
+                                 : inbox_.take(batch, Inbox::Wait::kForever);
+    if (!running) break;
     for (auto& item : batch) handle(item);
     batch.clear();
     // Every frame that is due goes out: a slow client's connection keeps the newest.
@@ -238,7 +199,7 @@ void Replay::run() {
     }
     outbox_.flush();
     live_.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(stats_mutex_);
     stats_ = live_;
   }
   outbox_.flush();

@@ -5,12 +5,12 @@
 // the pace with ReplayControl; nobody controls an avatar.
 
 #include <chrono>
-#include <condition_variable>
 #include <map>
 #include <mutex>
 #include <vector>
 
 #include "simserver/FrameSource.h"
+#include "simserver/Inbox.h"
 #include "simserver/Recording.h"
 
 namespace fetchworld::sim {
@@ -34,13 +34,6 @@ class Replay : public FrameSource {
     std::shared_ptr<ConnectionCounters> counters;
     bool welcomed = false;
   };
-  struct Incoming {
-    enum class Kind { kConnected, kEnvelope, kDisconnected } kind;
-    std::uint64_t client = 0;
-    wire::Envelope envelope;
-    std::shared_ptr<ConnectionCounters> counters;
-  };
-  void push(Incoming item);
   void handle(Incoming& item);
   void handleHello(std::uint64_t id, Client& client, const wire::Envelope& envelope);
   void handleControl(std::uint64_t id, const wire::Envelope& envelope);
@@ -66,10 +59,8 @@ class Replay : public FrameSource {
   double origin_time_ = 0;
   SimulationStats live_;
 
-  mutable std::mutex mutex_;
-  std::condition_variable wake_;
-  std::vector<Incoming> inbox_;
-  bool stop_ = false;
+  Inbox inbox_;
+  mutable std::mutex stats_mutex_;
   SimulationStats stats_;
 };
 

@@ -11,6 +11,8 @@
 #include "common/TokenFile.h"
 #include "common/Version.h"
 #include "common/WireGeometry.h"
+#include "simserver/CommandRouting.h"
+#include "simserver/Handshake.h"
 #include "simserver/WireConversion.h"
 
 namespace fetchworld::sim {
@@ -33,22 +35,14 @@ struct Simulation::Client {
   wire::VisionLevel vision = wire::VISION_POLYGON;
   int avatar = -1;
   std::uint64_t salt = 0;
-  std::uint64_t last_frame_sent = 0;
-  std::uint64_t answered_frame = 0;
-  bool awaiting_answer = false;
-  bool absent = false;      // missed the lockstep timeout: not waited for until it answers
   bool minds_sent = false;  // a teacher's or observer's first percept carries every Mind
 };
 
-struct Simulation::Incoming {
-  enum class Kind { kConnected, kEnvelope, kDisconnected } kind;
-  std::uint64_t client = 0;
-  wire::Envelope envelope;
-  std::shared_ptr<ConnectionCounters> counters;
-};
-
 Simulation::Simulation(const WorldSpec& spec, SimulationOptions options, Outbox outbox)
-    : spec_(spec), options_(options), outbox_(std::move(outbox)) {
+    : spec_(spec),
+      options_(options),
+      outbox_(std::move(outbox)),
+      gate_(options_.lockstep, options_.lockstep_timeout) {
   if (options_.record) {
     wire::RecordingHeader header;
     header.set_format_version(kRecordingFormat);
@@ -70,35 +64,23 @@ Simulation::Simulation(const WorldSpec& spec, SimulationOptions options, Outbox 
 Simulation::~Simulation() = default;
 
 void Simulation::connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) {
-  std::lock_guard lock(mutex_);
-  inbox_.push_back({Incoming::Kind::kConnected, client, {}, std::move(counters)});
-  has_input_.store(true, std::memory_order_release);
-  wake_.notify_one();
+  inbox_.connected(client, std::move(counters));
 }
 
 void Simulation::received(std::uint64_t client, wire::Envelope&& envelope) {
-  std::lock_guard lock(mutex_);
-  inbox_.push_back({Incoming::Kind::kEnvelope, client, std::move(envelope), nullptr});
-  has_input_.store(true, std::memory_order_release);
-  wake_.notify_one();
+  inbox_.received(client, std::move(envelope));
 }
 
 void Simulation::disconnected(std::uint64_t client) {
-  std::lock_guard lock(mutex_);
-  inbox_.push_back({Incoming::Kind::kDisconnected, client, {}, nullptr});
-  has_input_.store(true, std::memory_order_release);
-  wake_.notify_one();
+  inbox_.disconnected(client);
 }
 
 void Simulation::requestStop() {
-  std::lock_guard lock(mutex_);
-  stop_ = true;
-  has_input_.store(true, std::memory_order_release);
-  wake_.notify_one();
+  inbox_.requestStop();
 }
 
 SimulationStats Simulation::stats() const {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(stats_mutex_);
   return stats_;
 }
 
@@ -108,31 +90,14 @@ bool Simulation::isController(const Client& c) const {
 
 void Simulation::sendError(const Client& client, std::uint64_t request_id, wire::ErrorCode code,
                            const std::string& message, bool fatal) {
-  wire::Error error;
-  error.set_code(code);
-  error.set_message(message);
-  error.set_fatal(fatal);
   if (fatal) {
     FW_LOG(kInfo, "sim") << "closing client " << client.id << ": " << message;
-    outbox_.fatal(client.id, error);
-    return;
   }
-  wire::Envelope envelope;
-  envelope.set_protocol_major(kProtocolMajor);
-  envelope.set_request_id(request_id);
-  *envelope.mutable_error() = error;
-  outbox_.send(client.id, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+  sim::sendError(outbox_, client.id, request_id, {code, message, fatal});
 }
 
 void Simulation::reply(const Client& client, std::uint64_t request_id, const CommandResult& r) {
-  wire::Envelope envelope;
-  envelope.set_protocol_major(kProtocolMajor);
-  envelope.set_request_id(request_id);
-  wire::CommandReply* reply = envelope.mutable_reply();
-  reply->set_accepted(r.accepted());
-  reply->set_code(toWire(r.code));
-  reply->set_reason(r.reason);
-  outbox_.send(client.id, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+  sendReply(outbox_, client.id, request_id, r.accepted(), toWire(r.code), r.reason);
 }
 
 void Simulation::handle(Incoming& item) {
@@ -166,6 +131,7 @@ void Simulation::handle(Incoming& item) {
           minds_changed_.push_back(it->second->avatar);
         }
       }
+      gate_.forget(item.client);
       clients_.erase(it);
       return;
     }
@@ -212,36 +178,24 @@ bool Simulation::holdTurnEnd(Incoming& item) {
   }
   auto it = clients_.find(item.client);
   if (it == clients_.end() || !it->second->welcomed) return false;
-  answered(*it->second);
-  held_.push_back(std::move(item));
+  gate_.answered(it->second->id, it->second->name);
+  gate_.hold(std::move(item));
   return true;
 }
 
 void Simulation::applyHeld() {
-  auto avatarOf = [&](const Incoming& item) {
-    auto it = clients_.find(item.client);
+  auto avatarOf = [&](std::uint64_t client) {
+    auto it = clients_.find(client);
     // Observers (no avatar) and clients gone since come last.
     return it == clients_.end() || it->second->avatar < 0 ? INT_MAX : it->second->avatar;
   };
-  std::stable_sort(held_.begin(), held_.end(),
-                   [&](const Incoming& a, const Incoming& b) { return avatarOf(a) < avatarOf(b); });
-  for (auto& item : held_) handle(item);
-  held_.clear();
+  for (auto& item : gate_.takeHeld(avatarOf)) handle(item);
 }
 
 void Simulation::handleHello(Client& c, const wire::Envelope& e) {
   const wire::Hello& hello = e.hello();
-  if (c.welcomed) {
-    sendError(c, e.request_id(), wire::ERROR_BAD_HELLO, "Hello was already accepted", false);
-    return;
-  }
-  if (hello.protocol_major() != kProtocolMajor) {
-    sendError(c, e.request_id(), wire::ERROR_VERSION_MISMATCH,
-              "server speaks protocol " + std::to_string(kProtocolMajor) + "." +
-                  std::to_string(kProtocolMinor) + ", client sent " +
-                  std::to_string(hello.protocol_major()) + "." +
-                  std::to_string(hello.protocol_minor()),
-              true);
+  if (const auto refusal = checkHello(hello, c.welcomed)) {
+    sendError(c, e.request_id(), refusal->code, refusal->message, refusal->fatal);
     return;
   }
   if (hello.role() != wire::ROLE_AGENT && hello.role() != wire::ROLE_TEACHER &&
@@ -257,10 +211,6 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
                          << "' asked for the teacher role without the token; refused";
     sendError(c, e.request_id(), wire::ERROR_UNAUTHORIZED,
               "the teacher role needs the server's token (HelloOptions.token)", true);
-    return;
-  }
-  if (hello.name().size() > 128) {
-    sendError(c, e.request_id(), wire::ERROR_BAD_HELLO, "name longer than 128 bytes", true);
     return;
   }
   if (hello.role() != wire::ROLE_OBSERVER) {
@@ -339,92 +289,17 @@ void Simulation::deliverPercept(const Client& c, std::shared_ptr<const std::stri
 
 void Simulation::handleCommand(Client& c, const wire::Envelope& e) {
   const wire::Command& command = e.command();
-  const CommandResult result = apply(c, command, e.request_id());
+  const CommandSender sender{c.avatar, c.role == wire::ROLE_TEACHER,
+                             [&](const std::string& id) { return resolveTarget(c, id); }};
+  const CommandResult result = applyCommand(*world_, sender, command, e.request_id());
   if (result.accepted() && c.avatar >= 0 && command.action_case() != wire::Command::kWait) {
     world_->noteAction(c.avatar, findCommand(command.action_case())->name);
   }
   reply(c, e.request_id(), result);
-  if (!command.more()) answered(c);
+  if (!command.more()) gate_.answered(c.id, c.name);
 }
 
-void Simulation::answered(Client& c) {
-  if (c.absent) {
-    FW_LOG(kInfo, "sim") << "client " << c.id << " '" << c.name
-                         << "' answers again; lockstep waits for it";
-    c.absent = false;
-  }
-  if (c.awaiting_answer) {
-    c.awaiting_answer = false;
-    c.answered_frame = c.last_frame_sent;
-  }
-}
-
-CommandResult Simulation::apply(Client& c, const wire::Command& cmd, std::uint64_t id) {
-  using wire::Command;
-  if (cmd.action_case() == Command::ACTION_NOT_SET) {
-    return CommandResult::reject(Reject::kNoAction, "the command carries no action");
-  }
-  if (cmd.action_case() == Command::kWait) return CommandResult::ok();
-  if (c.avatar < 0) {
-    return CommandResult::reject(Reject::kNotAllowed, "observers may only wait");
-  }
-  const CommandInfo* info = findCommand(cmd.action_case());
-  if (!info) return CommandResult::reject(Reject::kNoAction, "unknown action");
-  if (info->teacher_only && c.role != wire::ROLE_TEACHER) {
-    return CommandResult::reject(Reject::kNotAllowed,
-                                 "only the teacher may throw, reward, place or reset");
-  }
-  World& w = *world_;
-  const int a = c.avatar;
-  switch (cmd.action_case()) {
-    case Command::kGoto: {
-      const wire::Goto& g = cmd.goto_();
-      if (g.object().empty()) return w.goTo(a, toEigen(g.target()), g.timeout(), id);
-      const Target t = resolveTarget(c, g.object());
-      if (t.object >= 0) return w.goToObject(a, t.object, g.timeout(), id);
-      if (t.avatar >= 0) return w.goToAvatar(a, t.avatar, g.timeout(), id);
-      return CommandResult::reject(Reject::kUnknownTarget,
-                                   "no object or avatar '" + g.object() + "' known to this client");
-    }
-    case Command::kTurn:
-      return w.turn(a, cmd.turn().angle(), id);
-    case Command::kStep:
-      return w.stepBy(a, cmd.step().distance(), id);
-    case Command::kStop:
-      return w.stop(a, id);
-    case Command::kLift:
-      return w.lift(a, toEigen(cmd.lift().point()), id);
-    case Command::kDrop:
-      return w.drop(a, id);
-    case Command::kSay:
-      return w.say(a, cmd.say().text(), id);
-    case Command::kJump:
-      return w.jump(a, id);
-    case Command::kSit:
-      return w.sit(a, id);
-    case Command::kBark:
-      return w.bark(a, id);
-    case Command::kThrow:
-      return w.throwObject(a, cmd.throw_().object(), toEigen(cmd.throw_().direction()),
-                           cmd.throw_().speed(), id);
-    case Command::kReward:
-      return w.reward(a, cmd.reward().agent(), cmd.reward().value());
-    case Command::kPlace:
-      return w.place(
-          a, cmd.place().object(), toEigen(cmd.place().position()),
-          cmd.place().has_yaw() ? std::optional<double>(cmd.place().yaw()) : std::nullopt);
-    case Command::kResetObject:
-      return w.resetObject(a, cmd.reset_object().object());
-    case Command::kResetEpisode:
-      w.resetEpisode(a);
-      return CommandResult::ok();
-    default:
-      break;
-  }
-  return CommandResult::reject(Reject::kNoAction, "unknown action");
-}
-
-Simulation::Target Simulation::resolveTarget(const Client& c, const std::string& id) const {
+Target Simulation::resolveTarget(const Client& c, const std::string& id) const {
   if (c.role == wire::ROLE_TEACHER) return {world_->findObject(id), world_->findAvatar(id)};
   // Agents name things only by the opaque ids their object vision showed them.
   for (std::size_t i = 0; i < spec_.objects.size(); ++i) {
@@ -483,8 +358,7 @@ void Simulation::sendPercept(Client& c, const std::vector<wire::WorldEvent>& eve
   if (c.role != wire::ROLE_AGENT) c.minds_sent = true;
   live_.percept_bytes += frame->size();
   ++live_.percepts_sent;
-  c.last_frame_sent = frame_;
-  c.awaiting_answer = isController(c);
+  gate_.perceptSent(c.id, frame_, isController(c));
   deliverPercept(c, std::move(frame));
 }
 
@@ -528,22 +402,6 @@ wire::Percept Simulation::buildPercept(Client& c, const std::vector<wire::WorldE
   return p;
 }
 
-bool Simulation::gatesOpen(bool& timed_out) const {
-  timed_out = false;
-  if (!options_.lockstep) return true;
-  bool all = true;
-  for (const auto& [id, c] : clients_) {
-    if (isController(*c) && c->awaiting_answer && !c->absent) all = false;
-  }
-  if (all) return true;
-  if (options_.lockstep_timeout > 0 &&
-      Clock::now() - frame_sent_at_ > std::chrono::duration<double>(options_.lockstep_timeout)) {
-    timed_out = true;
-    return true;
-  }
-  return false;
-}
-
 void Simulation::advance() {
   // Avatars nobody controls still sense things; forget it so it never piles up.
   for (std::size_t a = 0; a < spec_.avatars.size(); ++a) {
@@ -565,7 +423,70 @@ void Simulation::advance() {
   }
   if (outbox_.flushDeferred) outbox_.flushDeferred();
   minds_changed_.clear();
-  frame_sent_at_ = Clock::now();
+  gate_.framesSent(Clock::now());
+}
+
+bool Simulation::waitForInput(std::vector<Incoming>& batch, Clock::time_point next_frame) {
+  bool timed_out = false;
+  const bool can_advance = started_ && gate_.open(timed_out);
+  // In lockstep an answer usually comes within microseconds: spinning
+  // briefly saves the wake-up latency that would otherwise cap the
+  // real-time factor (see scripts/bench-world).
+  if (!can_advance && gate_.lockstep() && started_) {
+    const auto spin_until = Clock::now() + kLockstepSpin;
+    while (!inbox_.hasInput() && Clock::now() < spin_until) std::this_thread::yield();
+  }
+  // Sleep until there is input, or until the next frame is due and allowed.
+  if (!can_advance) {
+    if (gate_.timesOut() && started_)
+      return inbox_.take(batch, Inbox::Wait::kUntil, gate_.deadline());
+    return inbox_.take(batch, Inbox::Wait::kForever);
+  }
+  if (options_.speed > 0) return inbox_.take(batch, Inbox::Wait::kUntil, next_frame);
+  return inbox_.take(batch, Inbox::Wait::kNo);
+}
+
+void Simulation::handleBatch(std::vector<Incoming>& batch) {
+  // Agents and teachers first, and their replies out before the rest is
+  // handled: a crowd of observers (or a flood from one) does not delay them.
+  // Each client's items keep their order.
+  controller_items_.resize(batch.size());
+  bool any_other = false;
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    auto it = clients_.find(batch[i].client);
+    controller_items_[i] = it != clients_.end() && isController(*it->second);
+    any_other = any_other || !controller_items_[i];
+  }
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    if (controller_items_[i] && !holdTurnEnd(batch[i])) handle(batch[i]);
+  }
+  if (any_other) {
+    outbox_.flush();
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      if (!controller_items_[i] && !holdTurnEnd(batch[i])) handle(batch[i]);
+    }
+  }
+  batch.clear();
+}
+
+bool Simulation::startWhenJoined() {
+  if (started_) return true;
+  int controllers = 0;
+  for (const auto& [id, c] : clients_) controllers += isController(*c);
+  if (controllers < options_.wait_clients) return false;
+  started_ = true;
+  FW_LOG(kInfo, "sim") << controllers << " clients connected; the world starts";
+  return true;
+}
+
+void Simulation::publishStats(Clock::time_point wall_start) {
+  live_.frames = frame_;
+  live_.steps = world_->stepCount();
+  live_.sim_time = world_->time();
+  live_.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  live_.world = world_->counters();
+  std::lock_guard lock(stats_mutex_);
+  stats_ = live_;
 }
 
 void Simulation::run() {
@@ -574,91 +495,25 @@ void Simulation::run() {
   const double period = spec_.physics.step * spec_.stepsPerPercept();
   const auto wall_start = Clock::now();
   auto next_frame = wall_start;
-  frame_sent_at_ = wall_start;
+  gate_.framesSent(wall_start);
   started_ = options_.wait_clients <= 0;
   std::vector<Incoming> batch;
   while (true) {
     // Replies and percepts of the last pass go out together, before any wait.
     outbox_.flush();
-    {
-      bool timed_out = false;
-      const bool can_advance = started_ && gatesOpen(timed_out);
-      // In lockstep an answer usually comes within microseconds: spinning
-      // briefly saves the wake-up latency that would otherwise cap the
-      // real-time factor (see scripts/bench-world).
-      if (!can_advance && options_.lockstep && started_) {
-        const auto spin_until = Clock::now() + kLockstepSpin;
-        while (!has_input_.load(std::memory_order_acquire) && Clock::now() < spin_until) {
-          std::this_thread::yield();
-        }
-      }
-      std::unique_lock lock(mutex_);
-      // Sleep until there is input, or until the next frame is due and allowed.
-      auto ready = [&] { return stop_ || !inbox_.empty(); };
-      if (!ready()) {
-        if (!can_advance) {
-          if (options_.lockstep && options_.lockstep_timeout > 0 && started_) {
-            wake_.wait_until(
-                lock,
-                frame_sent_at_ + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(options_.lockstep_timeout)),
-                ready);
-          } else {
-            wake_.wait(lock, ready);
-          }
-        } else if (options_.speed > 0) {
-          wake_.wait_until(lock, next_frame, ready);
-        }
-      }
-      if (stop_) break;
-      batch.swap(inbox_);
-      has_input_.store(false, std::memory_order_relaxed);
-    }
-    // Agents and teachers first, and their replies out before the rest is
-    // handled: a crowd of observers (or a flood from one) does not delay them.
-    // Each client's items keep their order.
-    controller_items_.resize(batch.size());
-    bool any_other = false;
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      auto it = clients_.find(batch[i].client);
-      controller_items_[i] = it != clients_.end() && isController(*it->second);
-      any_other = any_other || !controller_items_[i];
-    }
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      if (controller_items_[i] && !holdTurnEnd(batch[i])) handle(batch[i]);
-    }
-    if (any_other) {
-      outbox_.flush();
-      for (std::size_t i = 0; i < batch.size(); ++i) {
-        if (!controller_items_[i] && !holdTurnEnd(batch[i])) handle(batch[i]);
-      }
-    }
-    batch.clear();
-
+    if (!waitForInput(batch, next_frame)) break;
+    handleBatch(batch);
     if (!started_) {
-      int controllers = 0;
-      for (const auto& [id, c] : clients_) controllers += isController(*c);
-      if (controllers >= options_.wait_clients) {
-        started_ = true;
-        FW_LOG(kInfo, "sim") << controllers << " clients connected; the world starts";
-        next_frame = Clock::now();
-      }
-      if (!started_) continue;
+      if (!startWhenJoined()) continue;
+      next_frame = Clock::now();
     }
     bool timed_out = false;
-    if (!gatesOpen(timed_out)) continue;
+    if (!gate_.open(timed_out)) continue;
     const auto now = Clock::now();
     if (options_.speed > 0 && now < next_frame) continue;
     if (timed_out) {
       ++live_.lockstep_timeouts;
-      for (auto& [id, c] : clients_) {
-        if (isController(*c) && c->awaiting_answer && !c->absent) {
-          FW_LOG(kWarn, "sim") << "client " << id << " '" << c->name << "' did not answer frame "
-                               << c->last_frame_sent << " within " << options_.lockstep_timeout
-                               << " s: absent, the world no longer waits for it";
-          c->absent = true;
-        }
-      }
+      gate_.markAbsent([&](std::uint64_t id) { return clients_.at(id)->name; });
     }
     applyHeld();
     advance();
@@ -668,19 +523,11 @@ void Simulation::run() {
       // After a stall, do not race to catch up.
       if (now - next_frame > std::chrono::seconds(1)) next_frame = now;
     }
-    {
-      live_.frames = frame_;
-      live_.steps = world_->stepCount();
-      live_.sim_time = world_->time();
-      live_.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
-      live_.world = world_->counters();
-      std::lock_guard lock(mutex_);
-      stats_ = live_;
-    }
+    publishStats(wall_start);
     if (options_.duration > 0 && world_->time() >= options_.duration - 1e-9) break;
   }
   live_.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(stats_mutex_);
   stats_ = live_;
 }
 

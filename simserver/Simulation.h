@@ -1,8 +1,9 @@
 #pragma once
 // The simulation thread's side of the server: it owns the World (and so every
-// ODE call), the table of client sessions, and the frame loop with its pacing
-// and lockstep. The I/O thread hands it envelopes through a queue; it hands
-// encoded frames back through an Outbox.
+// ODE call), the table of client sessions and the frame loop with its pacing;
+// lockstep is its LockstepGate's, a command's routing to the World
+// CommandRouting's. The I/O thread hands it envelopes through an Inbox; it
+// hands encoded frames back through an Outbox.
 
 #include <atomic>
 #include <condition_variable>
@@ -16,8 +17,11 @@
 #include <vector>
 
 #include "fetchworld.pb.h"
+#include "simserver/CommandRouting.h"
 #include "simserver/Connection.h"
 #include "simserver/FrameSource.h"
+#include "simserver/Inbox.h"
+#include "simserver/LockstepGate.h"
 #include "simserver/PerceptBuilder.h"
 #include "simserver/Recording.h"
 #include "simserver/World.h"
@@ -63,8 +67,8 @@ class Simulation : public FrameSource {
   SimulationStats stats() const override;
 
  private:
+  using Clock = std::chrono::steady_clock;
   struct Client;
-  struct Incoming;
 
   void handle(Incoming& item);
   // In lockstep, a turn's last command waits for every controller's, so that
@@ -77,12 +81,7 @@ class Simulation : public FrameSource {
   // What a client is told on joining; no session id or avatar for nullptr (the recording's).
   wire::Welcome welcome(const Client* client) const;
   void deliverPercept(const Client& client, std::shared_ptr<const std::string> frame);
-  CommandResult apply(Client& client, const wire::Command& command, std::uint64_t request_id);
   // What a client means by `id`: a name for a teacher, an opaque id for an agent.
-  struct Target {
-    int object = -1;
-    int avatar = -1;
-  };
   Target resolveTarget(const Client& client, const std::string& id) const;
   void reply(const Client& client, std::uint64_t request_id, const CommandResult& result);
   void sendError(const Client& client, std::uint64_t request_id, wire::ErrorCode code,
@@ -99,10 +98,13 @@ class Simulation : public FrameSource {
   wire::Percept buildPercept(Client& client, const std::vector<wire::WorldEvent>& events,
                              std::uint64_t dropped);
   void advance();
-  bool gatesOpen(bool& timed_out) const;
+  // False once stopped.
+  bool waitForInput(std::vector<Incoming>& batch, Clock::time_point next_frame);
+  void handleBatch(std::vector<Incoming>& batch);
+  // Whether the world has started: --wait-clients agents and teachers joined.
+  bool startWhenJoined();
+  void publishStats(Clock::time_point wall_start);
   bool isController(const Client& client) const;
-  // A controller ended its turn.
-  void answered(Client& client);
 
   const WorldSpec spec_;
   SimulationOptions options_;
@@ -115,17 +117,12 @@ class Simulation : public FrameSource {
   std::vector<int> minds_changed_;             // avatars whose Mind came since the last percept
   std::uint64_t frame_ = 0;
   bool started_ = false;
-  std::chrono::steady_clock::time_point frame_sent_at_;
-
-  mutable std::mutex mutex_;
-  std::condition_variable wake_;
-  std::vector<Incoming> inbox_;
-  std::vector<Incoming> held_;  // turn-ending commands of this frame (simulation thread only)
+  LockstepGate gate_;
+  Inbox inbox_;
   std::vector<char> controller_items_;  // per item of a batch: from an agent or the teacher
-  bool stop_ = false;
-  std::atomic<bool> has_input_{false};  // inbox_ is not empty; read without the mutex
   SimulationStats live_;                // the simulation thread's own counters
-  SimulationStats stats_;               // a copy published under mutex_ after each frame
+  mutable std::mutex stats_mutex_;
+  SimulationStats stats_;  // a copy published under stats_mutex_ after each frame
 };
 
 }  // namespace fetchworld::sim

@@ -229,6 +229,20 @@ TEST_CASE("a replay pauses, seeks and changes pace, and has no avatar to control
   agent.connect("127.0.0.1", replay.port());
   CHECK_THROWS_WITH(agent.hello(wire::ROLE_AGENT, "agent"),
                     Catch::Contains("a replay has no avatar to control"));
+  // The Hello is checked as the live server checks it (simserver/Handshake), in the same words.
+  Client future;
+  future.connect("127.0.0.1", replay.port());
+  wire::Envelope newer;
+  newer.set_protocol_major(2);
+  newer.mutable_hello()->set_protocol_major(2);
+  newer.mutable_hello()->set_role(wire::ROLE_OBSERVER);
+  future.sendEnvelope(newer);
+  const auto refused_hello = future.receive(2000ms);
+  REQUIRE(refused_hello);
+  REQUIRE(refused_hello->has_error());
+  CHECK(refused_hello->error().code() == wire::ERROR_VERSION_MISMATCH);
+  CHECK_THAT(refused_hello->error().message(),
+             Catch::Contains("server speaks protocol 1.1, client sent 2.0"));
   CHECK(replay.stop() == 0);
 
   // A live server refuses ReplayControl, without closing the connection.
