@@ -39,13 +39,13 @@ fetchworld_agent_layer(control
           control/TryCounts.cpp control/Explorer.cpp control/StepExecutor.cpp
           control/AgentMind.cpp control/MindReport.cpp control/MindPublisher.cpp
           control/AgentDaemon.cpp
-  DEPENDS fetchworld_agent_actions fetchworld_agent_mining)
+  DEPENDS fetchworld_agent_actions fetchworld_agent_mining fetchworld_client)
 
 # Baseline learners for comparisons, over the same perception and actions.
 fetchworld_agent_layer(baselines
   SOURCES baselines/BaselineConfig.cpp baselines/StateAbstraction.cpp baselines/QLearner.cpp
           baselines/RandomLearner.cpp baselines/BaselineAgent.cpp
-  DEPENDS fetchworld_agent_actions)
+  DEPENDS fetchworld_agent_actions fetchworld_client)
 
 # The whole mind, for the executables and the tests.
 add_library(fetchworld_agent INTERFACE)

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fetchworld.pb.h"
-#include "simserver/World.h"
+#include "simserver/world/World.h"
 
 namespace fetchworld::sim {
 

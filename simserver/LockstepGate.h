@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "simserver/Inbox.h"
+#include "simserver/net/Inbox.h"
 
 namespace fetchworld::sim {
 

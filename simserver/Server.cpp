@@ -7,7 +7,7 @@
 
 #include "common/Log.h"
 #include "common/Version.h"
-#include "simserver/Replay.h"
+#include "simserver/replay/Replay.h"
 
 namespace asio = boost::asio;
 using asio::ip::tcp;

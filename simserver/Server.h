@@ -8,10 +8,10 @@
 #include <optional>
 #include <string>
 
-#include "simserver/Connection.h"
-#include "simserver/HttpServer.h"
 #include "simserver/Simulation.h"
-#include "simserver/WorldSpec.h"
+#include "simserver/http/HttpServer.h"
+#include "simserver/net/Connection.h"
+#include "simserver/world/WorldSpec.h"
 
 namespace fetchworld::sim {
 

@@ -12,8 +12,8 @@
 #include "common/Version.h"
 #include "common/WireGeometry.h"
 #include "simserver/CommandRouting.h"
-#include "simserver/Handshake.h"
-#include "simserver/WireConversion.h"
+#include "simserver/net/Handshake.h"
+#include "simserver/world/WireConversion.h"
 
 namespace fetchworld::sim {
 namespace {

@@ -18,13 +18,13 @@
 
 #include "fetchworld.pb.h"
 #include "simserver/CommandRouting.h"
-#include "simserver/Connection.h"
-#include "simserver/FrameSource.h"
-#include "simserver/Inbox.h"
 #include "simserver/LockstepGate.h"
-#include "simserver/PerceptBuilder.h"
-#include "simserver/Recording.h"
-#include "simserver/World.h"
+#include "simserver/net/Connection.h"
+#include "simserver/net/FrameSource.h"
+#include "simserver/net/Inbox.h"
+#include "simserver/replay/Recording.h"
+#include "simserver/world/PerceptBuilder.h"
+#include "simserver/world/World.h"
 
 namespace fetchworld::sim {
 

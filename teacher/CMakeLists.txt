@@ -7,7 +7,7 @@ add_library(fetchworld_teacher STATIC
   ScriptedDemo.cpp
 )
 fetchworld_expose(fetchworld_teacher teacher)
-target_link_libraries(fetchworld_teacher PUBLIC fetchworld_common PRIVATE fetchworld_warnings)
+target_link_libraries(fetchworld_teacher PUBLIC fetchworld_client PRIVATE fetchworld_warnings)
 
 add_executable(scripted-demo scripted_demo_main.cpp)
 target_link_libraries(scripted-demo PRIVATE fetchworld_teacher fetchworld_warnings)

@@ -4,7 +4,7 @@
 
 #include "TestWorlds.h"
 #include "common/Footprint.h"
-#include "simserver/World.h"
+#include "simserver/world/World.h"
 
 using namespace fetchworld;
 using Eigen::Vector3d;

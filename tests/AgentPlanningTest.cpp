@@ -17,9 +17,9 @@
 #include "agent/control/AgentMind.h"
 #include "agent/control/MindReport.h"
 #include "common/WireGeometry.h"
-#include "simserver/PerceptBuilder.h"
-#include "simserver/WireConversion.h"
-#include "simserver/World.h"
+#include "simserver/world/PerceptBuilder.h"
+#include "simserver/world/WireConversion.h"
+#include "simserver/world/World.h"
 
 using namespace fetchworld;
 using namespace fetchworld::agent;

@@ -7,7 +7,7 @@
 
 #include "TestPaths.h"
 #include "common/ConfigReader.h"
-#include "simserver/WorldSpec.h"
+#include "simserver/world/WorldSpec.h"
 #include "teacher/Curriculum.h"
 
 using namespace fetchworld;

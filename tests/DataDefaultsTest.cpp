@@ -14,7 +14,7 @@
 #include "agent/control/AgentConfig.h"
 #include "agent/mining/MinerOptions.h"
 #include "common/ConfigReader.h"
-#include "simserver/WorldSpec.h"
+#include "simserver/world/WorldSpec.h"
 
 using namespace fetchworld;
 namespace fs = std::filesystem;

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include "TestWorlds.h"
-#include "simserver/Mesh.h"
-#include "simserver/PerceptBuilder.h"
+#include "simserver/world/Mesh.h"
+#include "simserver/world/PerceptBuilder.h"
 
 using namespace fetchworld;
 using Eigen::Vector3d;

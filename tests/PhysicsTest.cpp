@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "TestWorlds.h"
-#include "simserver/World.h"
+#include "simserver/world/World.h"
 
 using namespace fetchworld;
 using Eigen::Vector3d;

@@ -8,9 +8,9 @@
 #include "agent/events/EventStore.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
-#include "simserver/PerceptBuilder.h"
-#include "simserver/WireConversion.h"
-#include "simserver/World.h"
+#include "simserver/world/PerceptBuilder.h"
+#include "simserver/world/WireConversion.h"
+#include "simserver/world/World.h"
 
 using namespace fetchworld;
 using Eigen::Vector3d;

@@ -16,7 +16,7 @@
 #include "common/Client.h"
 #include "common/Frame.h"
 #include "common/Version.h"
-#include "simserver/Recording.h"
+#include "simserver/replay/Recording.h"
 
 using namespace fetchworld;
 using namespace std::chrono_literals;

@@ -22,7 +22,7 @@
 #include "TestPaths.h"
 #include "common/Asio.h"
 #include "common/Client.h"
-#include "simserver/StaticFiles.h"
+#include "simserver/http/StaticFiles.h"
 
 using namespace fetchworld;
 using namespace std::chrono_literals;

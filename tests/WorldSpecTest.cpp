@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "TestPaths.h"
-#include "simserver/WorldSpec.h"
+#include "simserver/world/WorldSpec.h"
 
 using namespace fetchworld;
 using sim::WorldSpec;

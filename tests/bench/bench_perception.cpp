@@ -12,8 +12,8 @@
 #include "agent/mining/SchematicMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
-#include "simserver/PerceptBuilder.h"
-#include "simserver/World.h"
+#include "simserver/world/PerceptBuilder.h"
+#include "simserver/world/World.h"
 
 using namespace fetchworld;
 using Clock = std::chrono::steady_clock;

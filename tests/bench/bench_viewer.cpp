@@ -1,7 +1,7 @@
 // Benchmark of the viewer (not a test; scripts/bench-viewer): the page's
 // frame rate in headless Chromium with the default world and with 100
-// objects (drawing every display frame, ?continuous=1), and what one viewer costs the simulation at --speed max, measured
-// with and without it in one run: once as the page in Chromium (whose
+// objects (drawing every display frame, ?continuous=1), and what one viewer costs the simulation at
+// --speed max, measured with and without it in one run: once as the page in Chromium (whose
 // software WebGL shares this machine's cores), once as the page's WebSocket
 // stream alone (a JSON client that draws nothing).
 #include <boost/beast/core.hpp>
@@ -21,7 +21,7 @@
 #include "HeadlessBrowser.h"
 #include "ServerProcess.h"
 #include "common/Client.h"
-#include "simserver/WorldSpec.h"
+#include "simserver/world/WorldSpec.h"
 
 using namespace fetchworld;
 using namespace std::chrono_literals;

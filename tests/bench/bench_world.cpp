@@ -14,9 +14,9 @@
 #include "ServerProcess.h"
 #include "common/Client.h"
 #include "common/Frame.h"
-#include "simserver/PerceptBuilder.h"
-#include "simserver/World.h"
-#include "simserver/WorldSpec.h"
+#include "simserver/world/PerceptBuilder.h"
+#include "simserver/world/World.h"
+#include "simserver/world/WorldSpec.h"
 
 using namespace fetchworld;
 using Clock = std::chrono::steady_clock;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "common/ConfigReader.h"
-#include "simserver/WorldSpec.h"
+#include "simserver/world/WorldSpec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "simserver/WorldSpec.h"
+#include "simserver/world/WorldSpec.h"
 
 namespace fetchworld::test {
 

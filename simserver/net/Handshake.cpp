@@ -1,0 +1,54 @@
+#include "simserver/net/Handshake.h"
+
+#include "common/Frame.h"
+#include "common/Version.h"
+
+namespace fetchworld::sim {
+
+std::optional<Refusal> checkHello(const wire::Hello& hello, bool welcomed) {
+  if (welcomed) return Refusal{wire::ERROR_BAD_HELLO, "Hello was already accepted", false};
+  if (hello.protocol_major() != kProtocolMajor) {
+    return Refusal{wire::ERROR_VERSION_MISMATCH,
+                   "server speaks protocol " + std::to_string(kProtocolMajor) + "." +
+                       std::to_string(kProtocolMinor) + ", client sent " +
+                       std::to_string(hello.protocol_major()) + "." +
+                       std::to_string(hello.protocol_minor()),
+                   true};
+  }
+  if (hello.name().size() > kMaxClientName) {
+    return Refusal{wire::ERROR_BAD_HELLO,
+                   "name longer than " + std::to_string(kMaxClientName) + " bytes", true};
+  }
+  return std::nullopt;
+}
+
+void sendError(const Outbox& outbox, std::uint64_t client, std::uint64_t request_id,
+               const Refusal& refusal) {
+  wire::Error error;
+  error.set_code(refusal.code);
+  error.set_message(refusal.message);
+  error.set_fatal(refusal.fatal);
+  if (refusal.fatal) {
+    outbox.fatal(client, error);
+    return;
+  }
+  wire::Envelope envelope;
+  envelope.set_protocol_major(kProtocolMajor);
+  envelope.set_request_id(request_id);
+  *envelope.mutable_error() = error;
+  outbox.send(client, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+}
+
+void sendReply(const Outbox& outbox, std::uint64_t client, std::uint64_t request_id, bool accepted,
+               wire::RejectCode code, const std::string& reason) {
+  wire::Envelope envelope;
+  envelope.set_protocol_major(kProtocolMajor);
+  envelope.set_request_id(request_id);
+  wire::CommandReply* reply = envelope.mutable_reply();
+  reply->set_accepted(accepted);
+  reply->set_code(code);
+  reply->set_reason(reason);
+  outbox.send(client, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+}
+
+}  // namespace fetchworld::sim

@@ -1,0 +1,31 @@
+#pragma once
+// What every serving side (the Simulation, a Replay) checks of a Hello and
+// sends back: errors and command replies as frames, through its Outbox.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "fetchworld.pb.h"
+#include "simserver/net/FrameSource.h"
+
+namespace fetchworld::sim {
+
+inline constexpr std::size_t kMaxClientName = 128;  // bytes of a Hello's name
+
+struct Refusal {
+  wire::ErrorCode code;
+  std::string message;
+  bool fatal;
+};
+// A second Hello, another protocol major version, an over-long name; the
+// checks of roles and slots are the caller's.
+std::optional<Refusal> checkHello(const wire::Hello& hello, bool welcomed);
+
+// An Error to `client` (fatal: the connection is closed after it).
+void sendError(const Outbox& outbox, std::uint64_t client, std::uint64_t request_id,
+               const Refusal& refusal);
+void sendReply(const Outbox& outbox, std::uint64_t client, std::uint64_t request_id, bool accepted,
+               wire::RejectCode code, const std::string& reason);
+
+}  // namespace fetchworld::sim
