@@ -31,7 +31,7 @@ fetchworld_agent_layer(actions
   SOURCES actions/ActionVocabulary.cpp actions/ActionCommand.cpp actions/Intent.cpp actions/Body.cpp
   DEPENDS fetchworld_agent_perception)
 fetchworld_agent_layer(mining
-  SOURCES mining/MinerOptions.cpp mining/SchematicMiner.cpp mining/PatternEvaluation.cpp
+  SOURCES mining/MinerOptions.cpp mining/PatternMiner.cpp mining/PatternEvaluation.cpp
   DEPENDS fetchworld_agent_events fetchworld_agent_pln)
 fetchworld_agent_layer(control
   SOURCES control/AgentConfig.cpp control/Present.cpp control/Expectations.cpp

@@ -2,7 +2,7 @@
 # command line; and, apart, the blocking client and the agent loop, which
 # open sockets (the world core links none).
 add_library(fetchworld_common STATIC
-  Frame.cpp
+  Framing.cpp
   Log.cpp
   ConfigReader.cpp
   CommandLine.cpp

@@ -9,7 +9,7 @@
 
 #include "common/Asio.h"
 
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/Version.h"
 
 namespace asio = boost::asio;

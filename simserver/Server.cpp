@@ -29,7 +29,7 @@ struct Server::Impl {
   std::map<std::uint64_t, std::shared_ptr<ClientLink>> connections;
   std::unique_ptr<HttpServer> http;
   std::uint64_t next_id = 1;
-  std::unique_ptr<FrameSource> simulation;
+  std::unique_ptr<Service> simulation;
   std::shared_ptr<FrameBudget> frame_budget = std::make_shared<FrameBudget>();
   struct Unsent {
     std::uint64_t client;

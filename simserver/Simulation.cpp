@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "common/Commands.h"
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/Log.h"
 #include "common/TokenFile.h"
 #include "common/Version.h"

@@ -20,8 +20,8 @@
 #include "simserver/CommandRouting.h"
 #include "simserver/LockstepGate.h"
 #include "simserver/net/Connection.h"
-#include "simserver/net/FrameSource.h"
 #include "simserver/net/Inbox.h"
+#include "simserver/net/Service.h"
 #include "simserver/replay/Recording.h"
 #include "simserver/world/PerceptBuilder.h"
 #include "simserver/world/World.h"
@@ -49,7 +49,7 @@ struct SimulationOptions {
   std::optional<RecordOptions> record;
 };
 
-class Simulation : public FrameSource {
+class Simulation : public Service {
  public:
   // Throws std::runtime_error when the recording (options.record) cannot be created.
   Simulation(const WorldSpec& spec, SimulationOptions options, Outbox outbox);

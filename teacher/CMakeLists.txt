@@ -1,10 +1,10 @@
 add_library(fetchworld_teacher STATIC
-  ScriptedFetcher.cpp
+  scripted/ScriptedFetcher.cpp
   Condition.cpp
   Curriculum.cpp
   RewardJudge.cpp
   TeacherBot.cpp
-  ScriptedDemo.cpp
+  scripted/ScriptedDemo.cpp
 )
 fetchworld_expose(fetchworld_teacher teacher)
 target_link_libraries(fetchworld_teacher PUBLIC fetchworld_client PRIVATE fetchworld_warnings)

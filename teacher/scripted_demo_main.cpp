@@ -7,7 +7,7 @@
 #include "common/ConfigReader.h"
 #include "common/DataPaths.h"
 #include "common/Log.h"
-#include "teacher/ScriptedDemo.h"
+#include "teacher/scripted/ScriptedDemo.h"
 
 namespace po = boost::program_options;
 using namespace fetchworld;

@@ -31,8 +31,8 @@ add_executable(fetchworld_tests
   WorldSpecTest.cpp
   DataDefaultsTest.cpp
   PhysicsTest.cpp
-  ActionsTest.cpp
-  PerceptionTest.cpp
+  WorldActionsTest.cpp
+  PerceptBuilderTest.cpp
   ServerIntegrationTest.cpp
   ServerLimitsTest.cpp
   TruthFormulasTest.cpp
@@ -42,7 +42,7 @@ add_executable(fetchworld_tests
   ObjectSearchTest.cpp
   RecognitionTest.cpp
   EventStoreTest.cpp
-  SchematicMinerTest.cpp
+  PatternMinerTest.cpp
   AgentConfigTest.cpp
   AgentPlanningTest.cpp
   TryCountsTest.cpp

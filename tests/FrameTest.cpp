@@ -1,7 +1,7 @@
 // Tests common/Frame: length-prefixed protobuf framing.
 #include <catch2/catch.hpp>
 
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/Version.h"
 
 using namespace fetchworld;

@@ -14,7 +14,7 @@
 #include "TestPaths.h"
 #include "common/Asio.h"
 #include "common/Client.h"
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/Version.h"
 #include "simserver/replay/Recording.h"
 

@@ -8,8 +8,8 @@
 #include "ServerProcess.h"
 #include "TestPaths.h"
 #include "common/Client.h"
-#include "common/Frame.h"
-#include "teacher/ScriptedDemo.h"
+#include "common/Framing.h"
+#include "teacher/scripted/ScriptedDemo.h"
 
 using namespace fetchworld;
 using namespace std::chrono_literals;

@@ -11,7 +11,7 @@
 
 #include "ServerProcess.h"
 #include "common/Client.h"
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/TokenFile.h"
 
 using namespace fetchworld;

@@ -23,7 +23,7 @@
 #include "agent/control/StepExecutor.h"
 #include "agent/control/Variations.h"
 #include "agent/events/EventStore.h"
-#include "agent/mining/SchematicMiner.h"
+#include "agent/mining/PatternMiner.h"
 #include "agent/perception/Attention.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
@@ -70,7 +70,7 @@ class AgentMind {
   const pln::KindAbstraction& kinds() const { return kinds_; }
   const Expectations& expectations() const { return expectations_; }
   const Variations& variations() const { return variations_; }
-  const SchematicMiner& miner() const { return miner_; }
+  const PatternMiner& miner() const { return miner_; }
   const Attention& attention() const { return attention_; }
   const EventStore& events() const { return events_; }
 
@@ -99,7 +99,7 @@ class AgentMind {
   EventStore events_;
   ObjectRecognizer objects_;
   PredicateEvaluator predicates_;
-  SchematicMiner miner_;
+  PatternMiner miner_;
   // What is known of instances, generalised to their kinds and applied to the objects at hand.
   pln::KindAbstraction kinds_;
   Attention attention_;

@@ -1,5 +1,5 @@
 #pragma once
-// The settings of the SchematicMiner, read from agent/data/miner.json. The
+// The settings of the PatternMiner, read from agent/data/miner.json. The
 // defaults below are the tuned values, and the only place they are written:
 // the data file names the predicates and what it changes.
 

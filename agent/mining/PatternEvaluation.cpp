@@ -3,8 +3,8 @@
 #include <functional>
 #include <queue>
 
-#include "agent/mining/SchematicMiner.h"
-#include "agent/mining/SchematicPattern.h"
+#include "agent/mining/PatternMiner.h"
+#include "agent/mining/PatternRecords.h"
 #include "agent/pln/Formulas.h"
 #include "agent/pln/TemporalFormulas.h"
 
@@ -30,7 +30,7 @@ const char* shortfallText(MinedPattern::Shortfall shortfall) {
   return "?";
 }
 
-SchematicMiner::Pattern& SchematicMiner::baseOf(Handle target) {
+PatternMiner::Pattern& PatternMiner::baseOf(Handle target) {
   auto& base = base_[target];
   if (!base) {
     base = std::make_unique<Pattern>();
@@ -39,7 +39,7 @@ SchematicMiner::Pattern& SchematicMiner::baseOf(Handle target) {
   return *base;
 }
 
-SchematicMiner::Pattern* SchematicMiner::create(std::vector<Handle> elements, Handle target) {
+PatternMiner::Pattern* PatternMiner::create(std::vector<Handle> elements, Handle target) {
   if (known_.count(keyOf(target, elements))) return nullptr;
   if (patterns_.size() >= options_.max_patterns) return nullptr;
   auto p = std::make_unique<Pattern>();
@@ -60,7 +60,7 @@ SchematicMiner::Pattern* SchematicMiner::create(std::vector<Handle> elements, Ha
   return &ref;
 }
 
-void SchematicMiner::replay(const std::vector<Pattern*>& patterns, Handle target) {
+void PatternMiner::replay(const std::vector<Pattern*>& patterns, Handle target) {
   if (patterns.empty()) return;
   // The stored past, as if the patterns had been followed from the start.
   const auto saved = last_target_start_;
@@ -121,7 +121,7 @@ void SchematicMiner::replay(const std::vector<Pattern*>& patterns, Handle target
   last_target_start_ = saved;
 }
 
-void SchematicMiner::propose(Handle target, double start) {
+void PatternMiner::propose(Handle target, double start) {
   // The latest distinct antecedent events up to the target's start.
   std::vector<const Event*> recent;
   std::vector<Handle> seen;
@@ -177,7 +177,7 @@ void SchematicMiner::propose(Handle target, double start) {
   replay(created, target);
 }
 
-const SchematicMiner::ElementFrame& SchematicMiner::elementFrame(Handle element) {
+const PatternMiner::ElementFrame& PatternMiner::elementFrame(Handle element) {
   const std::size_t i = element.index();
   if (i >= element_frames_.size()) element_frames_.resize(i + 1);
   ElementFrame& f = element_frames_[i];
@@ -195,7 +195,7 @@ const SchematicMiner::ElementFrame& SchematicMiner::elementFrame(Handle element)
   return f;
 }
 
-void SchematicMiner::weighConjunction(Pattern& p, double strength, int min_count) {
+void PatternMiner::weighConjunction(Pattern& p, double strength, int min_count) {
   auto chance = [&](Handle e) { return elementFrame(e).chance; };
   p.lift = 1e300;
   p.redundant = false;
@@ -251,7 +251,7 @@ void SchematicMiner::weighConjunction(Pattern& p, double strength, int min_count
   }
 }
 
-void SchematicMiner::evaluate(Pattern& p) {
+void PatternMiner::evaluate(Pattern& p) {
   if (p.resolved == 0 || p.rejected) return;
   const int min_count = p.single_case ? 1 : options_.min_count;
   const double strength = p.weight_sum / static_cast<double>(p.resolved);
@@ -302,16 +302,16 @@ void SchematicMiner::evaluate(Pattern& p) {
   }
 }
 
-double SchematicMiner::rateOf(const Pattern& base) {
+double PatternMiner::rateOf(const Pattern& base) {
   return base.resolved == 0 ? 0.0 : base.weight_sum / static_cast<double>(base.resolved);
 }
 
-double SchematicMiner::baseStrength(Handle target) const {
+double PatternMiner::baseStrength(Handle target) const {
   auto it = base_.find(target);
   return it == base_.end() ? 0.0 : rateOf(*it->second);
 }
 
-std::vector<const MinedPattern*> SchematicMiner::surviving() const {
+std::vector<const MinedPattern*> PatternMiner::surviving() const {
   std::vector<const MinedPattern*> out;
   for (const auto& p : patterns_) {
     if (p->surviving) out.push_back(p.get());
@@ -319,7 +319,7 @@ std::vector<const MinedPattern*> SchematicMiner::surviving() const {
   return out;
 }
 
-std::vector<const MinedPattern*> SchematicMiner::candidates(Handle target) const {
+std::vector<const MinedPattern*> PatternMiner::candidates(Handle target) const {
   std::vector<const MinedPattern*> out;
   if (auto it = by_target_.find(target); it != by_target_.end()) {
     for (const Pattern* p : it->second) out.push_back(p);
@@ -327,7 +327,7 @@ std::vector<const MinedPattern*> SchematicMiner::candidates(Handle target) const
   return out;
 }
 
-const MinedPattern* SchematicMiner::find(const std::vector<Handle>& elements, Handle target) const {
+const MinedPattern* PatternMiner::find(const std::vector<Handle>& elements, Handle target) const {
   for (const auto& p : patterns_) {
     if (p->target == target && p->elements == elements) {
       return p.get();

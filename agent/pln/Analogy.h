@@ -31,7 +31,7 @@ using Renaming = std::vector<std::pair<Handle, Handle>>;
 // else is equal. (Possibly empty: `a` is `b`.) The elements of a
 // SequentialAnd before its last are matched in any order, as those of an
 // unordered link are: a mined antecedent's context is a set
-// (SchematicMiner.h), written in the order its states began in one case.
+// (PatternMiner.h), written in the order its states began in one case.
 std::optional<Renaming> parallelRenaming(const AtomSpace& space, Handle a, Handle b);
 
 // `h` under `renaming` if that atom is in the space; none otherwise. Never

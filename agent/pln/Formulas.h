@@ -1,7 +1,8 @@
 #pragma once
-// PLN truth-value formulas, each beside its name (after the PLN book, 2008,
-// and OpenCog's implementations; ../shared/notes/pln-formulas.md). Where the
-// two lineages differ the choice is stated at the function.
+// PLN truth-value formulas, each beside its name (after Goertzel, Ikle,
+// Goertzel and Heljakka, "Probabilistic Logic Networks", Springer 2008, and
+// OpenCog's implementations in opencog/pln). Where the two lineages differ the
+// choice is stated at the function.
 
 #include <optional>
 #include <span>

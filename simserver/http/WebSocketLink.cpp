@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/Log.h"
 #include "common/Version.h"
 

@@ -14,7 +14,7 @@
 
 #include "common/Asio.h"
 
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "fetchworld.pb.h"
 #include "simserver/net/ClientLink.h"
 

@@ -1,6 +1,6 @@
 #include "simserver/net/Handshake.h"
 
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/Version.h"
 
 namespace fetchworld::sim {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fetchworld.pb.h"
-#include "simserver/net/FrameSource.h"
+#include "simserver/net/Service.h"
 
 namespace fetchworld::sim {
 

@@ -1,5 +1,5 @@
 #pragma once
-// What the I/O thread hands a FrameSource (the Simulation or a Replay): a
+// What the I/O thread hands a Service (the Simulation or a Replay): a
 // client connected, sent an envelope or left; and a request to stop. The
 // source's own thread takes the items in batches, waiting as it says.
 

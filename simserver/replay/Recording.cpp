@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "common/ConfigReader.h"
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/Log.h"
 
 namespace fetchworld::sim {

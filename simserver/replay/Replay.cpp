@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "common/Log.h"
 #include "common/Version.h"
 #include "simserver/net/Handshake.h"

@@ -9,13 +9,13 @@
 #include <mutex>
 #include <vector>
 
-#include "simserver/net/FrameSource.h"
 #include "simserver/net/Inbox.h"
+#include "simserver/net/Service.h"
 #include "simserver/replay/Recording.h"
 
 namespace fetchworld::sim {
 
-class Replay : public FrameSource {
+class Replay : public Service {
  public:
   // speed: times the recorded pace (more than 0). The first frame waits
   // until wait_clients observers have joined.

@@ -3,7 +3,7 @@
 
 #include <Eigen/Geometry>
 
-#include "simserver/world/WorldState.h"
+#include "simserver/world/WorldImpl.h"
 
 namespace fetchworld::sim {
 namespace {

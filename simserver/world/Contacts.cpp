@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "simserver/world/WorldState.h"
+#include "simserver/world/WorldImpl.h"
 
 namespace fetchworld::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "simserver/world/WorldState.h"
+#include "simserver/world/WorldImpl.h"
 
 namespace fetchworld::sim {
 

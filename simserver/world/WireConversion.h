@@ -3,7 +3,7 @@
 // Simulation sends of them.
 
 #include "fetchworld.pb.h"
-#include "simserver/world/WorldTypes.h"
+#include "simserver/world/WorldReports.h"
 
 namespace fetchworld::sim {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "common/Log.h"
-#include "simserver/world/WorldState.h"
+#include "simserver/world/WorldImpl.h"
 
 namespace fetchworld::sim {
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 // The live ODE world: bodies for the room, objects and avatars, the avatars'
 // motor actions, and what each avatar sensed since its last percept. Built
-// from a read-only WorldSpec; it speaks plain C++ (WorldTypes.h), not the
+// from a read-only WorldSpec; it speaks plain C++ (WorldReports.h), not the
 // wire format. Not thread-safe: one thread owns a World and makes every ODE
-// call. Its implementation is split by concern: see WorldState.h.
+// call. Its implementation is split by concern: see WorldImpl.h.
 
 #include <cstdint>
 #include <memory>
@@ -13,8 +13,8 @@
 
 #include <Eigen/Core>
 
+#include "simserver/world/WorldReports.h"
 #include "simserver/world/WorldSpec.h"
-#include "simserver/world/WorldTypes.h"
 
 namespace fetchworld::sim {
 

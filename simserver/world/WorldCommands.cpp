@@ -2,7 +2,7 @@
 #include <cmath>
 #include <optional>
 
-#include "simserver/world/WorldState.h"
+#include "simserver/world/WorldImpl.h"
 
 namespace fetchworld::sim {
 

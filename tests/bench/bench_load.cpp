@@ -30,7 +30,7 @@
 
 #include "ServerProcess.h"
 #include "common/Client.h"
-#include "common/Frame.h"
+#include "common/Framing.h"
 
 using namespace fetchworld;
 using namespace std::chrono_literals;

@@ -9,7 +9,7 @@
 
 #include "TestPaths.h"
 #include "agent/events/EventStore.h"
-#include "agent/mining/SchematicMiner.h"
+#include "agent/mining/PatternMiner.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
 #include "simserver/world/PerceptBuilder.h"
@@ -75,7 +75,7 @@ int main() {
         agent::PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json"), space, events);
     agent::MinerOptions mo = agent::MinerOptions::load(FETCHWORLD_AGENT_DATA_DIR "/miner.json");
     mo.antecedents.push_back("moving");
-    agent::SchematicMiner miner(space, events, mo);
+    agent::PatternMiner miner(space, events, mo);
     std::mt19937_64 rng(1);
     std::uniform_real_distribution<double> unit(-1, 1);
     const int frames = count >= 1000 ? 100 : 300;

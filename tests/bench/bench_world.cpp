@@ -13,7 +13,7 @@
 
 #include "ServerProcess.h"
 #include "common/Client.h"
-#include "common/Frame.h"
+#include "common/Framing.h"
 #include "simserver/world/PerceptBuilder.h"
 #include "simserver/world/World.h"
 #include "simserver/world/WorldSpec.h"

@@ -7,7 +7,7 @@
 #include <google/protobuf/stubs/logging.h>
 
 #include "common/Commands.h"
-#include "common/Frame.h"
+#include "common/Framing.h"
 
 // Protobuf logs every string field that is not UTF-8 before refusing the
 // frame: at millions of inputs that is most of the run's time.

@@ -5,8 +5,8 @@
 #include <ostream>
 #include <string>
 
-#include "teacher/ScriptedFetcher.h"
 #include "teacher/TeacherBot.h"
+#include "teacher/scripted/ScriptedFetcher.h"
 
 namespace fetchworld::teacher {
 

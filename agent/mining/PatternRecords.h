@@ -1,16 +1,16 @@
 #pragma once
-// The SchematicMiner's own records of a pattern and of its pending
-// instances, shared by its two files (SchematicMiner.cpp follows patterns
+// The PatternMiner's own records of a pattern and of its pending
+// instances, shared by its two files (PatternMiner.cpp follows patterns
 // through the events; PatternEvaluation.cpp proposes and weighs them).
 
 #include <cstdint>
 #include <vector>
 
-#include "agent/mining/SchematicMiner.h"
+#include "agent/mining/PatternMiner.h"
 
 namespace fetchworld::agent {
 
-struct SchematicMiner::Instance {
+struct PatternMiner::Instance {
   double activation = 0;  // when the antecedent became true (its last event started)
   std::uint64_t seq = 0;  // that last event
   double end = 0;
@@ -18,7 +18,7 @@ struct SchematicMiner::Instance {
   bool acts = false;  // the last event is one of the agent's actions
 };
 
-struct SchematicMiner::Pattern : MinedPattern {
+struct PatternMiner::Pattern : MinedPattern {
   std::vector<Instance> pending;
   bool awaiting = false;  // listed in awaiting_
   // For each context element, the known pattern without it (null: none yet),

@@ -1,4 +1,4 @@
-#include "common/Frame.h"
+#include "common/Framing.h"
 
 #include <stdexcept>
 

@@ -11,7 +11,7 @@
 
 #include "fetchworld.pb.h"
 #include "simserver/net/ConnectionCounters.h"
-#include "simserver/world/WorldTypes.h"
+#include "simserver/world/WorldReports.h"
 
 namespace fetchworld::sim {
 
@@ -42,9 +42,9 @@ struct Outbox {
   std::function<void()> flushDeferred;
 };
 
-class FrameSource {
+class Service {
  public:
-  virtual ~FrameSource() = default;
+  virtual ~Service() = default;
   // Thread-safe: called from the I/O thread.
   virtual void connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) = 0;
   virtual void received(std::uint64_t client, wire::Envelope&& envelope) = 0;

@@ -94,13 +94,13 @@ struct MinerStats {
   std::uint64_t implications = 0;  // patterns written to the AtomSpace
 };
 
-class SchematicMiner {
+class PatternMiner {
  public:
   // Subscribes to `events`; call advance() once per frame, after the frame's events.
-  SchematicMiner(AtomSpace& space, EventStore& events, MinerOptions options);
-  ~SchematicMiner();
-  SchematicMiner(const SchematicMiner&) = delete;
-  SchematicMiner& operator=(const SchematicMiner&) = delete;
+  PatternMiner(AtomSpace& space, EventStore& events, MinerOptions options);
+  ~PatternMiner();
+  PatternMiner(const PatternMiner&) = delete;
+  PatternMiner& operator=(const PatternMiner&) = delete;
 
   void advance(double now);
 

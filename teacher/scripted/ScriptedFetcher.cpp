@@ -1,4 +1,4 @@
-#include "teacher/ScriptedFetcher.h"
+#include "teacher/scripted/ScriptedFetcher.h"
 
 #include "common/Log.h"
 #include "common/PolygonClusters.h"

@@ -1,4 +1,4 @@
-#include "teacher/ScriptedDemo.h"
+#include "teacher/scripted/ScriptedDemo.h"
 
 #include <chrono>
 

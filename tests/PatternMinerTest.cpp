@@ -1,4 +1,4 @@
-// Tests agent/mining/SchematicMiner, the Context & Action => Goal miner, on
+// Tests agent/mining/PatternMiner, the Context & Action => Goal miner, on
 // scripted timelines (what held as an action began, the action, and what
 // followed; a later action taking the credit; preconditions; what an action
 // leaves as it was; fading evidence), on a planted pattern among noise and on
@@ -9,7 +9,7 @@
 
 #include "TestPaths.h"
 #include "agent/events/EventStore.h"
-#include "agent/mining/SchematicMiner.h"
+#include "agent/mining/PatternMiner.h"
 #include "agent/pln/TrajectoryPrinter.h"
 
 using namespace fetchworld::agent;
@@ -19,7 +19,7 @@ namespace {
 struct Timeline {
   AtomSpace space;
   EventStore store;
-  SchematicMiner miner;
+  PatternMiner miner;
 
   explicit Timeline(MinerOptions o) : miner(space, store, std::move(o)) {}
 

@@ -1,5 +1,5 @@
-#include "agent/mining/SchematicMiner.h"
-#include "agent/mining/SchematicPattern.h"
+#include "agent/mining/PatternMiner.h"
+#include "agent/mining/PatternRecords.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,28 +11,28 @@
 
 namespace fetchworld::agent {
 
-SchematicMiner::SchematicMiner(AtomSpace& space, EventStore& events, MinerOptions options)
+PatternMiner::PatternMiner(AtomSpace& space, EventStore& events, MinerOptions options)
     : space_(space), events_(events), options_(std::move(options)) {
   events_.subscribe([this](const Event& e, EventStore::Change c) { onEvent(e, c); });
 }
 
-SchematicMiner::~SchematicMiner() = default;
+PatternMiner::~PatternMiner() = default;
 
-double SchematicMiner::horizon() const {
+double PatternMiner::horizon() const {
   return options_.k * (1.0 / options_.min_weight - 1.0);
 }
 
-bool SchematicMiner::isAction(Handle atom) const {
+bool PatternMiner::isAction(Handle atom) const {
   const std::string& p = predicateOf(atom);
   return std::find(options_.actions.begin(), options_.actions.end(), p) != options_.actions.end();
 }
 
-SchematicMiner::Key SchematicMiner::keyOf(Handle target, std::vector<Handle> elements) const {
+PatternMiner::Key PatternMiner::keyOf(Handle target, std::vector<Handle> elements) const {
   if (elements.size() > 2) std::sort(elements.begin(), elements.end() - 1);
   return {target, std::move(elements)};
 }
 
-bool SchematicMiner::inContext(const Event& e, double t) const {
+bool PatternMiner::inContext(const Event& e, double t) const {
   const double sim = options_.simultaneity;
   if (e.start > t + sim) return false;
   // An instant counts for a while; a state only while it holds (one that ended
@@ -41,7 +41,7 @@ bool SchematicMiner::inContext(const Event& e, double t) const {
   return e.open || e.end > t + sim;
 }
 
-bool SchematicMiner::contextHolds(const Pattern& p, double t) const {
+bool PatternMiner::contextHolds(const Pattern& p, double t) const {
   for (std::size_t i = 0; i + 1 < p.elements.size(); ++i) {
     const auto events =
         events_.of(p.elements[i], t - options_.context_gap, t + options_.simultaneity);
@@ -53,7 +53,7 @@ bool SchematicMiner::contextHolds(const Pattern& p, double t) const {
   return true;
 }
 
-const std::string& SchematicMiner::predicateOf(Handle atom) const {
+const std::string& PatternMiner::predicateOf(Handle atom) const {
   static const std::string none;
   // (No atom: a base-rate moment.)
   if (!atom || space_.type(atom) != AtomType::kEvaluationLink) return none;
@@ -61,26 +61,26 @@ const std::string& SchematicMiner::predicateOf(Handle atom) const {
   return space_.isNode(p) ? space_.name(p) : none;
 }
 
-bool SchematicMiner::isTarget(Handle atom) const {
+bool PatternMiner::isTarget(Handle atom) const {
   const std::string& p = predicateOf(atom);
   return std::find(options_.targets.begin(), options_.targets.end(), p) != options_.targets.end();
 }
 
-bool SchematicMiner::isAntecedent(Handle atom) const {
+bool PatternMiner::isAntecedent(Handle atom) const {
   if (options_.antecedents.empty()) return true;
   const std::string& p = predicateOf(atom);
   return std::find(options_.antecedents.begin(), options_.antecedents.end(), p) !=
          options_.antecedents.end();
 }
 
-bool SchematicMiner::holdsAlready(Handle target, double t) const {
+bool PatternMiner::holdsAlready(Handle target, double t) const {
   for (const Event* e : events_.of(target, t, t)) {
     if (e->start < t - options_.simultaneity && (e->open || e->end > t)) return true;
   }
   return false;
 }
 
-void SchematicMiner::addInstance(Pattern& p, const Event& last, double activation) {
+void PatternMiner::addInstance(Pattern& p, const Event& last, double activation) {
   // A target that already holds cannot begin: the occurrence says nothing of
   // whether the antecedent brings it about.
   if (holdsAlready(p.target, activation)) return;
@@ -105,11 +105,11 @@ void SchematicMiner::addInstance(Pattern& p, const Event& last, double activatio
   }
 }
 
-void SchematicMiner::step(Pattern& p, const Event& e) {
+void PatternMiner::step(Pattern& p, const Event& e) {
   if (e.atom == p.elements.back() && contextHolds(p, e.start)) addInstance(p, e, e.start);
 }
 
-void SchematicMiner::resolveTarget(Pattern& p, double t) {
+void PatternMiner::resolveTarget(Pattern& p, double t) {
   auto it = p.pending.begin();
   while (it != p.pending.end()) {
     if (it->activation > t + options_.simultaneity) {
@@ -129,7 +129,7 @@ void SchematicMiner::resolveTarget(Pattern& p, double t) {
   }
 }
 
-void SchematicMiner::expire(Pattern& p, double now) {
+void PatternMiner::expire(Pattern& p, double now) {
   auto it = p.pending.begin();
   while (it != p.pending.end()) {
     if (!it->open && now - it->end > horizon()) {
@@ -142,7 +142,7 @@ void SchematicMiner::expire(Pattern& p, double now) {
   }
 }
 
-void SchematicMiner::cutOff(Pattern& p, double action_end) {
+void PatternMiner::cutOff(Pattern& p, double action_end) {
   auto it = p.pending.begin();
   while (it != p.pending.end()) {
     // An action counts from when it ended; a state or an instant from when it began.
@@ -158,7 +158,7 @@ void SchematicMiner::cutOff(Pattern& p, double action_end) {
   }
 }
 
-void SchematicMiner::cutOffPending(double action_end) {
+void PatternMiner::cutOffPending(double action_end) {
   for (Pattern* p : awaiting_) cutOff(*p, action_end);
   std::erase_if(awaiting_, [](Pattern* p) {
     if (!p->pending.empty()) return false;
@@ -167,7 +167,7 @@ void SchematicMiner::cutOffPending(double action_end) {
   });
 }
 
-void SchematicMiner::notePersistence(const Event& action) {
+void PatternMiner::notePersistence(const Event& action) {
   const double sim = options_.simultaneity;
   for (const Event* s : events_.between(action.start, action.start)) {
     if (s->atom == action.atom || isAction(s->atom) || !isAntecedent(s->atom)) continue;
@@ -187,7 +187,7 @@ void SchematicMiner::notePersistence(const Event& action) {
   }
 }
 
-void SchematicMiner::onEvent(const Event& e, EventStore::Change change) {
+void PatternMiner::onEvent(const Event& e, EventStore::Change change) {
   now_ = std::max(now_, e.start);
   if (change == EventStore::Change::kEnded) {
     if (isAction(e.atom)) {
@@ -227,12 +227,12 @@ void SchematicMiner::onEvent(const Event& e, EventStore::Change change) {
   }
 }
 
-Handle SchematicMiner::antecedentAtom(const MinedPattern& p) {
+Handle PatternMiner::antecedentAtom(const MinedPattern& p) {
   if (p.elements.size() == 1) return p.elements[0];
   return space_.addLink(AtomType::kSequentialAndLink, p.elements);
 }
 
-void SchematicMiner::advance(double now) {
+void PatternMiner::advance(double now) {
   now_ = std::max(now_, now);
   // Random moments for the base rate of each target seen so far.
   while (next_base_sample_ <= now) {

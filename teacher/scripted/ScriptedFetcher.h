@@ -1,7 +1,8 @@
 #pragma once
-// A hand-written fetch player in the agent role, for the demo and the
-// integration tests while there is no learning agent: it knows the colours of
-// the object and of the teacher, and plays fetch from polygon vision alone.
+// A hand-written fetch player in the agent role, for `scripts/demo --scripted`
+// and the integration tests that check the world and the teacher apart from
+// the learning agent: it knows the colours of the object and of the teacher,
+// and plays fetch from polygon vision alone. (Not the agent: agent/ knows no game.)
 
 #include <cstdint>
 #include <map>
