@@ -63,22 +63,6 @@ Simulation::Simulation(const WorldSpec& spec, SimulationOptions options, Outbox 
 
 Simulation::~Simulation() = default;
 
-void Simulation::connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) {
-  inbox_.connected(client, std::move(counters));
-}
-
-void Simulation::received(std::uint64_t client, wire::Envelope&& envelope) {
-  inbox_.received(client, std::move(envelope));
-}
-
-void Simulation::disconnected(std::uint64_t client) {
-  inbox_.disconnected(client);
-}
-
-void Simulation::requestStop() {
-  inbox_.requestStop();
-}
-
 SimulationStats Simulation::stats() const {
   std::lock_guard lock(stats_mutex_);
   return stats_;

@@ -55,12 +55,6 @@ class Simulation : public Service {
   Simulation(const WorldSpec& spec, SimulationOptions options, Outbox outbox);
   ~Simulation() override;
 
-  // Thread-safe: called from the I/O thread.
-  void connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) override;
-  void received(std::uint64_t client, wire::Envelope&& envelope) override;
-  void disconnected(std::uint64_t client) override;
-  void requestStop() override;
-
   // The frame loop; returns after requestStop() or when the duration is reached.
   void run() override;
 
@@ -118,7 +112,6 @@ class Simulation : public Service {
   std::uint64_t frame_ = 0;
   bool started_ = false;
   LockstepGate gate_;
-  Inbox inbox_;
   std::vector<char> controller_items_;  // per item of a batch: from an agent or the teacher
   SimulationStats live_;                // the simulation thread's own counters
   mutable std::mutex stats_mutex_;

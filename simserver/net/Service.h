@@ -11,6 +11,7 @@
 
 #include "fetchworld.pb.h"
 #include "simserver/net/ConnectionCounters.h"
+#include "simserver/net/Inbox.h"
 #include "simserver/world/WorldReports.h"
 
 namespace fetchworld::sim {
@@ -45,14 +46,21 @@ struct Outbox {
 class Service {
  public:
   virtual ~Service() = default;
-  // Thread-safe: called from the I/O thread.
-  virtual void connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) = 0;
-  virtual void received(std::uint64_t client, wire::Envelope&& envelope) = 0;
-  virtual void disconnected(std::uint64_t client) = 0;
-  virtual void requestStop() = 0;
-  // Serves until requestStop() (or its own end).
+  // Thread-safe: called from the I/O thread; what it hands over waits in the inbox.
+  void connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) {
+    inbox_.connected(client, std::move(counters));
+  }
+  void received(std::uint64_t client, wire::Envelope&& envelope) {
+    inbox_.received(client, std::move(envelope));
+  }
+  void disconnected(std::uint64_t client) { inbox_.disconnected(client); }
+  void requestStop() { inbox_.requestStop(); }
+  // Serves until requestStop() (or its own end), taking what waits in the inbox.
   virtual void run() = 0;
   virtual SimulationStats stats() const = 0;
+
+ protected:
+  Inbox inbox_;
 };
 
 }  // namespace fetchworld::sim

@@ -15,18 +15,6 @@ Replay::Replay(Recording recording, double speed, int wait_clients, Outbox outbo
       wait_clients_(wait_clients),
       outbox_(std::move(outbox)) {}
 
-void Replay::connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) {
-  inbox_.connected(client, std::move(counters));
-}
-void Replay::received(std::uint64_t client, wire::Envelope&& envelope) {
-  inbox_.received(client, std::move(envelope));
-}
-void Replay::disconnected(std::uint64_t client) {
-  inbox_.disconnected(client);
-}
-void Replay::requestStop() {
-  inbox_.requestStop();
-}
 SimulationStats Replay::stats() const {
   std::lock_guard lock(stats_mutex_);
   return stats_;

@@ -21,10 +21,6 @@ class Replay : public Service {
   // until wait_clients observers have joined.
   Replay(Recording recording, double speed, int wait_clients, Outbox outbox);
 
-  void connected(std::uint64_t client, std::shared_ptr<ConnectionCounters> counters) override;
-  void received(std::uint64_t client, wire::Envelope&& envelope) override;
-  void disconnected(std::uint64_t client) override;
-  void requestStop() override;
   void run() override;
   SimulationStats stats() const override;
 
@@ -59,7 +55,6 @@ class Replay : public Service {
   double origin_time_ = 0;
   SimulationStats live_;
 
-  Inbox inbox_;
   mutable std::mutex stats_mutex_;
   SimulationStats stats_;
 };
