@@ -24,7 +24,7 @@ struct PlanningOptions {
   // ...that strength weighed by its evidence, s n / (n + evidence_prior), so
   // that a plan on a single case is a weak plan (see Planner::plan).
   bool weigh_evidence = true;
-  double weak_premise = 0.1;  // ...unless it rests on a premise this weak (see restsOnDefault)
+  double weak_premise = 0.1;  // ...unless it rests on a premise this weak (see pln::restsOnDefault)
   // Imagined failures when proofs are compared.
   double evidence_prior = pln::ChainerOptions{}.evidence_prior;
   std::size_t max_steps = pln::ChainerOptions{}.max_steps;  // chainer budget

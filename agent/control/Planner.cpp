@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "agent/pln/BackwardChainer.h"
-#include "agent/pln/Formulas.h"
 #include "agent/pln/TrajectoryPrinter.h"
 #include "common/Log.h"
 
@@ -119,12 +118,14 @@ PlanDecision Planner::plan(double now) {
       return decision;
     }
   }
-  // Weighed by its evidence, a plan that rests on a single case is tried now
-  // and then (a weak plan), not followed as knowledge.
+  // Weighed by its evidence (as the chainer scored it), a plan that rests on a
+  // single case is tried now and then (a weak plan), not followed as knowledge.
+  // On a premise that is almost surely false, a proof that owes most of its
+  // strength to modus ponens' default is no plan, however it compares with min_strength.
   const TruthValue& tv = proof.rootNode().tv;
-  const double strength =
-      options_.weigh_evidence ? pln::evidenceWeighted(tv, options_.evidence_prior) : tv.strength();
-  if (strength < options_.min_strength || restsOnDefault(proof, o.rules.modus_ponens_default)) {
+  const double strength = options_.weigh_evidence ? chainer.score(tv) : tv.strength();
+  if (strength < options_.min_strength ||
+      pln::restsOnDefault(proof, o.rules.modus_ponens_default, options_.weak_premise)) {
     return weak(std::move(schema), std::move(proof), o, now);
   }
   decision.kind = PlanDecision::Kind::kAdopt;
@@ -166,19 +167,6 @@ PlanDecision Planner::weak(pln::Schema schema, pln::ProofTree proof, const pln::
   return decision;
 }
 
-bool Planner::restsOnDefault(const pln::ProofTree& proof, double d) const {
-  // Modus ponens gives sAB sA + d (1 - sA): the second term is the goal
-  // coming without the antecedent, which favours no plan. On a premise that
-  // is almost surely false (weaker than weak_premise), a proof that owes
-  // most of its strength to that term is no plan, however it compares with
-  // min_strength.
-  const pln::ProofNode& root = proof.rootNode();
-  if (root.rule != pln::Rule::kModusPonens || root.premises.size() != 2) return false;
-  const double sAB = proof.nodes[root.premises[0]].tv.strength();
-  const double sA = proof.nodes[root.premises[1]].tv.strength();
-  return sA < options_.weak_premise && d * (1.0 - sA) > sAB * sA;
-}
-
 void Planner::findAvoided(pln::ChainerOptions& o) {
   avoided_.clear();
   if (!avoid_) return;
@@ -189,8 +177,7 @@ void Planner::findAvoided(pln::ChainerOptions& o) {
     const pln::ProofTree proof = chainer.prove(avoid_);
     // Thin evidence is no reason to avoid anything: a single coincidence
     // would rule out an action for good.
-    if (!proof.found || pln::evidenceWeighted(proof.rootNode().tv, options_.evidence_prior) <
-                            options_.min_strength) {
+    if (!proof.found || chainer.score(proof.rootNode().tv) < options_.min_strength) {
       return;
     }
     const pln::Schema schema = pln::schematize(reads_.space, proof, action_predicate_);

@@ -85,8 +85,6 @@ class Planner {
   // tries, recent disappointments, and kind-level knowledge for the objects at hand.
   pln::Overlay currentContext(double now);
   void findAvoided(pln::ChainerOptions& options);
-  // Most of the proof's strength is modus ponens' default d.
-  bool restsOnDefault(const pln::ProofTree& proof, double d) const;
   // A proof of the goal that falls short: tried now and then, or varied.
   PlanDecision weak(pln::Schema schema, pln::ProofTree proof, const pln::ChainerOptions& options,
                     double now);

@@ -46,4 +46,12 @@ std::vector<std::size_t> ProofTree::reachable() const {
   return order;
 }
 
+bool restsOnDefault(const ProofTree& proof, double d, double weak_premise) {
+  const ProofNode& root = proof.rootNode();
+  if (root.rule != Rule::kModusPonens || root.premises.size() != 2) return false;
+  const double sAB = proof.nodes[root.premises[0]].tv.strength();
+  const double sA = proof.nodes[root.premises[1]].tv.strength();
+  return sA < weak_premise && d * (1.0 - sA) > sAB * sA;
+}
+
 }  // namespace fetchworld::agent::pln

@@ -49,4 +49,10 @@ struct ProofTree {
   std::vector<std::size_t> reachable() const;
 };
 
+// Modus ponens gives sAB sA + d (1 - sA): the second term is the conclusion
+// coming without the antecedent, which favours no plan. Whether the root, by
+// modus ponens on a premise weaker than `weak_premise`, owes most of its
+// strength to that term (the default `d`).
+bool restsOnDefault(const ProofTree& proof, double d, double weak_premise);
+
 }  // namespace fetchworld::agent::pln
