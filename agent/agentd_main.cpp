@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   auto add = options.add_options();
   add("config", po::value<std::string>()->default_value(dataFile("agent/agent.json")),
       "the agent's configuration (JSON)");
-  add("seed", po::value<std::uint64_t>()->default_value(1), "seed of the exploration");
+  add("seed", po::value<std::string>()->default_value("1"), "seed of the exploration");
   add("load", po::value<std::string>(), "resume from this saved AtomSpace (Atomese)");
   add("save", po::value<std::string>(), "save the AtomSpace here periodically and at exit");
   add("save-period", po::value<double>(),
@@ -67,7 +67,9 @@ int main(int argc, char** argv) {
   if (!port) return kExitUsage;
   o.host = vm["host"].as<std::string>();
   o.port = *port;
-  o.seed = vm["seed"].as<std::uint64_t>();
+  const auto seed = seedFlag(vm, "seed", "agentd");
+  if (!seed) return kExitUsage;
+  o.seed = *seed;
   if (vm.count("load")) o.load = vm["load"].as<std::string>();
   if (vm.count("save")) o.save = vm["save"].as<std::string>();
   if (vm.count("save-period")) o.save_period = vm["save-period"].as<double>();

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
       "(agent/random.json)");
   add("config", po::value<std::string>(),
       "the learner's configuration (JSON), instead of the one --learner names");
-  add("seed", po::value<std::uint64_t>()->default_value(1), "seed of the learner's choices");
+  add("seed", po::value<std::string>()->default_value("1"), "seed of the learner's choices");
   add("dump", po::value<std::string>(), "at exit, write what was learned (the Q-table) here");
   po::variables_map vm;
   if (auto exit = parseCommandLine(argc, argv, "baseline-agent",
@@ -57,13 +57,14 @@ int main(int argc, char** argv) {
               << vm["learner"].as<std::string>() << "'\n";
     return kExitUsage;
   }
+  const auto seed = seedFlag(vm, "seed", "baseline-agent");
+  if (!seed) return kExitUsage;
   struct sigaction sa {};
   sa.sa_handler = onSignal;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   try {
-    agent::BaselineAgent agent(agent::BaselineConfig::load(config_path),
-                               vm["seed"].as<std::uint64_t>());
+    agent::BaselineAgent agent(agent::BaselineConfig::load(config_path), *seed);
     Client client;
     client.connect(vm["host"].as<std::string>(), *port);
     const wire::Welcome welcome = client.hello(wire::ROLE_AGENT, "baseline-agent");

@@ -1,5 +1,8 @@
 #include "common/CommandLine.h"
 
+#include <charconv>
+#include <limits>
+
 #include "common/TokenFile.h"
 
 #include <iostream>
@@ -42,7 +45,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, const std::string& pr
 void addServerOptions(po::options_description& options) {
   auto add = options.add_options();
   add("host", po::value<std::string>()->default_value("127.0.0.1"), "simserver host");
-  add("port", po::value<unsigned>(), "simserver port (required)");
+  add("port", po::value<std::int64_t>(), "simserver port (required)");
 }
 
 void addTeacherTokenOption(po::options_description& options) {
@@ -57,12 +60,35 @@ std::string teacherToken(const po::variables_map& values) {
 
 std::optional<std::uint16_t> serverPort(const po::variables_map& values,
                                         const std::string& program) {
-  if (!values.count("port") || values["port"].as<unsigned>() == 0 ||
-      values["port"].as<unsigned>() > 65535) {
+  if (!values.count("port")) {
     std::cerr << program << ": --port is required (1-65535)\n";
     return std::nullopt;
   }
-  return static_cast<std::uint16_t>(values["port"].as<unsigned>());
+  return portFlag(values, "port", 1, program);
+}
+
+std::optional<std::uint16_t> portFlag(const po::variables_map& values, const std::string& name,
+                                      std::int64_t low, const std::string& program) {
+  const std::int64_t port = values[name].as<std::int64_t>();
+  if (port < low || port > 65535) {
+    std::cerr << program << ": --" << name << " must be a port from " << low << " to 65535, not "
+              << port << "\n";
+    return std::nullopt;
+  }
+  return static_cast<std::uint16_t>(port);
+}
+
+std::optional<std::uint64_t> seedFlag(const po::variables_map& values, const std::string& name,
+                                      const std::string& program) {
+  const std::string text = values[name].as<std::string>();
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+    std::cerr << program << ": --" << name << " must be a whole number from 0 to "
+              << std::numeric_limits<std::uint64_t>::max() << ", not '" << text << "'\n";
+    return std::nullopt;
+  }
+  return seed;
 }
 
 }  // namespace fetchworld

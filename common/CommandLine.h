@@ -32,5 +32,14 @@ std::string teacherToken(const boost::program_options::variables_map& values);
 // The --port given; nothing (after a message on stderr) when it is missing or out of range.
 std::optional<std::uint16_t> serverPort(const boost::program_options::variables_map& values,
                                         const std::string& program);
+// A TCP port flag (declared as std::int64_t) from `low` to 65535; nothing (after a
+// message on stderr naming the flag) otherwise.
+std::optional<std::uint16_t> portFlag(const boost::program_options::variables_map& values,
+                                      const std::string& name, std::int64_t low,
+                                      const std::string& program);
+// A seed flag (declared as a string): a whole number from 0 to 2^64 - 1 ("-5"
+// is refused, not wrapped); nothing (after a message on stderr) otherwise.
+std::optional<std::uint64_t> seedFlag(const boost::program_options::variables_map& values,
+                                      const std::string& name, const std::string& program);
 
 }  // namespace fetchworld

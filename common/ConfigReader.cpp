@@ -1,12 +1,22 @@
 #include "common/ConfigReader.h"
 
+#include <filesystem>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 namespace fetchworld {
 
+void ConfigReader::requireFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw ConfigError(path, "", "is a directory, not a file");
+  }
+}
+
 std::string ConfigReader::readFile(const std::string& path) {
+  requireFile(path);
   std::ifstream in(path);
   if (!in) throw ConfigError(path, "", "cannot open the file");
   std::stringstream text;

@@ -27,6 +27,8 @@ class ConfigReader {
   static nlohmann::json parseText(const std::string& text, const std::string& source);
   // The text of a file; throws ConfigError when it cannot be read.
   static std::string readFile(const std::string& path);
+  // Throws ConfigError naming `path` when it is a directory (which opens, and reads as nothing).
+  static void requireFile(const std::string& path);
   // parseText, also requiring an object at the top level.
   static nlohmann::json parseObject(const std::string& text, const std::string& source);
 

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   options.add_options()("world", po::value<std::string>(),
                         "world file (JSON); default: the embedded fetch room")(
       "bind", po::value<std::string>()->default_value("127.0.0.1"), "address to listen on")(
-      "port", po::value<unsigned>()->default_value(0), "TCP port; 0 picks a free one")(
+      "port", po::value<std::int64_t>()->default_value(0), "TCP port; 0 picks a free one")(
       "speed", po::value<std::string>()->default_value("realtime"),
       "realtime | N (times real time) | max")(
       "lockstep", "advance one percept period only when every agent and teacher has answered")(
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       po::value<double>()->default_value(sim::SimulationOptions{}.lockstep_timeout),
       "wall seconds to wait for a lockstep answer; a client that takes longer is absent and not "
       "waited for until it answers again; 0 waits forever")(
-      "seed", po::value<std::uint64_t>()->default_value(1), "seed for repeatable runs")(
+      "seed", po::value<std::string>()->default_value("1"), "seed for repeatable runs")(
       "duration", po::value<double>()->default_value(0),
       "simulated seconds to run, then exit; 0 runs until SIGINT or SIGTERM")(
       "max-clients", po::value<unsigned>()->default_value(sim::ServerOptions{}.max_clients),
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
       "seconds a new connection has to send its Hello")(
       "frame-budget", po::value<std::size_t>()->default_value(sim::ServerOptions{}.frame_budget),
       "bytes of unfinished client frames the server holds, all clients together")(
-      "http", po::value<unsigned>(),
+      "http", po::value<std::int64_t>(),
       "also serve the viewer's page and WebSocket clients (/ws) over HTTP on this port "
       "(0 picks a free one), on the --bind address")(
       "viewer-dir", po::value<std::string>(),
@@ -70,9 +70,9 @@ int main(int argc, char** argv) {
     }
     sim::ServerOptions o;
     o.bind = vm["bind"].as<std::string>();
-    const unsigned port = vm["port"].as<unsigned>();
-    if (port > 65535) throw po::error("--port must be at most 65535");
-    o.port = static_cast<std::uint16_t>(port);
+    const auto port = portFlag(vm, "port", 0, "simserver");
+    if (!port) return kExitUsage;
+    o.port = *port;
     const std::string speed = vm["speed"].as<std::string>();
     if (speed == "realtime") {
       o.simulation.speed = 1.0;
@@ -93,7 +93,9 @@ int main(int argc, char** argv) {
     o.simulation.lockstep = vm.count("lockstep") > 0;
     o.simulation.wait_clients = vm["wait-clients"].as<int>();
     o.simulation.lockstep_timeout = vm["lockstep-timeout"].as<double>();
-    o.simulation.seed = vm["seed"].as<std::uint64_t>();
+    const auto seed = seedFlag(vm, "seed", "simserver");
+    if (!seed) return kExitUsage;
+    o.simulation.seed = *seed;
     o.simulation.duration = vm["duration"].as<double>();
     if (o.simulation.duration < 0 || o.simulation.lockstep_timeout < 0) {
       throw po::error("--duration and --lockstep-timeout must not be negative");
@@ -110,10 +112,10 @@ int main(int argc, char** argv) {
     }
 
     if (vm.count("http")) {
-      const unsigned http_port = vm["http"].as<unsigned>();
-      if (http_port > 65535) throw po::error("--http must be at most 65535");
+      const auto http_port = portFlag(vm, "http", 0, "simserver");
+      if (!http_port) return kExitUsage;
       o.http.emplace();
-      o.http->port = static_cast<std::uint16_t>(http_port);
+      o.http->port = *http_port;
       o.http->three_dir = vm["three-dir"].as<std::string>();
       if (vm.count("viewer-dir")) o.http->viewer_dir = vm["viewer-dir"].as<std::string>();
     }

@@ -19,8 +19,7 @@ int main(int argc, char** argv) {
   auto add = options.add_options();
   add("curriculum", po::value<std::string>()->default_value(dataFile("curricula/fetch.json")),
       "the teacher's curriculum (JSON)");
-  add("seed", po::value<std::uint64_t>(),
-      "seed of the teacher's throws (default: the curriculum's)");
+  add("seed", po::value<std::string>(), "seed of the teacher's throws (default: the curriculum's)");
   po::variables_map vm;
   const std::string summary =
       "Connects as teacher and as agent, and plays fetch: the teacher throws and rewards, the\n"
@@ -29,13 +28,15 @@ int main(int argc, char** argv) {
   if (auto exit = parseCommandLine(argc, argv, "scripted-demo", summary, options, vm)) return *exit;
   const auto port = serverPort(vm, "scripted-demo");
   if (!port) return kExitUsage;
+  const auto seed = vm.count("seed") ? seedFlag(vm, "seed", "scripted-demo") : std::uint64_t{0};
+  if (!seed) return kExitUsage;
   try {
     teacher::ScriptedDemoOptions o;
     o.host = vm["host"].as<std::string>();
     o.port = *port;
     o.teacher_token = teacherToken(vm);
     o.curriculum = teacher::Curriculum::load(vm["curriculum"].as<std::string>());
-    if (vm.count("seed")) o.curriculum.seed = vm["seed"].as<std::uint64_t>();
+    if (vm.count("seed")) o.curriculum.seed = *seed;
     const teacher::ScriptedDemoResult r = teacher::runScriptedDemo(o, std::cout);
     std::cout << "scripted demo: " << r.successes << " of " << r.episodes
               << " episodes succeeded, criterion " << (r.criterion_met ? "met" : "not met") << ", "

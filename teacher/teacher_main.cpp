@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   auto add = options.add_options();
   add("curriculum", po::value<std::string>()->default_value(dataFile("curricula/fetch.json")),
       "the curriculum (JSON): stages, throws, timeout, criterion");
-  add("seed", po::value<std::uint64_t>(), "seed of the throws (default: the curriculum's)");
+  add("seed", po::value<std::string>(), "seed of the throws (default: the curriculum's)");
   add("last-stage-episodes", po::value<int>(),
       "the last stage runs at most this many episodes, not the curriculum's number (for "
       "learners slower than its schedule)");
@@ -107,9 +107,11 @@ int main(int argc, char** argv) {
   }
   const auto port = serverPort(vm, "teacher-bot");
   if (!port) return kExitUsage;
+  const auto seed = vm.count("seed") ? seedFlag(vm, "seed", "teacher-bot") : std::uint64_t{0};
+  if (!seed) return kExitUsage;
   try {
     teacher::Curriculum curriculum = teacher::Curriculum::load(vm["curriculum"].as<std::string>());
-    if (vm.count("seed")) curriculum.seed = vm["seed"].as<std::uint64_t>();
+    if (vm.count("seed")) curriculum.seed = *seed;
     if (vm.count("last-stage-episodes")) {
       const int n = vm["last-stage-episodes"].as<int>();
       if (n < 1 || n > 1000000) {

@@ -29,6 +29,7 @@ add_executable(fetchworld_tests
   FootprintTest.cpp
   ConfigReaderTest.cpp
   WorldSpecTest.cpp
+  BadInputTest.cpp
   DataDefaultsTest.cpp
   PhysicsTest.cpp
   WorldActionsTest.cpp

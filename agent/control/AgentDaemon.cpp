@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agent/atoms/Atomese.h"
 #include "agent/control/AgentConfig.h"
 #include "agent/control/AgentMind.h"
 #include "agent/control/MindPublisher.h"
@@ -84,6 +85,10 @@ int runAgentDaemon(const AgentDaemonOptions& o, const std::atomic<bool>& stop) {
     }
     return run(mind, o, save_period, stop);
   } catch (const ConfigError& e) {
+    FW_LOG(kError, "agentd") << e.what();
+    return kExitUsage;
+  } catch (const AtomeseError& e) {
+    // The axioms, the goal or what to avoid, as the configuration names them: bad input.
     FW_LOG(kError, "agentd") << e.what();
     return kExitUsage;
   } catch (const std::exception& e) {

@@ -29,8 +29,8 @@ AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
                   {space_, implication_index_, config_.body.actions, present_, expectations_},
                   seed ^ 0x9e3779b97f4a7c15ULL),
       planner_(config_.planning,
-               {space_, implication_index_, events_, objects_, predicates_, kinds_, config_.body.actions,
-                present_, expectations_, variations_},
+               {space_, implication_index_, events_, objects_, predicates_, kinds_,
+                config_.body.actions, present_, expectations_, variations_},
                actionPredicateOf(config_.body.predicates)),
       explorer_(config_.exploration,
                 {space_, objects_, predicates_, attention_, config_.body.actions, present_, rng_},
@@ -42,8 +42,10 @@ AgentMind::AgentMind(AgentConfig config, std::uint64_t seed)
     return node && kinds_.kindOf(space_, node);
   });
   addKindProperties(space_, config_.body.prototypes);
-  goal_ = readAtomese(space_, config_.goal, "goal").at(0);
-  if (!config_.avoid.empty()) avoid_ = readAtomese(space_, config_.avoid, "avoid").at(0);
+  // (A mistake in them names the configuration's file and field.)
+  const std::string in = config_.source.empty() ? "" : config_.source + ": ";
+  goal_ = readAtomese(space_, config_.goal, in + "goal").at(0);
+  if (!config_.avoid.empty()) avoid_ = readAtomese(space_, config_.avoid, in + "avoid").at(0);
   present_.setOutcomes(goal_, avoid_);
   planner_.setOutcomes(goal_, avoid_);
   variations_.setGoal(goal_);

@@ -45,15 +45,20 @@ void RecordingWriter::append(const std::string& frame) {
 }
 
 Recording Recording::load(const std::string& path) {
+  ConfigReader::requireFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, "", "cannot open the file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The magic first, so that what is not a recording (a large file, /dev/zero) is not read whole.
   const std::size_t magic = std::strlen(kRecordingMagic);
-  if (bytes.compare(0, magic, kRecordingMagic) != 0) {
+  std::string bytes(magic, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(magic));
+  if (in.gcount() != static_cast<std::streamsize>(magic) ||
+      bytes.compare(0, magic, kRecordingMagic) != 0) {
     throw ConfigError(path, "",
                       "not a fetchworld recording (no '" + std::string(kRecordingMagic, magic - 1) +
                           "' at its start)");
   }
+  bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   Recording r;
   std::size_t at = magic;
   auto next = [&](std::string& payload) {
