@@ -236,31 +236,9 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
 }
 
 wire::Welcome Simulation::welcome(const Client* c) const {
-  wire::Welcome welcome;
-  wire::Welcome* w = &welcome;
-  if (c) w->set_session_id(c->id);
-  w->set_protocol_major(kProtocolMajor);
-  w->set_protocol_minor(kProtocolMinor);
-  w->set_physics_step(spec_.physics.step);
-  w->set_percept_period(spec_.physics.step * spec_.stepsPerPercept());
-  w->set_lockstep(options_.lockstep);
-  w->set_server_version(kVersion);
-  if (c && c->avatar >= 0) w->set_avatar(spec_.avatars[c->avatar].name);
-  wire::WorldSummary* ws = w->mutable_world();
-  ws->set_name(spec_.name);
-  ws->set_object_count(static_cast<std::uint32_t>(spec_.objects.size()));
-  ws->mutable_room_size()->set_x(spec_.room.size.x());
-  ws->mutable_room_size()->set_y(spec_.room.size.y());
-  ws->mutable_room_size()->set_z(spec_.room.wall_height);
-  for (const auto& a : spec_.avatars) {
-    wire::AvatarSummary* s = ws->add_avatars();
-    s->set_name(a.name);
-    s->set_role(a.role == AvatarRole::kAgent ? wire::ROLE_AGENT : wire::ROLE_TEACHER);
-  }
-  if (c && c->avatar >= 0) {
-    for (const auto& a : commandNames(c->role == wire::ROLE_TEACHER)) ws->add_actions(a);
-  }
-  return welcome;
+  if (!c) return welcomeFor(spec_, options_.lockstep, nullptr);
+  const Welcomed w{c->id, c->avatar, c->role == wire::ROLE_TEACHER};
+  return welcomeFor(spec_, options_.lockstep, &w);
 }
 
 void Simulation::deliverPercept(const Client& c, std::shared_ptr<const std::string> frame) {

@@ -1,5 +1,6 @@
 #include "simserver/net/Handshake.h"
 
+#include "common/Commands.h"
 #include "common/Framing.h"
 #include "common/Version.h"
 
@@ -49,6 +50,34 @@ void sendReply(const Outbox& outbox, std::uint64_t client, std::uint64_t request
   reply->set_code(code);
   reply->set_reason(reason);
   outbox.send(client, std::make_shared<const std::string>(encodeFrame(envelope)), false);
+}
+
+wire::Welcome welcomeFor(const WorldSpec& spec, bool lockstep, const Welcomed* c) {
+  wire::Welcome welcome;
+  wire::Welcome* w = &welcome;
+  if (c) w->set_session_id(c->session);
+  w->set_protocol_major(kProtocolMajor);
+  w->set_protocol_minor(kProtocolMinor);
+  w->set_physics_step(spec.physics.step);
+  w->set_percept_period(spec.physics.step * spec.stepsPerPercept());
+  w->set_lockstep(lockstep);
+  w->set_server_version(kVersion);
+  if (c && c->avatar >= 0) w->set_avatar(spec.avatars[c->avatar].name);
+  wire::WorldSummary* ws = w->mutable_world();
+  ws->set_name(spec.name);
+  ws->set_object_count(static_cast<std::uint32_t>(spec.objects.size()));
+  ws->mutable_room_size()->set_x(spec.room.size.x());
+  ws->mutable_room_size()->set_y(spec.room.size.y());
+  ws->mutable_room_size()->set_z(spec.room.wall_height);
+  for (const auto& a : spec.avatars) {
+    wire::AvatarSummary* s = ws->add_avatars();
+    s->set_name(a.name);
+    s->set_role(a.role == AvatarRole::kAgent ? wire::ROLE_AGENT : wire::ROLE_TEACHER);
+  }
+  if (c && c->avatar >= 0) {
+    for (const auto& a : commandNames(c->teacher)) ws->add_actions(a);
+  }
+  return welcome;
 }
 
 }  // namespace fetchworld::sim

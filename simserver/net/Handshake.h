@@ -8,6 +8,7 @@
 
 #include "fetchworld.pb.h"
 #include "simserver/net/Service.h"
+#include "simserver/world/WorldSpec.h"
 
 namespace fetchworld::sim {
 
@@ -25,6 +26,16 @@ std::optional<Refusal> checkHello(const wire::Hello& hello, bool welcomed);
 // An Error to `client` (fatal: the connection is closed after it).
 void sendError(const Outbox& outbox, std::uint64_t client, std::uint64_t request_id,
                const Refusal& refusal);
+// Who is welcomed: its session id, the avatar it controls (-1: none), whether it is the teacher.
+struct Welcomed {
+  std::uint64_t session = 0;
+  int avatar = -1;
+  bool teacher = false;
+};
+// What a client is told on joining `spec`'s world; no session or avatar for nullptr (a
+// recording's).
+wire::Welcome welcomeFor(const WorldSpec& spec, bool lockstep, const Welcomed* client);
+
 void sendReply(const Outbox& outbox, std::uint64_t client, std::uint64_t request_id, bool accepted,
                wire::RejectCode code, const std::string& reason);
 
