@@ -61,6 +61,10 @@ Footprint avatarFootprint(const wire::SeenAvatar& a, const wire::Percept& p) {
   return body;
 }
 
+bool isDropStep(const Condition& c) {
+  return c.kind == Condition::Kind::kDone && c.action == "drop" && !c.negated;
+}
+
 }  // namespace
 
 RewardJudge::RewardJudge(const Curriculum& curriculum, std::string agent, std::string teacher)
@@ -234,10 +238,15 @@ std::vector<std::size_t> RewardJudge::judge(const wire::Percept& p) {
       if (!event && holds(last, p, scratch)) continue;
       g.armed = true;
     }
-    // What a holding step found must still be held, unless this frame's drop is the next step.
+    // What a holding step found must still be held until a later step drops
+    // it: until a drop step passed, or this frame's drop is the next step.
     for (std::size_t i = 0; i < g.step && agent; ++i) {
       const Condition& s = steps[i];
       if (s.kind != Condition::Kind::kHolding || s.negated) continue;
+      if (std::any_of(steps.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                      steps.begin() + static_cast<std::ptrdiff_t>(g.step), isDropStep)) {
+        continue;
+      }
       Progress scratch = g;
       if (holds(s, p, scratch)) continue;
       const Condition& next = steps[g.step];
@@ -245,7 +254,7 @@ std::vector<std::size_t> RewardJudge::judge(const wire::Percept& p) {
       for (const auto& e : p.events()) {
         dropped = dropped || (e.kind() == wire::WorldEvent::DROPPED && e.actor() == agent_);
       }
-      if (!(next.kind == Condition::Kind::kDone && next.action == "drop" && dropped)) restart(g);
+      if (!(isDropStep(next) && dropped)) restart(g);
       break;
     }
     while (g.step < steps.size()) {

@@ -163,7 +163,7 @@ BaselineRun runBaseline(const std::string& learner, int seed, int last_stage_epi
 }
 }  // namespace
 
-TEST_CASE("acceptance: tabular Q-learning learns fetch through the real server; random does not",
+TEST_CASE("acceptance: tabular Q-learning learns fetch through the real server, random does not",
           "[acceptance][baseline][learning]") {
   // Measured (scripts/bench-learning --learner q --last-stage-episodes 300): seed 8 meets the
   // criterion at the floor, 15 episodes; seeds 4, 7 and 9 not within 300.

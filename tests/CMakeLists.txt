@@ -65,7 +65,8 @@ target_link_libraries(fetchworld_tests PRIVATE
   fetchworld_testsupport fetchworld_teacher fetchworld_agent fetchworld_agent_baselines Catch2::Catch2 fetchworld_warnings)
 
 include(Catch)
-catch_discover_tests(fetchworld_tests)
+# A name that matches no test (CMake splits names at ";") must fail, not pass with none run.
+catch_discover_tests(fetchworld_tests EXTRA_ARGS --warn NoTests)
 
 add_executable(bench-world bench/bench_world.cpp)
 target_link_libraries(bench-world PRIVATE fetchworld_testsupport fetchworld_warnings)

@@ -82,7 +82,7 @@ TEST_CASE("the teaching language's steps") {
   CHECK_THROWS_WITH(Condition::parse("fly ball"), Catch::StartsWith("expected '[not] holding T'"));
 }
 
-TEST_CASE("rules with punishment; set-up; schedules") {
+TEST_CASE("rules with punishment, set-up, schedules") {
   const Curriculum c = Curriculum::parse(R"J({
     "attributes": {"red": {"colour": [0.9, 0.1, 0.1]}, "ball": {"shape": "sphere"}},
     "places": {"corner": [3, 3]},

@@ -77,7 +77,7 @@ TEST_CASE(
   CHECK(p->x() == Approx(1));
 }
 
-TEST_CASE("a hiding place already on the way is gone to straight; the object in hand hides nothing",
+TEST_CASE("a hiding place already on the way is gone to straight, the object in hand hides nothing",
           "[search]") {
   PerceivedObject ball = object(1, "ball-1", 0, 0, 0.2);
   ball.seen_from = Eigen::Vector3d(-3, 0, 0.25);

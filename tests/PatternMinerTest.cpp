@@ -101,7 +101,7 @@ MinerOptions surprising() {
 
 }  // namespace
 
-TEST_CASE("a drop near T is rewarded only while holding X; the state takes no credit") {
+TEST_CASE("a drop near T is rewarded only while holding X, the state takes no credit") {
   Timeline w(schematic());
   const Handle holding = w.state("holding", "X"), near = w.state("near", "T");
   const Handle drop = w.tryOf("drop", "X"), goto_t = w.tryOf("goto", "T");

@@ -114,7 +114,32 @@ TEST_CASE("a fetch of the red one: bound by attributes, dropped near where it we
             .empty());
 }
 
-TEST_CASE("a heard word, then an action within a time; 'cued' is the episode's target") {
+TEST_CASE("a drop releases the holding step: the rule goes on past it") {
+  const Curriculum c = curriculum(
+      R"J([{"when": ["holding red_ball", "done drop red_ball", "done goto teacher"]}])J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  CHECK(judge.judge(Scene(0.1, {0, 0, 0}, "red_ball").p).empty());
+  CHECK(judge
+            .judge(Scene(0.2, {0, 0, 0})
+                       .event(wire::WorldEvent::DROPPED, "dog", "red_ball", "", {0.3, 0, 0})
+                       .p)
+            .empty());
+  // Not holding it any more is what the drop step asked for, not a break of the rule.
+  CHECK(judge.judge(Scene(0.3, {-1, 0, 0}).p).empty());
+  CHECK(judge.judge(Scene(0.4, {-2.2, 0, 0}).p) == std::vector<std::size_t>{0});
+  // Letting go without the drop step still sends the rule back.
+  judge.start(c.stages[0].rewards, 1, "", "");
+  CHECK(judge.judge(Scene(1.1, {0, 0, 0}, "red_ball").p).empty());
+  CHECK(judge.judge(Scene(1.2, {0, 0, 0}).p).empty());
+  CHECK(judge
+            .judge(Scene(1.3, {-2.2, 0, 0})
+                       .event(wire::WorldEvent::DROPPED, "dog", "red_ball", "", {-2, 0, 0})
+                       .p)
+            .empty());
+}
+
+TEST_CASE("a heard word, then an action within a time, 'cued' is the episode's target") {
   const Curriculum c = curriculum(
       R"J([{"when": ["heard sit", "done sit within 2"]}, {"when": ["not holding cued", "near agent cued"]}])J",
       R"J({"cues": [{"say": "blue", "target": "blue_ball"}]})J");
@@ -130,8 +155,8 @@ TEST_CASE("a heard word, then an action within a time; 'cued' is the episode's t
   CHECK(judge.judge(Scene(3.5, {0, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "sit").p) ==
         std::vector<std::size_t>{0});
   // Near the red ball is not near the cued (blue) one.
-  CHECK(judge.judge(Scene(3.6, {1, -1, 0}).p).empty());
-  CHECK(judge.judge(Scene(3.7, {1, 2, 0}).p) == std::vector<std::size_t>{1});
+  CHECK(judge.judge(Scene(3.6, {1, -0.4, 0}).p).empty());
+  CHECK(judge.judge(Scene(3.7, {1, 1.5, 0}).p) == std::vector<std::size_t>{1});
 }
 
 TEST_CASE("near is the gap between bodies, what is carried included") {

@@ -165,7 +165,7 @@ TEST_CASE("a protocol major mismatch is refused with a clear error", "[integrati
   CHECK_THROWS_AS(c.receive(2000ms), ClientError);  // the server closed the connection
 }
 
-TEST_CASE("a second agent finds no free slot; an observer is still welcome", "[integration]") {
+TEST_CASE("a second agent finds no free slot, an observer is still welcome", "[integration]") {
   ServerProcess server({"--speed", "20"});
   Client first, second, observer;
   join(first, server, wire::ROLE_AGENT, "one");

@@ -72,7 +72,7 @@ TEST_CASE("a newer action cancels the running one") {
   CHECK(cancelled);
 }
 
-TEST_CASE("lift takes an object within reach and it follows the avatar; drop puts it in front") {
+TEST_CASE("lift takes an object within reach and it follows the avatar, drop puts it in front") {
   sim::World world(test::roomWith(kBlock), 1);
   const int dog = world.findAvatar("dog");
   const int block = world.findObject("block");
@@ -171,7 +171,7 @@ TEST_CASE("bad arguments are rejected, not asserted on") {
   CHECK(world.reward(dog, "nobody", 1).code == sim::Reject::kUnknownTarget);
 }
 
-TEST_CASE("speech reaches other avatars in range; rewards reach the named agent") {
+TEST_CASE("speech reaches other avatars in range, rewards reach the named agent") {
   sim::World world(test::roomWith("", true), 1);
   const int dog = world.findAvatar("dog");
   const int teacher = world.findAvatar("teacher");
