@@ -403,3 +403,97 @@ TEST_CASE("predicate files with mistakes name the file and the field") {
                         "q.json"),
                     "q.json: predicates[1].name: 'near' is defined twice");
 }
+
+namespace {
+// A red ball and a red block of the same colour before the dog, who faces +x.
+struct SameColourRoom {
+  sim::WorldSpec spec = sim::WorldSpec::parse(R"J({
+    "name": "same-colour",
+    "objects": [
+      { "name": "ball", "shape": "sphere", "radius": 0.12, "mass": 0.2,
+        "colour": [0.9, 0.1, 0.1], "liftable": true, "position": [2, 0.4, 0.12] },
+      { "name": "block", "shape": "box", "size": [0.25, 0.25, 0.25], "mass": 0.5,
+        "colour": [0.9, 0.1, 0.1], "liftable": true, "position": [2, -0.4, 0.125] }
+    ],
+    "avatars": [
+      { "name": "teacher", "role": "teacher", "position": [-5, 3, 0.9], "size": [0.4, 0.5, 1.8] },
+      { "name": "dog", "role": "agent", "position": [0, 0, 0.25], "yaw": 0,
+        "size": [0.8, 0.35, 0.5] }
+    ]
+  })J",
+                                                "same-colour.json");
+  sim::World world{spec, 1};
+  sim::PerceptBuilder builder{world};
+  int dog = world.findAvatar("dog");
+  int ball = world.findObject("ball");
+  int block = world.findObject("block");
+  agent::ObjectRecognizer recognizer{prototypes()};
+
+  void look() {
+    world.advancePercept();
+    recognizer.update(frame(world, builder, dog));
+  }
+  void put(int object, const Vector3d& at) { world.setObjectMotion(object, at, Vector3d::Zero()); }
+  // The name of the remembered object nearest `at`, and its kind.
+  std::pair<std::string, std::string> nearest(const Vector3d& at) const {
+    const agent::PerceivedObject* best = nullptr;
+    for (const auto& o : recognizer.objects()) {
+      if (!best || (o.position - at).norm() < (best->position - at).norm()) best = &o;
+    }
+    return best ? std::pair(best->name, best->kind) : std::pair<std::string, std::string>();
+  }
+  // The red ones remembered: no more than there are.
+  int redOnes() const {
+    int n = 0;
+    for (const auto& o : recognizer.objects()) n += o.features.colour.x() > 0.8f;
+    return n;
+  }
+};
+}  // namespace
+
+TEST_CASE("objects of one colour told apart by shape keep their own names") {
+  SameColourRoom room;
+  room.look();
+  const auto [ball, ball_kind] = room.nearest(room.world.objectState(room.ball).position);
+  const auto [block, block_kind] = room.nearest(room.world.objectState(room.block).position);
+  REQUIRE(ball_kind == "ball");
+  REQUIRE(block_kind == "block");
+  REQUIRE(ball != block);
+  auto stillTheirOwn = [&] {
+    CHECK(room.nearest(room.world.objectState(room.ball).position).first == ball);
+    CHECK(room.nearest(room.world.objectState(room.block).position).first == block);
+    CHECK(room.recognizer.find(ball)->kind == "ball");
+    CHECK(room.recognizer.find(block)->kind == "block");
+  };
+
+  SECTION("side by side, then touching") {
+    for (double gap = 0.8; gap >= 0.25; gap -= 0.05) {
+      room.put(room.ball, {2, gap / 2 + 0.02, 0.12});
+      room.put(room.block, {2, -gap / 2 + 0.02, 0.125});
+      room.look();
+      stillTheirOwn();
+    }
+    CHECK(room.redOnes() == 2);
+  }
+  SECTION("passing each other, one hiding the other on the way") {
+    // The ball rolls across in front of the block, hiding it for a while.
+    for (double y = 0.4; y >= -0.8; y -= 0.05) {
+      room.put(room.ball, {1.4, y, 0.12});
+      room.put(room.block, {2, -0.4, 0.125});
+      room.look();
+    }
+    stillTheirOwn();
+    CHECK(room.redOnes() == 2);
+  }
+  SECTION("swapped places while out of sight") {
+    face(room.world, room.dog, Vector3d(-3, 0, 0));
+    room.put(room.ball, {2, -0.4, 0.12});
+    room.put(room.block, {2, 0.4, 0.125});
+    for (int f = 0; f < 10; ++f) room.look();
+    face(room.world, room.dog, Vector3d(2, 0, 0));
+    room.look();
+    // Each is the one of its own shape, wherever it turned up.
+    stillTheirOwn();
+    CHECK(room.redOnes() == 2);
+  }
+}

@@ -103,7 +103,9 @@ std::vector<ObjectRecognizer::Pair> ObjectRecognizer::nearPairs(
           const PerceivedObject& o = objects_[j];
           if (!sameColourFeatures(o.features, seen[i].features)) continue;
           const double d = (seen[i].position - predicted(o)).norm();
-          if (d <= options_.match_distance + o.velocity.norm() * dt) pairs.push_back({d, i, j});
+          if (d > options_.match_distance + o.velocity.norm() * dt) continue;
+          const double mismatch = seenAsKind(o, seen[i]) ? 0 : options_.kind_mismatch_distance;
+          pairs.push_back({d + mismatch, i, j});
         }
       }
     }
@@ -111,12 +113,30 @@ std::vector<ObjectRecognizer::Pair> ObjectRecognizer::nearPairs(
   return pairs;
 }
 
+bool ObjectRecognizer::seenAsKind(const PerceivedObject& o, const Observation& s) {
+  return o.kind == s.kind || kindShare(o, s.kind) > 0;
+}
+
+double ObjectRecognizer::kindShare(const PerceivedObject& o, const std::string& kind) {
+  double total = 0, of_kind = 0;
+  for (const auto& [k, facets] : o.kind_evidence) {
+    total += facets;
+    if (k == kind) of_kind = facets;
+  }
+  return total > 0 ? of_kind / total : 0;
+}
+
 std::vector<int> ObjectRecognizer::match(const std::vector<Observation>& seen, double dt) const {
-  // Greedy assignment in three passes. First, near pairs: an object seen last
-  // frame and an observation within where its speed could take it. Then, for
-  // what is left, any same-coloured object within the reacquisition distance,
-  // so that an object that jumps (taken into a hand, thrown) or comes back into
-  // view keeps its identity. Nearest pairs first in each pass.
+  // Greedy assignment in passes. First, near pairs: an object seen last frame
+  // and an observation within where its speed could take it (a view of
+  // another kind counted farther). Then, for what is left, any same-coloured
+  // object within the reacquisition distance, so that an object that jumps
+  // (taken into a hand, thrown) or comes back into view keeps its identity;
+  // and at last any same-coloured object wherever it was. In each of the last
+  // two, objects ever seen as the view's kind come first, so that two objects
+  // of one colour and different shapes do not trade names when they come back
+  // into view; a view of a kind never seen (a partial one) then goes to the
+  // nearest. Nearest pairs first in each pass.
   auto sameColour = [&](const PerceivedObject& o, const Observation& s) {
     return sameColourFeatures(o.features, s.features);
   };
@@ -134,28 +154,32 @@ std::vector<int> ObjectRecognizer::match(const std::vector<Observation>& seen, d
   };
   std::vector<Pair> pairs = nearPairs(seen, dt);
   assign(pairs);
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    if (object_of[i] >= 0) continue;
-    for (std::size_t j = 0; j < objects_.size(); ++j) {
-      if (taken[j] || !sameColour(objects_[j], seen[i])) continue;
-      const PerceivedObject& o = objects_[j];
-      const double d = (seen[i].position - (o.position + o.velocity * dt)).norm();
-      if (d <= options_.reacquire_distance) pairs.push_back({d, i, j});
+  for (const bool same_kind : {true, false}) {
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (object_of[i] >= 0) continue;
+      for (std::size_t j = 0; j < objects_.size(); ++j) {
+        const PerceivedObject& o = objects_[j];
+        if (taken[j] || !sameColour(o, seen[i]) || (same_kind && !seenAsKind(o, seen[i]))) continue;
+        const double d = (seen[i].position - (o.position + o.velocity * dt)).norm();
+        if (d <= options_.reacquire_distance) pairs.push_back({d, i, j});
+      }
     }
+    assign(pairs);
   }
-  assign(pairs);
   // Object permanence by appearance: an object out of sight, or gone from
   // where it was (put somewhere else in an instant), is still the same one
   // when it looks the same, wherever it turns up.
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    if (object_of[i] >= 0) continue;
-    for (std::size_t j = 0; j < objects_.size(); ++j) {
-      const PerceivedObject& o = objects_[j];
-      if (taken[j] || !sameColour(o, seen[i])) continue;
-      pairs.push_back({(seen[i].position - o.position).norm(), i, j});
+  for (const bool same_kind : {true, false}) {
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (object_of[i] >= 0) continue;
+      for (std::size_t j = 0; j < objects_.size(); ++j) {
+        const PerceivedObject& o = objects_[j];
+        if (taken[j] || !sameColour(o, seen[i]) || (same_kind && !seenAsKind(o, seen[i]))) continue;
+        pairs.push_back({(seen[i].position - o.position).norm(), i, j});
+      }
     }
+    assign(pairs);
   }
-  assign(pairs);
   return object_of;
 }
 
@@ -194,14 +218,31 @@ void ObjectRecognizer::integrate(PerceivedObject& o, const Observation& s,
   o.view_extent = s.extent;
   o.position = s.position;
   // A partial view can look like another kind; a larger view is more telling.
-  if (s.features.facets >= o.features.facets || o.kind == "thing") {
-    if (!s.kind.empty()) o.kind = s.kind;
-    o.features = s.features;
-  }
+  if (s.features.facets >= o.features.facets) o.features = s.features;
+  addKindEvidence(o, s);
   o.last_seen = now;
   o.seen_from = toEigen(percept.self().position());
   o.visible = true;
   ++o.frames_seen;
+}
+
+void ObjectRecognizer::addKindEvidence(PerceivedObject& o, const Observation& s) {
+  if (s.kind.empty()) return;
+  auto it = std::find_if(o.kind_evidence.begin(), o.kind_evidence.end(),
+                         [&](const auto& e) { return e.first == s.kind; });
+  if (it == o.kind_evidence.end()) it = o.kind_evidence.insert(o.kind_evidence.end(), {s.kind, 0});
+  it->second += std::max(1, s.features.facets);
+  // The kind is changed only by more evidence, never by a tie.
+  double best = 0;
+  for (const auto& [kind, facets] : o.kind_evidence) {
+    if (kind == o.kind) best = facets;
+  }
+  for (const auto& [kind, facets] : o.kind_evidence) {
+    if (facets > best) {
+      best = facets;
+      o.kind = kind;
+    }
+  }
 }
 
 void ObjectRecognizer::findHeld(const wire::Percept& percept) {
@@ -224,7 +265,7 @@ bool ObjectRecognizer::sameColourFeatures(const ShapeFeatures& a, const ShapeFea
 }
 
 bool ObjectRecognizer::lookAlike(const PerceivedObject& a, const PerceivedObject& b) const {
-  return sameColourFeatures(a.features, b.features);
+  return sameColourFeatures(a.features, b.features) && a.kind == b.kind;
 }
 
 }  // namespace fetchworld::agent

@@ -22,12 +22,18 @@ struct RecognizerOptions {
   double reacquire_distance = 3.0;     // m, the most an object may move between sightings
   double permanence_seconds = 3600.0;  // how long an unseen object is remembered
   float colour_tolerance = 0.08f;      // per component, to be the same object
+  // m added to the distance of a pairing of an object with a view of another
+  // kind: two objects of one colour passing each other keep their own names.
+  double kind_mismatch_distance = 0.3;
 };
 
 struct PerceivedObject {
   int id = 0;
   std::string name;  // "<kind>-<n>", the ConceptNode name
-  std::string kind;
+  std::string kind;  // the kind with the most evidence
+  // The kinds its views were classified as, each with the facets of those
+  // views: a partial view may look like another kind, and is outweighed.
+  std::vector<std::pair<std::string, double>> kind_evidence;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   ShapeFeatures features;
@@ -58,8 +64,10 @@ class ObjectRecognizer {
   std::vector<const PerceivedObject*> visible() const;
   const PerceivedObject* find(const std::string& name) const;
   // Whether two objects look the same: of one colour, within the tolerance
-  // by which an object is told from another.
+  // by which an object is told from another, and of one kind.
   bool lookAlike(const PerceivedObject& a, const PerceivedObject& b) const;
+  // How much of an object's evidence is for `kind` (0 to 1).
+  static double kindShare(const PerceivedObject& o, const std::string& kind);
   // The object carried at the avatar's hand, when proprioception says it holds one.
   const PerceivedObject* held() const { return held_ >= 0 ? &objects_[held_] : nullptr; }
 
@@ -82,6 +90,9 @@ class ObjectRecognizer {
   };
   // Each visible object and each observation of its colour within where its speed could take it.
   std::vector<Pair> nearPairs(const std::vector<Observation>& seen, double dt) const;
+  // Whether an object was ever seen as the kind of this view.
+  static bool seenAsKind(const PerceivedObject& o, const Observation& s);
+  static void addKindEvidence(PerceivedObject& o, const Observation& s);
   PerceivedObject& newObject(const Observation& s, double now);
   void integrate(PerceivedObject& o, const Observation& s, const wire::Percept& percept, double dt);
   void findHeld(const wire::Percept& percept);
