@@ -285,6 +285,23 @@ TEST_CASE(
   }
 }
 
+TEST_CASE(
+    "acceptance: of a red ball and a red block thrown, the round one is fetched and the angular "
+    "one left",
+    "[acceptance][learning]") {
+  // Only shape tells them apart: recognition keeps each one's name by its kind.
+  for (int seed : {1, 2, 3}) {
+    const LearnedPlan plan = trainTask("ball-and-block.json", "shape-discrimination.json", seed);
+    INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
+    REQUIRE(plan.steps.size() >= 4);
+    const std::string& lifted = plan.steps[plan.steps.size() - 3];
+    CHECK(lifted.rfind("lift ball-", 0) == 0);
+    CHECK(plan.steps.back() == "drop " + lifted.substr(5));
+    CHECK(plan.steps[plan.steps.size() - 2] == "goto person-1");
+    for (const auto& step : plan.steps) CHECK(step.find("block-") == std::string::npos);
+  }
+}
+
 TEST_CASE("acceptance: A-not-B: the ball hidden behind crate B is found, not looked for at A",
           "[acceptance][learning]") {
   // Measured (scripts/bench-learning --suite, seeds 1 to 10): 10 of 10 meet the criterion

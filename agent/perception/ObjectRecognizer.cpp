@@ -104,7 +104,8 @@ std::vector<ObjectRecognizer::Pair> ObjectRecognizer::nearPairs(
           if (!sameColourFeatures(o.features, seen[i].features)) continue;
           const double d = (seen[i].position - predicted(o)).norm();
           if (d > options_.match_distance + o.velocity.norm() * dt) continue;
-          const double mismatch = seenAsKind(o, seen[i]) ? 0 : options_.kind_mismatch_distance;
+          const double mismatch =
+              options_.kind_mismatch_distance * (1 - kindShare(o, seen[i].kind));
           pairs.push_back({d + mismatch, i, j});
         }
       }
@@ -180,7 +181,33 @@ std::vector<int> ObjectRecognizer::match(const std::vector<Observation>& seen, d
     }
     assign(pairs);
   }
+  unswap(seen, object_of);
   return object_of;
+}
+
+double ObjectRecognizer::misfit(const PerceivedObject& o, const Observation& s) {
+  return std::max(1, s.features.facets) * (1 - kindShare(o, s.kind));
+}
+
+void ObjectRecognizer::unswap(const std::vector<Observation>& seen,
+                              std::vector<int>& object_of) const {
+  // Two objects of one colour seen together in an instant (thrown from one
+  // hand, one half hidden by the other) can be given each other's views; the
+  // next full views of each then fit the other's past. Where two views fit
+  // the two objects better the other way round, by their facets, they are
+  // given back: the views of many facets decide over the partial ones.
+  constexpr double kMargin = 2;  // facets
+  for (std::size_t a = 0; a < seen.size(); ++a) {
+    for (std::size_t b = a + 1; b < seen.size(); ++b) {
+      if (object_of[a] < 0 || object_of[b] < 0) continue;
+      if (!sameColourFeatures(seen[a].features, seen[b].features)) continue;
+      const PerceivedObject& A = objects_[static_cast<std::size_t>(object_of[a])];
+      const PerceivedObject& B = objects_[static_cast<std::size_t>(object_of[b])];
+      const double kept = misfit(A, seen[a]) + misfit(B, seen[b]);
+      const double swapped = misfit(B, seen[a]) + misfit(A, seen[b]);
+      if (swapped + kMargin < kept) std::swap(object_of[a], object_of[b]);
+    }
+  }
 }
 
 PerceivedObject& ObjectRecognizer::newObject(const Observation& s, double now) {

@@ -93,6 +93,9 @@ class ObjectRecognizer {
   // Whether an object was ever seen as the kind of this view.
   static bool seenAsKind(const PerceivedObject& o, const Observation& s);
   static void addKindEvidence(PerceivedObject& o, const Observation& s);
+  // How badly a view fits an object's past kinds: its facets not of a kind the object was seen as.
+  static double misfit(const PerceivedObject& o, const Observation& s);
+  void unswap(const std::vector<Observation>& seen, std::vector<int>& object_of) const;
   PerceivedObject& newObject(const Observation& s, double now);
   void integrate(PerceivedObject& o, const Observation& s, const wire::Percept& percept, double dt);
   void findHeld(const wire::Percept& percept);
