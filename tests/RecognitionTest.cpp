@@ -497,3 +497,83 @@ TEST_CASE("objects of one colour told apart by shape keep their own names") {
     CHECK(room.redOnes() == 2);
   }
 }
+
+TEST_CASE("what the agent handled lies by another thing until it is taken away") {
+  using namespace fetchworld::agent;
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const int dog = room.dog;
+  const int ball = world.findObject("ball");
+  const int block = world.findObject("block");
+  const int crate = world.findObject("crate");
+  AtomSpace space;
+  EventStore events;
+  ObjectRecognizer recognizer(prototypes());
+  const PredicateSet set = PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json");
+  const PredicateDefinition* by = set.bySource(PredicateSource::kNearObjects);
+  REQUIRE(by);
+  PredicateEvaluator predicates(set, space, events);
+  auto tick = [&] {
+    world.advancePercept();
+    wire::Percept p = frame(world, room.builder, dog);
+    recognizer.update(p);
+    predicates.update(p, recognizer);
+  };
+  auto named = [&](int object) {
+    const Vector3d at = world.objectState(object).position;
+    for (const auto& o : recognizer.objects()) {
+      if ((o.position - at).norm() < 0.3) return predicates.objectNode(o.name);
+    }
+    return Handle();
+  };
+  // The crate before the dog, and the block touching it: neither was handled.
+  const Vector3d me = world.avatarState(dog).position;
+  world.setObjectMotion(crate, me + Vector3d(0, -2.2, 0), Vector3d::Zero());
+  world.setObjectMotion(block, me + Vector3d(0.45, -2.2, -0.15), Vector3d::Zero());
+  world.setObjectMotion(ball, me + Vector3d(0, -0.6, -0.15), Vector3d::Zero());
+  for (int i = 0; i < 30; ++i) world.step();
+  tick();
+  auto relation = [&](int a, int b) { return predicates.evaluation(by->name, {named(a), named(b)}); };
+  CHECK_FALSE(events.latest(relation(block, crate)));
+  // Lifted and put down by the crate's other side: it lies by the crate (the
+  // smaller thing by the larger), not by the block beyond it.
+  REQUIRE(world.lift(dog, world.objectState(ball).position, 1).accepted());
+  tick();
+  REQUIRE(world.drop(dog, 2).accepted());
+  tick();
+  world.setObjectMotion(ball, me + Vector3d(-0.42, -2.2, -0.15), Vector3d::Zero());
+  for (int i = 0; i < 5; ++i) tick();
+  const Handle ball_by_crate = relation(ball, crate);
+  CHECK(events.isOpen(ball_by_crate));
+  CHECK_FALSE(events.latest(relation(ball, block)));
+  CHECK_FALSE(events.latest(relation(block, crate)));
+  // It stays by it long after it drew attention, until it is taken away.
+  for (int i = 0; i < 150; ++i) tick();
+  CHECK(events.isOpen(ball_by_crate));
+  world.setObjectMotion(ball, me + Vector3d(-1, -2.2, -0.15), Vector3d::Zero());
+  for (int i = 0; i < 3; ++i) tick();
+  CHECK_FALSE(events.isOpen(ball_by_crate));
+}
+
+TEST_CASE("a relation predicate states its distance, and only it has an attention time") {
+  using agent::PredicateSet;
+  CHECK_THROWS_WITH(
+      PredicateSet::parse(R"({"predicates": [{"name": "by", "source": "near_objects"}]})", "p.json"),
+      "p.json: predicates[0].distance: missing (required)");
+  CHECK_THROWS_WITH(
+      PredicateSet::parse(
+          R"({"predicates": [{"name": "near", "source": "near_self", "distance": 1, "attention": 3}]})",
+          "p.json"),
+      "p.json: predicates[0].attention: only a near_objects predicate has an attention time");
+  CHECK_THROWS_WITH(PredicateSet::parse(R"({"predicates": [{"name": "by", "source": "near_objects",
+                                            "distance": 0.5, "attention": 0}]})",
+                                        "p.json"),
+                    "p.json: predicates[0].attention: expected seconds > 0");
+  const PredicateSet two = PredicateSet::parse(
+      R"({"predicates": [{"name": "by", "source": "near_objects", "distance": 0.5},
+                         {"name": "touching", "source": "near_objects", "distance": 0.05, "attention": 4}]})",
+      "p.json");
+  REQUIRE(two.predicates.size() == 2);
+  CHECK(two.predicates[1].relation.distance == 0.05);
+  CHECK(two.predicates[1].relation.attention_seconds == 4);
+}

@@ -243,6 +243,7 @@ void ObjectRecognizer::integrate(PerceivedObject& o, const Observation& s,
   }
   o.view_facets = s.features.facets;
   o.view_extent = s.extent;
+  o.radius = std::max(o.radius, s.extent.head<2>().maxCoeff() / 2);
   o.position = s.position;
   // A partial view can look like another kind; a larger view is more telling.
   if (s.features.facets >= o.features.facets) o.features = s.features;

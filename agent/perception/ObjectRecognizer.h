@@ -46,6 +46,8 @@ struct PerceivedObject {
   // view, its centre shifts though it does not move.
   int view_facets = 0;
   Eigen::Vector3d view_extent = Eigen::Vector3d::Zero();
+  // Half the largest extent on the floor of any view: its footprint, as a circle.
+  double radius = 0;
 };
 
 class ObjectRecognizer {

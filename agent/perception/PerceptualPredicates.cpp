@@ -14,6 +14,7 @@ struct SourceName {
 };
 constexpr SourceName kSources[] = {
     {"near_self", PredicateSource::kNearSelf},
+    {"near_objects", PredicateSource::kNearObjects},
     {"holding", PredicateSource::kHolding},
     {"moving", PredicateSource::kMoving},
     {"heard", PredicateSource::kHeard},
@@ -43,7 +44,7 @@ PredicateSet PredicateSet::parse(const std::string& json_text, const std::string
   std::vector<std::string> names;
   for (const auto& s : kSources) names.push_back(s.name);
   for (const ConfigReader& p : r.array("predicates")) {
-    p.allowOnly({"name", "source", "distance", "speed"});
+    p.allowOnly({"name", "source", "distance", "speed", "attention"});
     PredicateDefinition d;
     d.name = p.string("name");
     if (d.name.empty()) p.fail("name", "expected a non-empty name");
@@ -53,14 +54,24 @@ PredicateSet PredicateSet::parse(const std::string& json_text, const std::string
     }
     // Nearness comes at several distances (within reach, near); every other
     // sensor grounds one predicate.
-    if (d.source != PredicateSource::kNearSelf && set.bySource(d.source))
+    const bool distances =
+        d.source == PredicateSource::kNearSelf || d.source == PredicateSource::kNearObjects;
+    if (!distances && set.bySource(d.source))
       p.fail("source", "'" + src + "' is already grounded by another predicate");
     for (const auto& other : set.predicates) {
       if (other.name == d.name) p.fail("name", "'" + d.name + "' is defined twice");
     }
     // A threshold is part of what the predicate means: each definition states its own.
-    if (d.source == PredicateSource::kNearSelf) d.threshold = p.number("distance");
+    if (distances) d.threshold = p.number("distance");
     if (d.source == PredicateSource::kMoving) d.threshold = p.number("speed");
+    if (d.source == PredicateSource::kNearObjects) {
+      d.relation.distance = d.threshold;
+      d.relation.attention_seconds = p.number("attention", d.relation.attention_seconds);
+      if (!(d.relation.attention_seconds > 0)) p.fail("attention", "expected seconds > 0");
+    } else if (p.has("attention")) {
+      p.fail("attention", "only a near_objects predicate has an attention time");
+    }
+    if (distances && !(d.threshold > 0)) p.fail("distance", "expected metres > 0");
     set.predicates.push_back(std::move(d));
   }
   return set;
@@ -74,6 +85,12 @@ PredicateEvaluator::PredicateEvaluator(PredicateSet predicates, AtomSpace& space
                                        EventStore& events)
     : predicates_(std::move(predicates)), space_(space), events_(events) {
   self_ = space_.addNode(AtomType::kConceptNode, predicates_.self);
+  for (std::size_t i = 0; i < predicates_.predicates.size(); ++i) {
+    const PredicateDefinition& d = predicates_.predicates[i];
+    if (d.source == PredicateSource::kNearObjects) {
+      relations_.push_back({i, ObjectRelations(d.relation), {}});
+    }
+  }
 }
 
 Handle PredicateEvaluator::objectNode(const std::string& name) {
@@ -125,6 +142,14 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
           std::min((o->position - me).head<2>().norm(), (o->position - hand).head<2>().norm());
       if (distance <= d.threshold) now.insert(evaluation(d.name, {self_, objectNode(o->name)}));
     }
+    settle(d, now, t);
+  }
+  for (Relation& relation : relations_) {
+    relation.now = relation.source.update(objects, t, relation.now);
+    const PredicateDefinition& d = predicates_.predicates[relation.predicate];
+    std::unordered_set<Handle> now;
+    for (const auto& [a, b] : relation.now)
+      now.insert(evaluation(d.name, {objectNode(a), objectNode(b)}));
     settle(d, now, t);
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kHolding)) {

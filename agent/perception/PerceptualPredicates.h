@@ -1,7 +1,7 @@
 #pragma once
 // Perceptual predicates (section 4 of the paper), declared in a data file and
 // evaluated each frame into events on the timeline: near(me, X), holding(X),
-// moving(X), the word heard last and running actions are persistent; speech,
+// moving(X), X by Y (two objects), the word heard last and running actions are persistent; speech,
 // reward, tried and finished actions are instantaneous. The names come from the data file; the
 // code only knows the kinds of sensor that ground them.
 
@@ -14,12 +14,14 @@
 #include "agent/atoms/AtomSpace.h"
 #include "agent/events/EventStore.h"
 #include "agent/perception/ObjectRecognizer.h"
+#include "agent/perception/ObjectRelations.h"
 #include "fetchworld.pb.h"
 
 namespace fetchworld::agent {
 
 enum class PredicateSource {
   kNearSelf,       // persistent: an object within `distance` of the avatar (one or more)
+  kNearObjects,    // persistent: two objects within `distance` of each other (ObjectRelations)
   kHolding,        // persistent: the object at the hand while holding
   kMoving,         // persistent: an object faster than `speed`
   kHeard,          // instantaneous: a word heard
@@ -34,7 +36,8 @@ enum class PredicateSource {
 struct PredicateDefinition {
   std::string name;
   PredicateSource source;
-  double threshold = 0;  // distance or speed
+  double threshold = 0;      // distance or speed
+  RelationOptions relation;  // of near_objects
 };
 
 struct PredicateSet {
@@ -77,7 +80,13 @@ class PredicateEvaluator {
   EventStore& events_;
   Handle self_;
   std::unordered_map<std::string, std::unordered_set<Handle>> true_;  // by predicate
-  Handle last_heard_;  // of kHeardLast, while it holds
+  struct Relation {
+    std::size_t predicate;  // index into predicates_.predicates
+    ObjectRelations source;
+    std::vector<ObjectRelations::Pair> now;
+  };
+  std::vector<Relation> relations_;  // of the near_objects predicates, in their order
+  Handle last_heard_;                // of kHeardLast, while it holds
   struct Sent {
     Handle execution;
     Handle running;  // the open action_running event's atom, if that predicate exists

@@ -1,0 +1,43 @@
+#pragma once
+// Relations between perceived things, not only the agent's own: "X lies by
+// Y" for two objects whose footprints on the floor are within a distance.
+// There are as many pairs as objects squared, so only pairs with an object
+// that drew attention lately (in hand, or seen moving: thrown, dropped,
+// carried, put somewhere) are looked at, and those already by each other are
+// followed until they are not: a ball dropped by a crate stays by it, a
+// crate by the wall it always stood at says nothing.
+
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "agent/perception/ObjectRecognizer.h"
+
+namespace fetchworld::agent {
+
+struct RelationOptions {
+  double distance = 0;            // m between footprints: stated by each predicate
+  double attention_seconds = 10;  // how long after being held or seen moving an object is looked at
+  double moving_speed = 0.3;      // m/s: faster is moving
+};
+
+class ObjectRelations {
+ public:
+  explicit ObjectRelations(RelationOptions options) : options_(options) {}
+
+  // Names of objects, the smaller first (the one that lies by the other).
+  using Pair = std::pair<std::string, std::string>;
+  // The pairs by each other after `objects` took in the frame at `now`;
+  // `before` are the pairs that were.
+  std::vector<Pair> update(const ObjectRecognizer& objects, double now,
+                           const std::vector<Pair>& before);
+  // The gap between two objects' footprints on the floor (m, 0 when they overlap).
+  static double gap(const PerceivedObject& a, const PerceivedObject& b);
+
+ private:
+  RelationOptions options_;
+  std::unordered_map<std::string, double> active_;  // object name -> when last held or moving
+};
+
+}  // namespace fetchworld::agent
