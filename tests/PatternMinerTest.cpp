@@ -480,3 +480,31 @@ TEST_CASE("the miner's data file loads, and its mistakes name the file and field
       MinerOptions::parse("{" + ok + R"(, "single_case_targets": ["holding"]})", "m.json"),
       "m.json: single_case_targets: 'holding' is not one of the targets");
 }
+
+TEST_CASE("an action target is proposed only by actions, not by another state's onset") {
+  auto mine = [](std::vector<std::string> action_targets) {
+    MinerOptions o = schematic();
+    o.targets = {"holding", "near"};
+    o.action_targets = std::move(action_targets);
+    auto w = std::make_unique<Timeline>(o);
+    const Handle held = w->state("holding", "X"), near = w->state("near", "Y");
+    const Handle go = w->tryOf("goto", "Y");
+    // Each time: X comes into hand, then a goto to Y brings Y near.
+    for (double t = 10; t < 100; t += 10) {
+      w->begin(held, t);
+      w->act(go, t + 0.5, 0.5);
+      w->begin(near, t + 1.05);
+      w->end(near, t + 5);
+      w->end(held, t + 5);
+    }
+    const bool by_onset = w->pattern({held}, near) != nullptr;
+    const bool by_action = w->pattern({held, go}, near) != nullptr || w->pattern({go}, near);
+    return std::pair(by_onset, by_action);
+  };
+  CHECK(mine({}) == std::pair(true, true));
+  CHECK(mine({"near"}) == std::pair(false, true));
+  CHECK_THROWS_WITH(
+      MinerOptions::parse(
+          R"({"targets": ["Reward"], "actions": ["try"], "action_targets": ["holding"]})", "m.json"),
+      "m.json: action_targets: 'holding' is not one of the targets");
+}

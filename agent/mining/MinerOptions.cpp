@@ -14,6 +14,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
                "antecedents",
                "actions",
                "single_case_targets",
+               "action_targets",
                "context_gap",
                "k",
                "lookback",
@@ -55,6 +56,12 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   for (const auto& t : o.single_case_targets) {
     if (std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) {
       r.fail("single_case_targets", "'" + t + "' is not one of the targets");
+    }
+  }
+  o.action_targets = names("action_targets");
+  for (const auto& t : o.action_targets) {
+    if (std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) {
+      r.fail("action_targets", "'" + t + "' is not one of the targets");
     }
   }
   auto positive = [&](const std::string& key, double fallback) {

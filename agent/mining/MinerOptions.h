@@ -16,6 +16,10 @@ struct MinerOptions {
   // Targets of which a single case makes an implication (min_count 1): rare
   // outcomes, a first one of which is worth trying again at once.
   std::vector<std::string> single_case_targets;
+  // Targets brought about only by an action (Context & Action => Goal): the
+  // onset of another state alone proposes none of them. A relation between
+  // things is made by what the agent does, not by another relation beginning.
+  std::vector<std::string> action_targets;
   double context_gap = 1.0;  // seconds before an action within which its context holds
   double k = 1.0;            // seconds, of the time weight k / (diff + k)
   double lookback = 30.0;    // seconds before a target in which events propose candidates

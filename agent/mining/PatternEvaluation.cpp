@@ -137,7 +137,11 @@ void PatternMiner::propose(Handle target, double start) {
   }
   std::reverse(recent.begin(), recent.end());  // in order of start
   std::vector<Pattern*> created;
+  const bool by_action_only =
+      std::find(options_.action_targets.begin(), options_.action_targets.end(),
+                predicateOf(target)) != options_.action_targets.end();
   for (const Event* action : recent) {
+    if (by_action_only && !isAction(action->atom)) continue;
     // The context: what held as the last event (an action, or a state's onset)
     // began, latest onset kept first.
     std::vector<const Event*> context;
