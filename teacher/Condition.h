@@ -1,6 +1,7 @@
 #pragma once
 // One step of what a teacher rewards, as a curriculum writes it:
-//   [not] holding T | near T T | done ACTION [T] | heard WORD   [within SECONDS]
+//   [not] holding T | near T T | moving T | done ACTION [T] [near P] | heard WORD
+//   | STEP and STEP [and ...]                       [for SECONDS] [within SECONDS]
 // T names what the teacher sees: an object or avatar by name, "agent" (the
 // avatar taught), "teacher" (the teacher itself), a place of the curriculum,
 // "cued" (this episode's cue's target), "thrown" (this episode's thrown
@@ -20,14 +21,22 @@ struct Target {
 };
 
 struct Condition {
-  enum class Kind { kHolding, kNear, kDone, kHeard };
+  enum class Kind { kHolding, kNear, kMoving, kDone, kHeard, kAll };
   Kind kind = Kind::kHolding;
   bool negated = false;
-  std::string action;           // kDone: any action of the agent (goto, lift, drop, sit, bark...)
-  std::vector<Target> targets;  // kHolding 1, kNear 2, kDone 0 or 1
-  std::string word;             // kHeard
-  double within = 0;            // > 0: seconds after the step before (or the episode's start)
-  std::string text;             // as written: "done goto teacher"
+  std::string action;            // kDone: any action of the agent (goto, lift, drop, sit, bark...)
+  std::vector<Target> targets;   // kHolding 1, kNear 2, kMoving 1, kDone 0 or 1
+  std::vector<Target> where;     // kDone: near what the agent must be as it acts (0 or 1)
+  std::string word;              // kHeard
+  std::vector<Condition> parts;  // kAll: states that must hold in the same frame
+  double within = 0;             // > 0: seconds after the step before (or the episode's start)
+  double for_seconds = 0;        // > 0: the step must hold throughout this long
+  std::string text;              // as written: "done goto teacher"
+
+  // Every target the step names, its parts' included.
+  std::vector<const Target*> everyTarget() const;
+  // Whether it is an event (an action done, a word heard), not a state.
+  bool isEvent() const;
 
   // Throws std::invalid_argument saying what was expected.
   static Condition parse(const std::string& text);

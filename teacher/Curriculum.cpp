@@ -1,5 +1,6 @@
 #include "teacher/Curriculum.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -65,9 +66,49 @@ void parseThrow(const ConfigReader& t, Setup& s) {
   if (t.has("aim")) s.aim_at_centre = t.choice("aim", {"facing", "centre"}) == "centre";
 }
 
+// "order": ["say", "wait 2", "throw"]: each action once at most.
+std::vector<SetupStep> parseOrder(const ConfigReader& r, const std::string& key) {
+  const nlohmann::json& v = r.json().at(key);
+  if (!v.is_array()) r.fail(key, "expected an array such as [\"say\", \"wait 2\", \"throw\"]");
+  static const std::pair<const char*, SetupStep::Kind> kActions[] = {
+      {"teacher", SetupStep::Kind::kTeacher},
+      {"place", SetupStep::Kind::kPlace},
+      {"throw", SetupStep::Kind::kThrow},
+      {"say", SetupStep::Kind::kSay}};
+  std::vector<SetupStep> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string field = key + "[" + std::to_string(i) + "]";
+    const std::string text = v[i].is_string() ? v[i].get<std::string>() : "";
+    SetupStep step;
+    bool known = false;
+    for (const auto& [name, kind] : kActions) {
+      if (text != name) continue;
+      step.kind = kind;
+      known = true;
+      if (std::any_of(out.begin(), out.end(), [&](const SetupStep& o) { return o.kind == kind; }))
+        r.fail(field, "'" + text + "' comes once");
+    }
+    if (!known && text.rfind("wait ", 0) == 0) {
+      std::size_t used = 0;
+      try {
+        step.seconds = std::stod(text.substr(5), &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      known = used == text.size() - 5 && step.seconds > 0 && step.seconds <= 600;
+    }
+    if (!known) {
+      r.fail(field, "expected teacher, place, throw, say or 'wait SECONDS' (0 to 600), got " +
+                        v[i].dump());
+    }
+    out.push_back(step);
+  }
+  return out;
+}
+
 // Only the fields `r` names change `base`: a stage's setup overrides the curriculum's.
 Setup parseSetup(const ConfigReader& r, Setup s) {
-  r.allowOnly({"throw", "place", "teacher", "cues", "show_seconds"});
+  r.allowOnly({"throw", "place", "teacher", "cues", "cue_schedule", "order", "show_seconds"});
   if (auto t = r.optionalChild("throw")) parseThrow(*t, s);
   if (r.has("place")) {
     s.placements.clear();
@@ -80,7 +121,7 @@ Setup parseSetup(const ConfigReader& r, Setup s) {
         p.fail("region", "expected either 'region' or 'behind'");
       }
       if (p.has("region")) placement.region = region(p, "region");
-      placement.behind = p.string("behind", "");
+      if (p.has("behind")) placement.behind = names(p, "behind");
       placement.seen = p.boolean("seen", placement.seen);
       s.placements.push_back(std::move(placement));
     }
@@ -108,6 +149,10 @@ Setup parseSetup(const ConfigReader& r, Setup s) {
       s.cues.push_back(std::move(cue));
     }
   }
+  if (r.has("cue_schedule")) {
+    s.balanced_cues = r.choice("cue_schedule", {"random", "balanced"}) == "balanced";
+  }
+  if (r.has("order")) s.order = parseOrder(r, "order");
   s.show_seconds = r.number("show_seconds", s.show_seconds);
   if (!(s.show_seconds >= 0 && s.show_seconds <= 60)) {
     r.fail("show_seconds", "expected 0 to 60 seconds");
@@ -116,7 +161,8 @@ Setup parseSetup(const ConfigReader& r, Setup s) {
 }
 
 Criterion parseCriterion(const ConfigReader& k, Criterion c) {
-  k.allowOnly({"successes", "of_last"});
+  k.allowOnly({"successes", "of_last", "per_cue"});
+  c.per_cue = k.boolean("per_cue", c.per_cue);
   c.successes = static_cast<int>(k.whole("successes", c.successes, 1, 1000000));
   c.of_last = static_cast<int>(k.whole("of_last", c.of_last, 1, 1000000));
   if (c.successes > c.of_last) k.fail("successes", "expected 1 <= successes <= of_last");
@@ -136,8 +182,8 @@ std::vector<Condition> parseSteps(const ConfigReader& r, const std::string& key,
     } catch (const std::invalid_argument& e) {
       r.fail(field, e.what());
     }
-    for (const Target& t : out.back().targets) {
-      for (const std::string& a : t.attributes) {
+    for (const Target* t : out.back().everyTarget()) {
+      for (const std::string& a : t->attributes) {
         if (!c.attributes.count(a)) r.fail(field, "no attribute '" + a + "' in 'attributes'");
       }
     }
@@ -182,7 +228,7 @@ void Curriculum::checkNames(const std::set<std::string>& known) const {
     for (std::size_t i = 0; i < s.placements.size(); ++i) {
       const std::string f = at + "place[" + std::to_string(i) + "]";
       for (const auto& o : s.placements[i].objects) check(o, f + ".object");
-      check(s.placements[i].behind, f + ".behind");
+      for (const auto& h : s.placements[i].behind) check(h, f + ".behind");
     }
     for (std::size_t i = 0; i < s.cues.size(); ++i) {
       check(s.cues[i].target, at + "cues[" + std::to_string(i) + "].target");
@@ -194,9 +240,9 @@ void Curriculum::checkNames(const std::set<std::string>& known) const {
     for (std::size_t r = 0; r < stages[i].rewards.size(); ++r) {
       const auto& when = stages[i].rewards[r].when;
       for (std::size_t k = 0; k < when.size(); ++k) {
-        for (const Target& t : when[k].targets) {
-          if (t.kind == Target::Kind::kNamed) {
-            check(t.name,
+        for (const Target* t : when[k].everyTarget()) {
+          if (t->kind == Target::Kind::kNamed) {
+            check(t->name,
                   at + "rewards[" + std::to_string(r) + "].when[" + std::to_string(k) + "]");
           }
         }
@@ -218,8 +264,8 @@ Curriculum Curriculum::parse(const std::string& json_text, const std::string& so
   const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
   const ConfigReader r(doc, source);
   // object, cue and throw are the first curricula's short forms of setup's throw and cues.
-  r.allowOnly({"comment", "seed", "episode_timeout", "near_radius", "places", "attributes", "setup",
-               "stages", "criterion", "object", "cue", "throw"});
+  r.allowOnly({"comment", "seed", "episode_timeout", "near_radius", "moving_speed", "places",
+               "attributes", "setup", "stages", "criterion", "object", "cue", "throw"});
   Curriculum c;
   c.source = source;
   // Up to 2^53: every such seed is exact in JSON's doubles.
@@ -228,6 +274,8 @@ Curriculum Curriculum::parse(const std::string& json_text, const std::string& so
   if (!(c.episode_timeout > 0 && c.episode_timeout <= 1e6)) {
     r.fail("episode_timeout", "expected a positive number of seconds");
   }
+  c.moving_speed = r.number("moving_speed", c.moving_speed);
+  if (!(c.moving_speed > 0)) r.fail("moving_speed", "expected a positive number");
   c.near_radius = r.number("near_radius", c.near_radius);
   if (!(c.near_radius > 0 && c.near_radius <= 1000)) {
     r.fail("near_radius", "expected a positive number");
@@ -287,7 +335,7 @@ Curriculum Curriculum::parse(const std::string& json_text, const std::string& so
     bool cued = false, targeted = false;
     for (const auto& rule : stage.rewards) {
       for (const auto& step : rule.when) {
-        for (const auto& t : step.targets) cued = cued || t.kind == Target::Kind::kCued;
+        for (const Target* t : step.everyTarget()) cued = cued || t->kind == Target::Kind::kCued;
       }
     }
     for (const auto& cue : stage.setup.cues) targeted = targeted || !cue.target.empty();

@@ -35,13 +35,20 @@ struct Region {  // on the floor
 struct Placement {
   std::vector<std::string> objects;  // one of them, at random
   std::optional<Region> region;      // at a random free point of it...
-  std::string behind;                // ...or hidden behind this object, away from the agent
+  std::vector<std::string> behind;   // ...or hidden behind one of these, away from the agent
   bool seen = true;  // hidden while the agent can watch (shown first; see TeacherBot)
 };
 
 struct Cue {
   std::string say;     // the words
   std::string target;  // what "cued" names in this episode; may be empty
+};
+
+// One entry of a set-up's order: an action begins, or the teacher waits.
+struct SetupStep {
+  enum class Kind { kTeacher, kPlace, kThrow, kSay, kWait };
+  Kind kind = Kind::kWait;
+  double seconds = 0;  // kWait
 };
 
 struct Setup {
@@ -53,8 +60,12 @@ struct Setup {
   bool aim_at_centre = false;               // aim at the room's centre, not where the teacher faces
   std::vector<Placement> placements;
   std::optional<Region> teacher_region;  // the teacher starts each episode somewhere in it
-  std::vector<Cue> cues;                 // one at random per episode; empty: none said
-  double show_seconds = 1.0;             // a hidden object is shown this long first
+  std::vector<Cue> cues;                 // one per episode; empty: none said
+  bool balanced_cues = false;  // each cue once in every round of as many episodes, else at random
+  // When each action begins: in this order, with waits; empty: the teacher
+  // moves, objects are placed and thrown a frame apart, the cue said with them.
+  std::vector<SetupStep> order;
+  double show_seconds = 1.0;  // a hidden object is shown this long first
 };
 
 struct RewardRule {
@@ -64,8 +75,9 @@ struct RewardRule {
 };
 
 struct Criterion {
-  int successes = 9;  // this many of...
-  int of_last = 10;   // ...this many consecutive episodes of the stage
+  int successes = 9;     // this many of...
+  int of_last = 10;      // ...this many consecutive episodes of the stage
+  bool per_cue = false;  // and each cue's own episodes among them at that rate
 };
 
 struct Stage {
@@ -81,6 +93,7 @@ struct Curriculum {
   std::uint64_t seed = 1;
   double episode_timeout = 60.0;  // simulated seconds
   double near_radius = 0.5;       // the gap between two bodies on the floor (m)
+  double moving_speed = 0.2;      // m/s on the floor: faster is moving
   std::map<std::string, Eigen::Vector2d> places;
   std::map<std::string, Attribute> attributes;
   std::vector<Stage> stages;

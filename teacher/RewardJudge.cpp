@@ -71,20 +71,31 @@ RewardJudge::RewardJudge(const Curriculum& curriculum, std::string agent, std::s
     : curriculum_(curriculum), agent_(std::move(agent)), teacher_(std::move(teacher)) {}
 
 void RewardJudge::start(const std::vector<RewardRule>& rules, double time, std::string cued,
-                        std::string thrown) {
+                        std::string thrown, std::string said) {
+  said_ = std::move(said);
+  first_frame_ = true;
   rules_ = &rules;
   start_ = time;
   cued_ = std::move(cued);
   thrown_ = std::move(thrown);
   progress_.assign(rules.size(), Progress{});
-  for (auto& g : progress_) restart(g);
+  for (std::size_t r = 0; r < rules.size(); ++r) restart(progress_[r], rules[r].when, false);
+  last_seen_.clear();
 }
 
-void RewardJudge::restart(Progress& g) const {
+void RewardJudge::restart(Progress& g, const std::vector<Condition>& steps, bool keep_cue) const {
   const bool armed = g.armed;
+  const double cue_at = g.cue_at;
   g = Progress{};
   g.since = start_;
   g.armed = armed;
+  // A rule that begins with a word heard, sent back by what came after it,
+  // still has the word: it is said once an episode.
+  if (keep_cue && cue_at >= 0 && !steps.empty() && steps.front().kind == Condition::Kind::kHeard) {
+    g.step = 1;
+    g.since = cue_at;
+    g.cue_at = cue_at;
+  }
 }
 
 bool RewardJudge::matches(const wire::SeenObject& o, const Target& t) const {
@@ -214,7 +225,34 @@ bool RewardJudge::holds(const Condition& c, const wire::Percept& p, Progress& g)
       for (const auto& e : p.events()) {
         found = found || (e.kind() == wire::WorldEvent::SAID && saysWord(e.text(), c.word));
       }
+      found = found || (first_frame_ && saysWord(said_, c.word));
       break;
+    case Condition::Kind::kMoving:
+      for (const auto& [n, at] : resolve(c.targets[0], p, trial)) {
+        auto was = last_seen_.find(n);
+        if (found || was == last_seen_.end() || !(p.time() > last_time_)) continue;
+        const double speed = (at.centre - was->second).norm() / (p.time() - last_time_);
+        if (speed > curriculum_.moving_speed) {
+          bind(c.targets[0], n);
+          found = true;
+        }
+      }
+      break;
+    case Condition::Kind::kAll:
+      found = std::all_of(c.parts.begin(), c.parts.end(),
+                          [&](const Condition& part) { return holds(part, p, trial); });
+      break;
+  }
+  if (found && !c.where.empty()) {
+    // Done where the rule says: the agent near that place as it acted.
+    const Footprint self = avatarFootprint(*agent, p);
+    bool there = false;
+    for (const auto& [n, at] : resolve(c.where[0], p, trial)) {
+      if (there || n == agent_ || footprintGap(self, at) > curriculum_.near_radius) continue;
+      bind(c.where[0], n);
+      there = true;
+    }
+    found = there;
   }
   if (c.negated) return !found;
   if (found) g = std::move(trial);
@@ -231,11 +269,8 @@ std::vector<std::size_t> RewardJudge::judge(const wire::Percept& p) {
     if (!g.armed) {
       // A state must end before it fires again; an event fires each time.
       const Condition& last = steps.back();
-      const bool event =
-          !last.negated && (last.kind == Condition::Kind::kHeard ||
-                            (last.kind == Condition::Kind::kDone && last.action != "goto"));
       Progress scratch = g;
-      if (!event && holds(last, p, scratch)) continue;
+      if (!last.isEvent() && holds(last, p, scratch)) continue;
       g.armed = true;
     }
     // What a holding step found must still be held until a later step drops
@@ -254,26 +289,45 @@ std::vector<std::size_t> RewardJudge::judge(const wire::Percept& p) {
       for (const auto& e : p.events()) {
         dropped = dropped || (e.kind() == wire::WorldEvent::DROPPED && e.actor() == agent_);
       }
-      if (!(isDropStep(next) && dropped)) restart(g);
+      if (!(isDropStep(next) && dropped)) restart(g, steps, true);
       break;
     }
     while (g.step < steps.size()) {
       const Condition& s = steps[g.step];
       if (s.within > 0 && p.time() - g.since > s.within) {
-        restart(g);
+        restart(g, steps, false);
         if (s.within > 0 && &s == &steps.front()) break;  // too late in this episode
         continue;
       }
-      if (!holds(s, p, g)) break;
+      if (!holds(s, p, g)) {
+        g.holding_since = -1;
+        break;
+      }
+      if (s.for_seconds > 0) {
+        // Held throughout: from the first frame it held, for that long.
+        if (g.holding_since < 0) g.holding_since = p.time();
+        if (p.time() - g.holding_since + 1e-9 < s.for_seconds) break;
+        g.holding_since = -1;
+      }
+      if (g.step == 0 && s.kind == Condition::Kind::kHeard && !s.negated) g.cue_at = p.time();
       ++g.step;
       g.since = p.time();
     }
     if (g.step < steps.size()) continue;
     fired.push_back(r);
-    restart(g);
+    restart(g, steps, false);
     g.armed = false;
   }
+  remember(p);
+  first_frame_ = false;
   return fired;
+}
+
+void RewardJudge::remember(const wire::Percept& p) {
+  last_time_ = p.time();
+  last_seen_.clear();
+  for (const auto& a : p.avatars()) last_seen_[a.name()] = floor(a.position());
+  for (const auto& o : p.objects()) last_seen_[o.id()] = floor(o.position());
 }
 
 }  // namespace fetchworld::teacher

@@ -26,8 +26,9 @@ class RewardJudge {
 
   // A new episode of `rules`, at `time`; `cued` and `thrown` name what the
   // steps' "cued" and "thrown" stand for in it (empty: nothing).
+  // `said`: words the teacher said in the set-up before `time`, heard in its first frame.
   void start(const std::vector<RewardRule>& rules, double time, std::string cued,
-             std::string thrown);
+             std::string thrown, std::string said = "");
   // The indexes of the rules that fired in this frame.
   std::vector<std::size_t> judge(const wire::Percept& percept);
 
@@ -39,6 +40,8 @@ class RewardJudge {
     bool has_place = false;
     Footprint place;  // where a near or goto step went
     bool armed = true;
+    double holding_since = -1;  // when the step of 'for S' began to hold
+    double cue_at = -1;         // when a first 'heard' step was heard
   };
   // Whether `c` holds in `p`; binds what it found into `g` when it does.
   bool holds(const Condition& c, const wire::Percept& p, Progress& g) const;
@@ -46,13 +49,20 @@ class RewardJudge {
   std::vector<std::pair<std::string, Footprint>> resolve(const Target& t, const wire::Percept& p,
                                                          const Progress& g) const;
   bool matches(const wire::SeenObject& o, const Target& t) const;
-  void restart(Progress& g) const;
+  // Back to the rule's first step; `keep_cue`: past a first 'heard' step already heard.
+  void restart(Progress& g, const std::vector<Condition>& steps, bool keep_cue) const;
+  // Where each avatar and object was in this frame: 'moving' compares with it.
+  void remember(const wire::Percept& p);
 
   const Curriculum& curriculum_;
   std::string agent_, teacher_, cued_, thrown_;
   const std::vector<RewardRule>* rules_ = nullptr;
   std::vector<Progress> progress_;
   double start_ = 0;
+  std::map<std::string, Eigen::Vector2d> last_seen_;
+  std::string said_;  // heard in the first frame
+  bool first_frame_ = false;
+  double last_time_ = 0;
 };
 
 }  // namespace fetchworld::teacher

@@ -1,6 +1,9 @@
 #include "teacher/TeacherBot.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -78,6 +81,32 @@ void TeacherBot::planSetup(const wire::Percept& p) {
     }
     return nullptr;
   };
+  // When each kind of action begins (seconds after the set-up began): by
+  // default the teacher moves first, objects are thrown a frame later, and the
+  // cue is said with the last throw (or once a hiding is done); an order of
+  // the curriculum's sets them, with its waits.
+  double teacher_from = 0, place_from = 0, throw_from = s.teacher_region ? 0.1 : 0.0;
+  std::optional<double> say_from;
+  double elapsed = 0;
+  for (const SetupStep& o : s.order) {
+    switch (o.kind) {
+      case SetupStep::Kind::kTeacher:
+        teacher_from = elapsed;
+        break;
+      case SetupStep::Kind::kPlace:
+        place_from = elapsed;
+        break;
+      case SetupStep::Kind::kThrow:
+        throw_from = elapsed;
+        break;
+      case SetupStep::Kind::kSay:
+        say_from = elapsed;
+        break;
+      case SetupStep::Kind::kWait:
+        elapsed += o.seconds;
+        break;
+    }
+  }
   Eigen::Vector3d teacher_at = toEigen(p.self().position());
   double teacher_yaw = p.self().yaw();
   if (s.teacher_region) {
@@ -95,6 +124,7 @@ void TeacherBot::planSetup(const wire::Percept& p) {
         step.alternatives.push_back(c);
       }
     }
+    step.at = teacher_from;
     script_.push_back(std::move(step));
   }
   double hidden_at = 0;
@@ -104,6 +134,7 @@ void TeacherBot::planSetup(const wire::Percept& p) {
     const double z = o ? toEigen(o->size()).z() / 2 + 0.005 : 0.15;
     const double half = o ? toEigen(o->size()).head<2>().maxCoeff() / 2 : 0.1;
     Scripted step;
+    step.at = place_from;
     if (pl.region) {
       for (int i = 0; i < 12; ++i) {
         wire::Command c = place(name, inRegion(*pl.region, z));
@@ -115,9 +146,10 @@ void TeacherBot::planSetup(const wire::Percept& p) {
       script_.push_back(std::move(step));
       continue;
     }
-    const wire::SeenObject* hider = seen(pl.behind);
+    const std::string hider_name = pick(pl.behind);
+    const wire::SeenObject* hider = seen(hider_name);
     if (!hider || !agent) {
-      FW_LOG(kWarn, "teacher") << "cannot hide " << name << " behind '" << pl.behind
+      FW_LOG(kWarn, "teacher") << "cannot hide " << name << " behind '" << hider_name
                                << "': no such object in view";
       continue;
     }
@@ -133,11 +165,12 @@ void TeacherBot::planSetup(const wire::Percept& p) {
       Eigen::Vector3d shown = h - away * (hider_half + half + 0.6);
       shown.z() = z;
       Scripted show;
+      show.at = place_from;
       show.command = place(name, shown);
       script_.push_back(std::move(show));
-      step.at = s.show_seconds;
+      step.at = place_from + s.show_seconds;
       step.watched = h;
-      hidden_at = std::max(hidden_at, s.show_seconds);
+      hidden_at = std::max(hidden_at, step.at);
     }
     step.command = place(name, behind);
     script_.push_back(std::move(step));
@@ -150,7 +183,7 @@ void TeacherBot::planSetup(const wire::Percept& p) {
     throws = {pick(s.throw_objects)};
   }
   thrown_ = throws.empty() ? "" : throws.front();
-  double at = s.teacher_region ? 0.1 : 0.0;
+  double at = throw_from;
   for (const std::string& name : throws) {
     const double aim = s.aim_at_centre ? std::atan2(-teacher_at.y(), -teacher_at.x()) : teacher_yaw;
     const double a = aim + uniform(-s.yaw_spread, s.yaw_spread);
@@ -165,12 +198,13 @@ void TeacherBot::planSetup(const wire::Percept& p) {
   }
   cue_.clear();
   cued_.clear();
+  cue_said_ = false;
   if (!s.cues.empty()) {
-    const Cue& cue = s.cues.size() == 1 ? s.cues[0] : s.cues[index(s.cues.size())];
+    const Cue& cue = s.cues[nextCue(s)];
     cue_ = cue.say;
     cued_ = cue.target;
     Scripted say;
-    say.at = std::max(hidden_at, at - 0.1);
+    say.at = say_from ? *say_from : std::max(hidden_at, at - 0.1);
     say.command.mutable_say()->set_text(cue.say);
     script_.push_back(std::move(say));
   }
@@ -178,13 +212,31 @@ void TeacherBot::planSetup(const wire::Percept& p) {
                    [](const Scripted& a, const Scripted& b) { return a.at < b.at; });
 }
 
+std::size_t TeacherBot::nextCue(const Setup& s) {
+  if (s.cues.size() == 1) return 0;
+  if (!s.balanced_cues) return index(s.cues.size());
+  // Each cue once a round, in a new order each round.
+  if (cue_round_.empty() || cue_round_stage_ != stage_index_) {
+    cue_round_.resize(s.cues.size());
+    std::iota(cue_round_.begin(), cue_round_.end(), std::size_t{0});
+    for (std::size_t i = cue_round_.size() - 1; i > 0; --i)
+      std::swap(cue_round_[i], cue_round_[index(i + 1)]);
+    cue_round_stage_ = stage_index_;
+  }
+  const std::size_t next = cue_round_.back();
+  cue_round_.pop_back();
+  return next;
+}
+
 void TeacherBot::runScript(const wire::Percept& p, Client& client) {
   const double elapsed = p.time() - setup_at_ + 1e-9;
+  const bool said_before = cue_said_;
   while (!script_.empty() && script_.front().at <= elapsed) {
     const Scripted& front = script_.front();
     if (front.watched && elapsed < front.at + kWatchWait && !agentFaces(p, *front.watched)) break;
     Scripted step = std::move(script_.front());
     script_.erase(script_.begin());
+    cue_said_ = cue_said_ || step.command.has_say();
     step.command.set_more(true);
     auto reply = client.awaitReply(client.send(step.command));
     for (auto& other : step.alternatives) {
@@ -201,7 +253,9 @@ void TeacherBot::runScript(const wire::Percept& p, Client& client) {
   episode_reward_ = 0;
   agent_commands_ = 0;
   punishments_ = 0;
-  judge_.start(stage().rewards, p.time(), cued_, thrown_);
+  // A cue said before this frame was heard before the judging began: it
+  // counts as heard at its start. (One said now is heard in the next frame.)
+  judge_.start(stage().rewards, p.time(), cued_, thrown_, said_before ? cue_ : "");
   state_ = State::kWatching;
 }
 
@@ -215,12 +269,22 @@ bool TeacherBot::agentFaces(const wire::Percept& p, const Eigen::Vector3d& point
   return true;  // no agent in view: nobody to wait for
 }
 
-bool TeacherBot::metOver(int successes, int window) const {
+bool TeacherBot::metOver(int successes, int window, bool per_cue) const {
   if (stage_episodes_ < window) return false;
   int n = 0;
-  for (int i = 0; i < window; ++i)
-    n += episodes_[episodes_.size() - 1 - static_cast<std::size_t>(i)].success;
-  return n >= successes;
+  std::map<std::string, std::pair<int, int>> by_cue;  // successes, episodes
+  for (int i = 0; i < window; ++i) {
+    const EpisodeRecord& e = episodes_[episodes_.size() - 1 - static_cast<std::size_t>(i)];
+    n += e.success;
+    by_cue[e.cue].first += e.success;
+    ++by_cue[e.cue].second;
+  }
+  if (n < successes) return false;
+  if (!per_cue) return true;
+  // Each cue's own episodes at the criterion's rate: not all met on one cue by luck.
+  return std::all_of(by_cue.begin(), by_cue.end(), [&](const auto& c) {
+    return c.second.first * window >= successes * c.second.second;
+  });
 }
 
 void TeacherBot::endEpisode(bool success, double now) {
@@ -238,13 +302,15 @@ void TeacherBot::endEpisode(bool success, double now) {
   const bool last = stage_index_ + 1 == curriculum_.stages.size();
   // The criterion: in the last stage, enough successes among the latest episodes.
   if (last && !criterion_met_ &&
-      metOver(curriculum_.criterion.successes, curriculum_.criterion.of_last)) {
+      metOver(curriculum_.criterion.successes, curriculum_.criterion.of_last,
+              curriculum_.criterion.per_cue)) {
     criterion_met_ = true;
     episodes_to_criterion_ = r.episode;
     if (stop_at_criterion_) finished_ = true;
   }
   const bool done = stage_episodes_ >= stage().episodes ||
-                    (stage().until && metOver(stage().until->successes, stage().until->of_last));
+                    (stage().until && metOver(stage().until->successes, stage().until->of_last,
+                                              stage().until->per_cue));
   if (done) {
     if (!last) {
       ++stage_index_;

@@ -68,9 +68,10 @@ class TeacherBot {
   void planSetup(const wire::Percept& p);
   void runScript(const wire::Percept& p, Client& client);
   void endEpisode(bool success, double now);
-  bool metOver(int successes, int window) const;  // over the stage's latest episodes
+  bool metOver(int successes, int window, bool per_cue) const;  // over the stage's latest episodes
   double uniform(double low, double high);
-  std::size_t index(std::size_t n);  // one of n at random
+  std::size_t index(std::size_t n);     // one of n at random
+  std::size_t nextCue(const Setup& s);  // the index of this episode's cue
 
   struct Scripted {
     double at = 0;  // seconds after the set-up began
@@ -93,6 +94,9 @@ class TeacherBot {
   std::vector<Scripted> script_;
   double setup_at_ = 0;
   std::string cue_, cued_, thrown_;
+  bool cue_said_ = false;               // this episode's cue was said in its set-up
+  std::vector<std::size_t> cue_round_;  // balanced cues not yet said this round
+  std::size_t cue_round_stage_ = 0;
   double thrown_at_ = 0, pause_until_ = 0, episode_reward_ = 0;
   int agent_commands_ = 0, punishments_ = 0;
   bool finished_ = false, criterion_met_ = false, names_checked_ = false;

@@ -110,7 +110,7 @@ TEST_CASE("rules with punishment, set-up, schedules") {
   CHECK(b.setup.throw_objects.empty());  // the stage's own set-up...
   CHECK(b.setup.cues.size() == 2);       // ...over the curriculum's
   REQUIRE(b.setup.placements.size() == 1);
-  CHECK(b.setup.placements[0].behind == "crate");
+  CHECK(b.setup.placements[0].behind == std::vector<std::string>{"crate"});
   CHECK(b.setup.placements[0].seen);
   REQUIRE(b.setup.teacher_region);
   CHECK(b.setup.teacher_region->low.x() == -4);

@@ -505,6 +505,7 @@ TEST_CASE("an action target is proposed only by actions, not by another state's 
   CHECK(mine({"near"}) == std::pair(false, true));
   CHECK_THROWS_WITH(
       MinerOptions::parse(
-          R"({"targets": ["Reward"], "actions": ["try"], "action_targets": ["holding"]})", "m.json"),
+          R"({"targets": ["Reward"], "actions": ["try"], "action_targets": ["holding"]})",
+          "m.json"),
       "m.json: action_targets: 'holding' is not one of the targets");
 }

@@ -421,7 +421,7 @@ struct SameColourRoom {
         "size": [0.8, 0.35, 0.5] }
     ]
   })J",
-                                                "same-colour.json");
+                                              "same-colour.json");
   sim::World world{spec, 1};
   sim::PerceptBuilder builder{world};
   int dog = world.findAvatar("dog");
@@ -533,7 +533,9 @@ TEST_CASE("what the agent handled lies by another thing until it is taken away")
   world.setObjectMotion(ball, me + Vector3d(0, -0.6, -0.15), Vector3d::Zero());
   for (int i = 0; i < 30; ++i) world.step();
   tick();
-  auto relation = [&](int a, int b) { return predicates.evaluation(by->name, {named(a), named(b)}); };
+  auto relation = [&](int a, int b) {
+    return predicates.evaluation(by->name, {named(a), named(b)});
+  };
   CHECK_FALSE(events.latest(relation(block, crate)));
   // Lifted and put down by the crate's other side: it lies by the crate (the
   // smaller thing by the larger), not by the block beyond it.
@@ -557,9 +559,9 @@ TEST_CASE("what the agent handled lies by another thing until it is taken away")
 
 TEST_CASE("a relation predicate states its distance, and only it has an attention time") {
   using agent::PredicateSet;
-  CHECK_THROWS_WITH(
-      PredicateSet::parse(R"({"predicates": [{"name": "by", "source": "near_objects"}]})", "p.json"),
-      "p.json: predicates[0].distance: missing (required)");
+  CHECK_THROWS_WITH(PredicateSet::parse(
+                        R"({"predicates": [{"name": "by", "source": "near_objects"}]})", "p.json"),
+                    "p.json: predicates[0].distance: missing (required)");
   CHECK_THROWS_WITH(
       PredicateSet::parse(
           R"({"predicates": [{"name": "near", "source": "near_self", "distance": 1, "attention": 3}]})",

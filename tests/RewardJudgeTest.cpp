@@ -183,3 +183,112 @@ TEST_CASE("near is the gap between bodies, what is carried included") {
   // The body 0.55 m away, the ball's front 0.3 m.
   CHECK(judge.judge(facing(1.2, -1.65, -2.2).p) == std::vector<std::size_t>{0});
 }
+
+TEST_CASE("'for S': a state held throughout an interval, 'moving T' from frame to frame") {
+  const Curriculum c = curriculum(R"J([{"when": ["heard stay", "not moving agent for 3"]}])J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  CHECK(judge.judge(Scene(0.1, {0, 0, 0}).event(wire::WorldEvent::SAID, "teacher", "", "stay").p)
+            .empty());
+  // Still for 2 s, then a step of 0.5 m in a tenth of a second: the interval starts again.
+  double t = 0.2;
+  for (; t < 2.2; t += 0.1) CHECK(judge.judge(Scene(t, {0, 0, 0}).p).empty());
+  CHECK(judge.judge(Scene(t, {0.5, 0, 0}).p).empty());
+  t += 0.1;
+  const double still_from = t;
+  std::vector<std::size_t> fired;
+  for (; fired.empty() && t < 10; t += 0.1) fired = judge.judge(Scene(t, {0.5, 0, 0}).p);
+  CHECK(fired == std::vector<std::size_t>{0});
+  CHECK(t - 0.1 - still_from == Approx(3).margin(0.11));
+}
+
+TEST_CASE("'and': states that hold together, in one frame, in any order") {
+  const Curriculum c = curriculum(
+      R"J([{"when": ["near red_ball corner and near blue_ball corner", "done goto teacher"]}])J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  Scene one(0.1, {0, 0, 0});
+  one.p.mutable_objects(0)->mutable_position()->set_x(4);  // the red one by the corner
+  one.p.mutable_objects(0)->mutable_position()->set_y(4);
+  CHECK(judge.judge(one.p).empty());
+  // Only one at a time is not both: then coming to the teacher pays nothing.
+  CHECK(judge.judge(Scene(0.2, {-2.2, 0, 0}).p).empty());
+  Scene both(0.3, {0, 0, 0});
+  for (int i : {0, 1}) {
+    both.p.mutable_objects(i)->mutable_position()->set_x(4 - 0.3 * i);
+    both.p.mutable_objects(i)->mutable_position()->set_y(4);
+  }
+  CHECK(judge.judge(both.p).empty());
+  Scene come = both;
+  come.p.set_time(0.4);
+  come.p.mutable_avatars(0)->mutable_position()->set_x(-2.2);
+  CHECK(judge.judge(come.p) == std::vector<std::size_t>{0});
+}
+
+TEST_CASE("'done ACTION near P' is judged where it happens, and a sit elsewhere changes nothing") {
+  const Curriculum c = curriculum(
+      R"J([{"when": ["holding red_ball", "done drop red_ball near corner", "done sit near teacher"]}])J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  CHECK(judge.judge(Scene(0.1, {3.6, 3.6, 0}, "red_ball").p).empty());
+  CHECK(judge
+            .judge(Scene(0.2, {3.6, 3.6, 0})
+                       .event(wire::WorldEvent::DROPPED, "dog", "red_ball", "", {3.9, 3.9, 0})
+                       .p)
+            .empty());
+  // A sit far from the teacher is not the sit asked for, and does not send the rule back.
+  CHECK(judge.judge(Scene(0.3, {0, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "sit").p)
+            .empty());
+  CHECK(judge.judge(Scene(0.4, {-2.2, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "sit").p) ==
+        std::vector<std::size_t>{0});
+  // A drop away from the corner does not count.
+  judge.start(c.stages[0].rewards, 1, "", "");
+  CHECK(judge.judge(Scene(1.1, {0, 0, 0}, "red_ball").p).empty());
+  CHECK(judge
+            .judge(Scene(1.2, {0, 0, 0})
+                       .event(wire::WorldEvent::DROPPED, "dog", "red_ball", "", {0.3, 0, 0})
+                       .p)
+            .empty());
+  CHECK(judge.judge(Scene(1.3, {-2.2, 0, 0}).event(wire::WorldEvent::ACTED, "dog", "", "sit").p)
+            .empty());
+}
+
+TEST_CASE("a rule that begins with a word keeps it when a later step sends it back") {
+  const Curriculum c =
+      curriculum(R"J([{"when": ["heard fetch", "holding red_ball", "done goto teacher"]}])J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  CHECK(judge.judge(Scene(0.1, {0, 0, 0}).event(wire::WorldEvent::SAID, "teacher", "", "fetch").p)
+            .empty());
+  CHECK(judge.judge(Scene(0.2, {0, 0, 0}, "red_ball").p).empty());
+  // Let go on the way: back to holding it, the word still heard.
+  CHECK(judge.judge(Scene(0.3, {-1, 0, 0}).p).empty());
+  CHECK(judge.judge(Scene(0.4, {0, 0, 0}, "red_ball").p).empty());
+  CHECK(judge.judge(Scene(0.5, {-2.2, 0, 0}, "red_ball").p) == std::vector<std::size_t>{0});
+}
+
+TEST_CASE("steps with mistakes say what was expected") {
+  using teacher::Condition;
+  CHECK_THROWS_WITH(Condition::parse("holding ball for 0"),
+                    "'for' takes a positive number of seconds, got '0'");
+  CHECK_THROWS_WITH(Condition::parse("holding ball for 2 for 3"),
+                    "'for' given twice in 'holding ball for 2 for 3'");
+  CHECK_THROWS_WITH(Condition::parse("holding ball and done sit"),
+                    "'and' joins states, not events: 'done sit'");
+  CHECK_THROWS_WITH(Condition::parse("holding ball and"),
+                    "'and' needs a step on each side, in 'holding ball and'");
+  CHECK_THROWS_WITH(
+      Condition::parse("holding ball within 2 and near a b"),
+      "'within' and 'for' apply to the whole of 'holding ball within 2 and near a b'");
+  const Condition both = Condition::parse("near a crate and not holding b for 2");
+  CHECK(both.kind == Condition::Kind::kAll);
+  REQUIRE(both.parts.size() == 2);
+  CHECK(both.parts[1].negated);
+  CHECK(both.for_seconds == 2);
+  CHECK(both.everyTarget().size() == 3);
+  const Condition sit = Condition::parse("done sit near teacher within 5");
+  CHECK(sit.action == "sit");
+  REQUIRE(sit.where.size() == 1);
+  CHECK(sit.where[0].kind == teacher::Target::Kind::kTeacher);
+  CHECK(sit.within == 5);
+}
