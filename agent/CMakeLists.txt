@@ -26,7 +26,7 @@ fetchworld_agent_layer(events
 fetchworld_agent_layer(perception
   SOURCES perception/Prototypes.cpp perception/ObjectRecognizer.cpp
           perception/PerceptualPredicates.cpp perception/ObjectSearch.cpp perception/Attention.cpp
-          perception/ObjectRelations.cpp
+          perception/ObjectRelations.cpp perception/CarriedObjects.cpp
   DEPENDS fetchworld_agent_events)
 fetchworld_agent_layer(actions
   SOURCES actions/ActionVocabulary.cpp actions/ActionCommand.cpp actions/Intent.cpp actions/Body.cpp

@@ -579,3 +579,63 @@ TEST_CASE("a relation predicate states its distance, and only it has an attentio
   CHECK(two.predicates[1].relation.distance == 0.05);
   CHECK(two.predicates[1].relation.attention_seconds == 4);
 }
+
+TEST_CASE("another body carrying a thing: picked up, carried about, put down") {
+  using namespace fetchworld::agent;
+  DefaultRoom room;
+  sim::World& world = room.world;
+  const int dog = room.dog;
+  const int teacher = world.findAvatar("teacher");
+  const int ball = world.findObject("ball");
+  const int crate = world.findObject("crate");
+  AtomSpace space;
+  EventStore events;
+  ObjectRecognizer recognizer(prototypes());
+  const PredicateSet set = PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json");
+  const PredicateDefinition* carrying = set.bySource(PredicateSource::kCarried);
+  REQUIRE(carrying);
+  PredicateEvaluator predicates(set, space, events);
+  auto tick = [&] {
+    world.advancePercept();
+    wire::Percept p = frame(world, room.builder, dog);
+    recognizer.update(p);
+    predicates.update(p, recognizer);
+  };
+  // The dog faces the teacher; the ball lies before the teacher, the crate beside it.
+  const Vector3d t = world.avatarState(teacher).position;
+  world.setObjectMotion(ball, t + Vector3d(0.5, 0, -0.8), Vector3d::Zero());
+  world.setObjectMotion(crate, t + Vector3d(0.3, -1.2, -0.65), Vector3d::Zero());
+  face(world, dog, t);
+  tick();
+  auto nodeAt = [&](const Vector3d& at) {
+    for (const auto& o : recognizer.objects()) {
+      if ((o.position - at).head<2>().norm() < 0.35) return predicates.objectNode(o.name);
+    }
+    return Handle();
+  };
+  const Handle person = nodeAt(t), ball_node = nodeAt(world.objectState(ball).position);
+  REQUIRE(person);
+  REQUIRE(ball_node);
+  const Handle carried = predicates.evaluation(carrying->name, {person, ball_node});
+  // Lying on the floor before it, the ball is not carried.
+  for (int i = 0; i < 3; ++i) tick();
+  CHECK_FALSE(events.latest(carried));
+  REQUIRE(world.lift(teacher, world.objectState(ball).position, 1).accepted());
+  for (int i = 0; i < 3; ++i) tick();
+  CHECK(events.isOpen(carried));
+  // Carried while the teacher walks, and put down.
+  REQUIRE(world.goTo(teacher, t + Vector3d(0, 1.5, 0), 0, 2).accepted());
+  for (int i = 0; i < 10; ++i) tick();
+  CHECK(events.isOpen(carried));
+  REQUIRE(world.drop(teacher, 3).accepted());
+  for (int i = 0; i < 10; ++i) tick();
+  CHECK_FALSE(events.isOpen(carried));
+  CHECK(events.latest(carried));
+  // A thing lying on top of another is not carried by it.
+  world.setObjectMotion(ball, world.objectState(crate).position + Vector3d(0, 0, 0.36),
+                        Vector3d::Zero());
+  for (int i = 0; i < 10; ++i) tick();
+  const Handle crate_node = nodeAt(world.objectState(crate).position);
+  REQUIRE(crate_node);
+  CHECK_FALSE(events.latest(predicates.evaluation(carrying->name, {crate_node, ball_node})));
+}

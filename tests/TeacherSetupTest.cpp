@@ -45,20 +45,32 @@ std::string twoCratesWithDogYaw(double yaw) {
 // Runs the a-not-b set-up with an agent that does nothing but wait, turned
 // by `yaw`; returns the simulated seconds from the set-up's start until the
 // ball lies behind crate A (beyond it, seen from the dog).
-double secondsUntilHidden(double yaw) {
-  test::ServerProcess server({"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed", "1",
-                              "--world", twoCratesWithDogYaw(yaw)});
-  teacher::Curriculum c = teacher::Curriculum::load(FETCHWORLD_CURRICULA_DIR "/a-not-b.json");
+// A lockstep server of `world` with a teacher and an agent connected.
+struct Session {
+  test::ServerProcess server;
   Client teacher_link, agent_link;
-  teacher_link.connect("127.0.0.1", server.port());
-  agent_link.connect("127.0.0.1", server.port());
-  const wire::Welcome welcome = teacher_link.hello(wire::ROLE_TEACHER, "test-teacher");
-  agent_link.hello(wire::ROLE_AGENT, "still-dog");
-  std::string dog;
-  for (const auto& a : welcome.world().avatars()) {
-    if (a.role() == wire::ROLE_AGENT) dog = a.name();
+  std::string teacher, dog;  // their avatars
+  explicit Session(const std::string& world)
+      : server({"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed", "1", "--world",
+                world}) {
+    teacher_link.connect("127.0.0.1", server.port());
+    agent_link.connect("127.0.0.1", server.port());
+    const wire::Welcome welcome = teacher_link.hello(wire::ROLE_TEACHER, "test-teacher");
+    agent_link.hello(wire::ROLE_AGENT, "still-dog");
+    teacher = welcome.avatar();
+    for (const auto& a : welcome.world().avatars()) {
+      if (a.role() == wire::ROLE_AGENT) dog = a.name();
+    }
   }
-  teacher::TeacherBot bot(c, welcome.avatar(), dog);
+};
+
+double secondsUntilHidden(double yaw) {
+  Session session(twoCratesWithDogYaw(yaw));
+  Client& teacher_link = session.teacher_link;
+  Client& agent_link = session.agent_link;
+  const std::string& dog = session.dog;
+  teacher::TeacherBot bot(teacher::Curriculum::load(FETCHWORLD_CURRICULA_DIR "/a-not-b.json"),
+                          session.teacher, dog);
   double start = -1;
   for (int frame = 0; frame < 300; ++frame) {
     auto env = teacher_link.receive(30000ms);
@@ -114,20 +126,11 @@ using Watch =
     std::function<void(const wire::Percept& teacher_view, const wire::Percept& agent_view)>;
 std::unique_ptr<teacher::TeacherBot> runStill(const std::string& curriculum_json, int episodes,
                                               const Watch& watch) {
-  static teacher::Curriculum c;
-  c = teacher::Curriculum::parse(curriculum_json, "setup-test.json");
-  test::ServerProcess server({"--lockstep", "--speed", "max", "--wait-clients", "2", "--seed", "1",
-                              "--world", FETCHWORLD_WORLDS_DIR "/two-crates.json"});
-  Client teacher_link, agent_link;
-  teacher_link.connect("127.0.0.1", server.port());
-  agent_link.connect("127.0.0.1", server.port());
-  const wire::Welcome welcome = teacher_link.hello(wire::ROLE_TEACHER, "test-teacher");
-  agent_link.hello(wire::ROLE_AGENT, "still-dog");
-  std::string dog;
-  for (const auto& a : welcome.world().avatars()) {
-    if (a.role() == wire::ROLE_AGENT) dog = a.name();
-  }
-  auto bot = std::make_unique<teacher::TeacherBot>(c, welcome.avatar(), dog);
+  Session session(FETCHWORLD_WORLDS_DIR "/two-crates.json");
+  Client& teacher_link = session.teacher_link;
+  Client& agent_link = session.agent_link;
+  auto bot = std::make_unique<teacher::TeacherBot>(
+      teacher::Curriculum::parse(curriculum_json, "setup-test.json"), session.teacher, session.dog);
   bot->setStopAtCriterion(false);
   for (int frame = 0; frame < 20000 && static_cast<int>(bot->episodes().size()) < episodes;
        ++frame) {

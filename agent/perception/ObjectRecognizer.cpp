@@ -155,31 +155,27 @@ std::vector<int> ObjectRecognizer::match(const std::vector<Observation>& seen, d
   };
   std::vector<Pair> pairs = nearPairs(seen, dt);
   assign(pairs);
-  for (const bool same_kind : {true, false}) {
-    for (std::size_t i = 0; i < seen.size(); ++i) {
-      if (object_of[i] >= 0) continue;
-      for (std::size_t j = 0; j < objects_.size(); ++j) {
-        const PerceivedObject& o = objects_[j];
-        if (taken[j] || !sameColour(o, seen[i]) || (same_kind && !seenAsKind(o, seen[i]))) continue;
-        const double d = (seen[i].position - (o.position + o.velocity * dt)).norm();
-        if (d <= options_.reacquire_distance) pairs.push_back({d, i, j});
+  // Object permanence by appearance, at last: an object out of sight, or gone
+  // from where it was (put somewhere else in an instant), is still the same
+  // one when it looks the same, wherever it turns up.
+  for (const bool anywhere : {false, true}) {
+    for (const bool same_kind : {true, false}) {
+      for (std::size_t i = 0; i < seen.size(); ++i) {
+        if (object_of[i] >= 0) continue;
+        for (std::size_t j = 0; j < objects_.size(); ++j) {
+          const PerceivedObject& o = objects_[j];
+          if (taken[j] || !sameColour(o, seen[i]) || (same_kind && !seenAsKind(o, seen[i])))
+            continue;
+          if (anywhere) {
+            pairs.push_back({(seen[i].position - o.position).norm(), i, j});
+            continue;
+          }
+          const double d = (seen[i].position - (o.position + o.velocity * dt)).norm();
+          if (d <= options_.reacquire_distance) pairs.push_back({d, i, j});
+        }
       }
+      assign(pairs);
     }
-    assign(pairs);
-  }
-  // Object permanence by appearance: an object out of sight, or gone from
-  // where it was (put somewhere else in an instant), is still the same one
-  // when it looks the same, wherever it turns up.
-  for (const bool same_kind : {true, false}) {
-    for (std::size_t i = 0; i < seen.size(); ++i) {
-      if (object_of[i] >= 0) continue;
-      for (std::size_t j = 0; j < objects_.size(); ++j) {
-        const PerceivedObject& o = objects_[j];
-        if (taken[j] || !sameColour(o, seen[i]) || (same_kind && !seenAsKind(o, seen[i]))) continue;
-        pairs.push_back({(seen[i].position - o.position).norm(), i, j});
-      }
-    }
-    assign(pairs);
   }
   unswap(seen, object_of);
   return object_of;

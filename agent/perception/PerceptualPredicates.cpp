@@ -15,6 +15,7 @@ struct SourceName {
 constexpr SourceName kSources[] = {
     {"near_self", PredicateSource::kNearSelf},
     {"near_objects", PredicateSource::kNearObjects},
+    {"carried", PredicateSource::kCarried},
     {"holding", PredicateSource::kHolding},
     {"moving", PredicateSource::kMoving},
     {"heard", PredicateSource::kHeard},
@@ -151,6 +152,13 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
     for (const auto& [a, b] : relation.now)
       now.insert(evaluation(d.name, {objectNode(a), objectNode(b)}));
     settle(d, now, t);
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kCarried)) {
+    std::unordered_set<Handle> now;
+    for (const auto& [carrier, thing] : carriedObjects(objects, CarryingOptions{})) {
+      now.insert(evaluation(d->name, {objectNode(carrier), objectNode(thing)}));
+    }
+    settle(*d, now, t);
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kHolding)) {
     std::unordered_set<Handle> now;

@@ -1,9 +1,9 @@
 #pragma once
 // Perceptual predicates (section 4 of the paper), declared in a data file and
 // evaluated each frame into events on the timeline: near(me, X), holding(X),
-// moving(X), X by Y (two objects), the word heard last and running actions are persistent; speech,
-// reward, tried and finished actions are instantaneous. The names come from the data file; the
-// code only knows the kinds of sensor that ground them.
+// moving(X), X by Y (two objects), A carrying X (another body), the word heard last and running
+// actions are persistent; speech, reward, tried and finished actions are instantaneous. The names
+// come from the data file; the code only knows the kinds of sensor that ground them.
 
 #include <cstdint>
 #include <string>
@@ -13,6 +13,7 @@
 
 #include "agent/atoms/AtomSpace.h"
 #include "agent/events/EventStore.h"
+#include "agent/perception/CarriedObjects.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/ObjectRelations.h"
 #include "fetchworld.pb.h"
@@ -22,6 +23,7 @@ namespace fetchworld::agent {
 enum class PredicateSource {
   kNearSelf,       // persistent: an object within `distance` of the avatar (one or more)
   kNearObjects,    // persistent: two objects within `distance` of each other (ObjectRelations)
+  kCarried,        // persistent: a thing another body carries (CarriedObjects)
   kHolding,        // persistent: the object at the hand while holding
   kMoving,         // persistent: an object faster than `speed`
   kHeard,          // instantaneous: a word heard
