@@ -385,7 +385,7 @@ TEST_CASE("predicate files with mistakes name the file and the field") {
   using fetchworld::agent::PredicateSet;
   CHECK_THROWS_WITH(
       PredicateSet::parse(R"({"predicates": [{"name": "x", "source": "smell"}]})", "q.json"),
-      Catch::StartsWith("q.json: predicates[0].source: expected near_self, near_objects, holding"));
+      Catch::StartsWith("q.json: predicates[0].source: expected near_self, near_objects, carried, holding"));
   CHECK_THROWS_WITH(
       PredicateSet::parse(
           R"({"predicates": [{"name": "a", "source": "reward"}, {"name": "b", "source": "reward"}]})",
