@@ -81,11 +81,12 @@ std::vector<SetupStep> parseOrder(const ConfigReader& r, const std::string& key)
     const std::string text = v[i].is_string() ? v[i].get<std::string>() : "";
     SetupStep step;
     bool known = false;
-    for (const auto& [name, kind] : kActions) {
-      if (text != name) continue;
-      step.kind = kind;
+    for (const auto& action : kActions) {
+      if (text != action.first) continue;
+      step.kind = action.second;
       known = true;
-      if (std::any_of(out.begin(), out.end(), [&](const SetupStep& o) { return o.kind == kind; }))
+      if (std::any_of(out.begin(), out.end(),
+                      [&](const SetupStep& o) { return o.kind == action.second; }))
         r.fail(field, "'" + text + "' comes once");
     }
     if (!known && text.rfind("wait ", 0) == 0) {
