@@ -269,6 +269,16 @@ TEST_CASE("acceptance: punished barking stops while coming when called is learne
   }
 }
 
+// The plan ends in a fetch of a `prefix` object to the teacher: lift it, go to
+// the teacher, drop it.
+void checkFetchOfA(const LearnedPlan& plan, const std::string& prefix) {
+  REQUIRE(plan.steps.size() >= 4);
+  const std::string& lifted = plan.steps[plan.steps.size() - 3];
+  CHECK(lifted.rfind("lift " + prefix, 0) == 0);
+  CHECK(plan.steps.back() == "drop " + lifted.substr(5));
+  CHECK(plan.steps[plan.steps.size() - 2] == "goto person-1");
+}
+
 TEST_CASE(
     "acceptance: of two balls thrown, the rewarded colour is fetched and the punished one left",
     "[acceptance][learning]") {
@@ -277,11 +287,7 @@ TEST_CASE(
     const LearnedPlan plan =
         trainTask("two-balls.json", "colour-discrimination.json", seed, &episodes);
     INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
-    REQUIRE(plan.steps.size() >= 4);
-    const std::string& lifted = plan.steps[plan.steps.size() - 3];
-    CHECK(lifted.rfind("lift ball-", 0) == 0);
-    CHECK(plan.steps.back() == "drop " + lifted.substr(5));
-    CHECK(plan.steps[plan.steps.size() - 2] == "goto person-1");
+    checkFetchOfA(plan, "ball-");
   }
 }
 
@@ -293,11 +299,7 @@ TEST_CASE(
   for (int seed : {1, 2, 3}) {
     const LearnedPlan plan = trainTask("ball-and-block.json", "shape-discrimination.json", seed);
     INFO("seed " << seed << ": " << plan.implication << "\n" << plan.trajectory);
-    REQUIRE(plan.steps.size() >= 4);
-    const std::string& lifted = plan.steps[plan.steps.size() - 3];
-    CHECK(lifted.rfind("lift ball-", 0) == 0);
-    CHECK(plan.steps.back() == "drop " + lifted.substr(5));
-    CHECK(plan.steps[plan.steps.size() - 2] == "goto person-1");
+    checkFetchOfA(plan, "ball-");
     for (const auto& step : plan.steps) CHECK(step.find("block-") == std::string::npos);
   }
 }

@@ -385,7 +385,8 @@ TEST_CASE("predicate files with mistakes name the file and the field") {
   using fetchworld::agent::PredicateSet;
   CHECK_THROWS_WITH(
       PredicateSet::parse(R"({"predicates": [{"name": "x", "source": "smell"}]})", "q.json"),
-      Catch::StartsWith("q.json: predicates[0].source: expected near_self, near_objects, carried, holding"));
+      Catch::StartsWith(
+          "q.json: predicates[0].source: expected near_self, near_objects, carried, holding"));
   CHECK_THROWS_WITH(
       PredicateSet::parse(
           R"({"predicates": [{"name": "a", "source": "reward"}, {"name": "b", "source": "reward"}]})",
@@ -498,6 +499,26 @@ TEST_CASE("objects of one colour told apart by shape keep their own names") {
   }
 }
 
+namespace {
+// The agent's perception of the default room, frame by frame, with the
+// shipped predicates.
+struct Perceiving {
+  DefaultRoom& room;
+  agent::AtomSpace space;
+  agent::EventStore events;
+  agent::ObjectRecognizer recognizer{prototypes()};
+  agent::PredicateSet set = agent::PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json");
+  agent::PredicateEvaluator predicates{set, space, events};
+  explicit Perceiving(DefaultRoom& r) : room(r) {}
+  void tick() {
+    room.world.advancePercept();
+    const wire::Percept p = frame(room.world, room.builder, room.dog);
+    recognizer.update(p);
+    predicates.update(p, recognizer);
+  }
+};
+}  // namespace
+
 TEST_CASE("what the agent handled lies by another thing until it is taken away") {
   using namespace fetchworld::agent;
   DefaultRoom room;
@@ -506,19 +527,13 @@ TEST_CASE("what the agent handled lies by another thing until it is taken away")
   const int ball = world.findObject("ball");
   const int block = world.findObject("block");
   const int crate = world.findObject("crate");
-  AtomSpace space;
-  EventStore events;
-  ObjectRecognizer recognizer(prototypes());
-  const PredicateSet set = PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json");
-  const PredicateDefinition* by = set.bySource(PredicateSource::kNearObjects);
+  Perceiving mind(room);
+  ObjectRecognizer& recognizer = mind.recognizer;
+  EventStore& events = mind.events;
+  PredicateEvaluator& predicates = mind.predicates;
+  const PredicateDefinition* by = mind.set.bySource(PredicateSource::kNearObjects);
   REQUIRE(by);
-  PredicateEvaluator predicates(set, space, events);
-  auto tick = [&] {
-    world.advancePercept();
-    wire::Percept p = frame(world, room.builder, dog);
-    recognizer.update(p);
-    predicates.update(p, recognizer);
-  };
+  auto tick = [&] { mind.tick(); };
   auto named = [&](int object) {
     const Vector3d at = world.objectState(object).position;
     for (const auto& o : recognizer.objects()) {
@@ -588,19 +603,13 @@ TEST_CASE("another body carrying a thing: picked up, carried about, put down") {
   const int teacher = world.findAvatar("teacher");
   const int ball = world.findObject("ball");
   const int crate = world.findObject("crate");
-  AtomSpace space;
-  EventStore events;
-  ObjectRecognizer recognizer(prototypes());
-  const PredicateSet set = PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json");
-  const PredicateDefinition* carrying = set.bySource(PredicateSource::kCarried);
+  Perceiving mind(room);
+  ObjectRecognizer& recognizer = mind.recognizer;
+  EventStore& events = mind.events;
+  PredicateEvaluator& predicates = mind.predicates;
+  const PredicateDefinition* carrying = mind.set.bySource(PredicateSource::kCarried);
   REQUIRE(carrying);
-  PredicateEvaluator predicates(set, space, events);
-  auto tick = [&] {
-    world.advancePercept();
-    wire::Percept p = frame(world, room.builder, dog);
-    recognizer.update(p);
-    predicates.update(p, recognizer);
-  };
+  auto tick = [&] { mind.tick(); };
   // The dog faces the teacher; the ball lies before the teacher, the crate beside it.
   const Vector3d t = world.avatarState(teacher).position;
   world.setObjectMotion(ball, t + Vector3d(0.5, 0, -0.8), Vector3d::Zero());

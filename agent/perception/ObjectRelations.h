@@ -2,8 +2,7 @@
 // Relations between perceived things, not only the agent's own: "X lies by
 // Y" for two objects whose footprints on the floor are within a distance.
 // There are as many pairs as objects squared, so only pairs with an object
-// that drew attention lately (in hand, or seen moving: thrown, dropped,
-// carried, put somewhere) are looked at, and those already by each other are
+// the agent held lately are looked at, and those already by each other are
 // followed until they are not: a ball dropped by a crate stays by it, a
 // crate by the wall it always stood at says nothing.
 
@@ -18,8 +17,7 @@ namespace fetchworld::agent {
 
 struct RelationOptions {
   double distance = 0;            // m between footprints: stated by each predicate
-  double attention_seconds = 10;  // how long after being held or seen moving an object is looked at
-  double moving_speed = 0.3;      // m/s: faster is moving
+  double attention_seconds = 10;  // how long after being held an object is looked at
 };
 
 class ObjectRelations {
@@ -37,7 +35,7 @@ class ObjectRelations {
 
  private:
   RelationOptions options_;
-  std::unordered_map<std::string, double> active_;  // object name -> when last held or moving
+  std::unordered_map<std::string, double> active_;  // object name -> when last held
 };
 
 }  // namespace fetchworld::agent
