@@ -211,11 +211,10 @@ TEST_CASE("acceptance: a stick thrown in another room, the teacher elsewhere, is
   std::remove(kb.c_str());
 }
 
-// A task of the suite (teacher/curricula/suite.json) trained for `seed`; the
-// plan its knowledge gives from nothing.
-LearnedPlan trainTask(const std::string& world, const std::string& curriculum, int seed,
-                      std::vector<teacher::EpisodeRecord>* episodes = nullptr,
-                      const std::string& facts = "") {
+// A task of the suite (teacher/curricula/suite.json) trained for `seed`; its
+// saved knowledge (the caller removes the file).
+std::string trainTaskKb(const std::string& world, const std::string& curriculum, int seed,
+                        std::vector<teacher::EpisodeRecord>* episodes = nullptr) {
   const Setting setting{std::string(FETCHWORLD_WORLDS_DIR "/") + world,
                         std::string(FETCHWORLD_CURRICULA_DIR "/") + curriculum};
   const std::string kb = tempPath(curriculum + std::to_string(seed) + ".scm");
@@ -228,6 +227,14 @@ LearnedPlan trainTask(const std::string& world, const std::string& curriculum, i
   CHECK(teacher.bot->criterionMet());
   REQUIRE(agent.stop() == 0);
   if (episodes) *episodes = teacher.bot->episodes();
+  return kb;
+}
+
+// The same, and the plan its knowledge gives from nothing (or from `facts`).
+LearnedPlan trainTask(const std::string& world, const std::string& curriculum, int seed,
+                      std::vector<teacher::EpisodeRecord>* episodes = nullptr,
+                      const std::string& facts = "") {
+  const std::string kb = trainTaskKb(world, curriculum, seed, episodes);
   LearnedPlan plan = learnedPlan(kb, facts);
   std::remove(kb.c_str());
   return plan;
@@ -438,5 +445,109 @@ TEST_CASE("acceptance: reversal: once the crate is rewarded instead, the ball is
     CHECK(plan.steps[plan.steps.size() - 2] == "goto crate-1");
     CHECK(plan.steps.back() == "drop ball-1");
     CHECK(plan.implication.find("near(me, crate-1)") != std::string::npos);
+  }
+}
+
+namespace {
+// Where `step` first comes in the plan, after position `from` (the size when it does not).
+std::size_t stepAt(const LearnedPlan& plan, const std::string& step, std::size_t from = 0) {
+  auto it =
+      std::find(plan.steps.begin() + static_cast<std::ptrdiff_t>(from), plan.steps.end(), step);
+  return static_cast<std::size_t>(it - plan.steps.begin());
+}
+std::string stepsText(const LearnedPlan& plan) {
+  std::string out;
+  for (const auto& s : plan.steps) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+}  // namespace
+
+// The knowledge of a chain is planned from where each part leaves the agent:
+// from nothing, its first part; with the state it brings about, the next.
+// (From nothing the chainer does not plan the whole chain: the ExceptionRule
+// weighs an implication's extra conditions against the present, and all
+// cases of the last part began by the crate, which the agent is not now.)
+const std::string kByCrate =
+    "(EvaluationLink (PredicateNode \"by\") (ListLink (ConceptNode \"ball-1\") (ConceptNode "
+    "\"crate-1\")))";
+std::string nearMe(const std::string& thing) {
+  return "(EvaluationLink (PredicateNode \"near\") (ListLink (ConceptNode \"me\") (ConceptNode \"" +
+         thing + "\")))";
+}
+
+// The plan brings `thing` to `place` (lift it, go there, drop it), then
+// perhaps goes on with `then` as its last step.
+void checkBrings(const LearnedPlan& plan, const std::string& thing, const std::string& place,
+                 const std::string& then = "") {
+  INFO(stepsText(plan) << "\n" << plan.trajectory);
+  const std::size_t lift = stepAt(plan, "lift " + thing);
+  const std::size_t there = stepAt(plan, "goto " + place, lift);
+  const std::size_t drop = stepAt(plan, "drop " + thing, there);
+  REQUIRE(drop < plan.steps.size());
+  if (drop + 1 < plan.steps.size()) CHECK(plan.steps.back() == then);
+}
+
+TEST_CASE("acceptance: put the ball by the crate, then come: where the ball lies decides",
+          "[acceptance][learning]") {
+  // The reward comes as the agent reaches the teacher; only where the ball
+  // lies tells this from walking by the crate and on.
+  for (int seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    std::vector<teacher::EpisodeRecord> episodes;
+    const std::string kb = trainTaskKb("fetch-room.json", "put-by-then-come.json", seed, &episodes);
+    CHECK(episodes.size() <= 35);  // the floor is 25 (5 + 10 + 10)
+    checkBrings(learnedPlan(kb), "ball-1", "crate-1", "goto person-1");
+    // Just after the drop: the ball by the crate, the agent near both.
+    const LearnedPlan then = learnedPlan(kb, kByCrate + nearMe("crate-1") + nearMe("ball-1"));
+    INFO(stepsText(then) << "\n" << then.trajectory);
+    CHECK(then.steps == std::vector<std::string>{"goto person-1"});
+    CHECK(then.implication.find("by(ball-1, crate-1)") != std::string::npos);
+    std::remove(kb.c_str());
+  }
+}
+
+TEST_CASE("acceptance: fetch, then sit by the teacher: the sit where the ball was brought",
+          "[acceptance][learning]") {
+  const std::string by_teacher =
+      "(EvaluationLink (PredicateNode \"by\") (ListLink (ConceptNode \"ball-1\") (ConceptNode "
+      "\"person-1\")))";
+  for (int seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    std::vector<teacher::EpisodeRecord> episodes;
+    const std::string kb = trainTaskKb("fetch-room.json", "fetch-then-sit.json", seed, &episodes);
+    CHECK(episodes.size() <= 35);  // the floor is 25
+    checkBrings(learnedPlan(kb), "ball-1", "person-1", "sit");
+    const LearnedPlan then = learnedPlan(kb, by_teacher + nearMe("person-1") + nearMe("ball-1"));
+    INFO(stepsText(then) << "\n" << then.trajectory);
+    CHECK(then.steps == std::vector<std::string>{"sit"});
+    CHECK(then.implication.find("by(ball-1, person-1)") != std::string::npos);
+    std::remove(kb.c_str());
+  }
+}
+
+TEST_CASE("acceptance: tidy up: both things brought to the crate, one relation after the other",
+          "[acceptance][learning]") {
+  // Carried to the crate is by it, for the teacher: the reward comes as the
+  // second thing arrives there, in the agent's mouth or dropped, by the
+  // crate or by the first thing, which lies by the crate.
+  auto carriesToCrate = [](const LearnedPlan& plan, const std::string& thing,
+                           const std::string& other) {
+    const std::size_t lift = stepAt(plan, "lift " + thing), n = plan.steps.size();
+    return lift < n &&
+           (stepAt(plan, "goto crate-1", lift) < n || stepAt(plan, "goto " + other, lift) < n);
+  };
+  for (int seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    std::vector<teacher::EpisodeRecord> episodes;
+    const std::string kb = trainTaskKb("fetch-room.json", "tidy-up.json", seed, &episodes);
+    CHECK(episodes.size() <= 35);  // the floor is 25
+    // From nothing: one to the crate, then the other.
+    const LearnedPlan plan = learnedPlan(kb);
+    INFO(stepsText(plan) << "\n" << plan.trajectory);
+    CHECK(carriesToCrate(plan, "ball-1", "block-1"));
+    CHECK(carriesToCrate(plan, "block-1", "ball-1"));
+    CHECK(plan.implication.find("by(") != std::string::npos);
+    CHECK(plan.implication.find(", crate-1)") != std::string::npos);
+    std::remove(kb.c_str());
   }
 }

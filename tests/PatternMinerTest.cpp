@@ -461,7 +461,8 @@ TEST_CASE("an occurrence while the target already holds is not evidence about it
 
 TEST_CASE("the miner's data file loads, and its mistakes name the file and field") {
   const MinerOptions o = MinerOptions::load(FETCHWORLD_AGENT_DATA_DIR "/miner.json");
-  CHECK(o.targets == std::vector<std::string>{"Reward", "Punishment", "holding", "near"});
+  CHECK(o.targets == std::vector<std::string>{"Reward", "Punishment", "holding", "near", "by"});
+  CHECK(o.context_for.at("by") == std::vector<std::string>{"Reward", "Punishment"});
   CHECK(o.actions == std::vector<std::string>{"try"});
   CHECK(o.max_length == 4);
   const std::string ok = R"("targets": ["R"], "actions": ["try"])";
@@ -508,4 +509,51 @@ TEST_CASE("an action target is proposed only by actions, not by another state's 
           R"({"targets": ["Reward"], "actions": ["try"], "action_targets": ["holding"]})",
           "m.json"),
       "m.json: action_targets: 'holding' is not one of the targets");
+}
+
+TEST_CASE("a context_for antecedent is only an action's context, for its targets, one at a time") {
+  // Where things lie (two relations) as the agent acts; a reward and
+  // something in hand follow each time.
+  auto mine = [](bool restricted) {
+    MinerOptions o = schematic();
+    o.targets = {"Reward", "holding"};
+    o.antecedents.push_back("by");
+    o.single_case_targets = {"Reward"};
+    if (restricted) o.context_for["by"] = {"Reward"};
+    auto w = std::make_unique<Timeline>(o);
+    const Handle by1 = w->state("by", "A"), by2 = w->state("by", "B");
+    const Handle held = w->state("holding", "X"), go = w->tryOf("goto", "Y");
+    for (double t = 10; t < 100; t += 10) {
+      w->begin(by1, t);
+      w->begin(by2, t + 0.1);
+      w->act(go, t + 0.5, 0.5);
+      w->instant(w->reward(), t + 1.05);
+      w->begin(held, t + 1.05);
+      w->end(held, t + 5);
+      w->end(by1, t + 6);
+      w->end(by2, t + 6);
+    }
+    std::vector<bool> found;
+    for (const auto& [elements, target] :
+         std::vector<std::pair<std::vector<Handle>, Handle>>{{{by1, go}, w->reward()},
+                                                             {{by1}, w->reward()},
+                                                             {{by1, by2, go}, w->reward()},
+                                                             {{by1, go}, held}}) {
+      found.push_back(w->pattern(elements, target) != nullptr);
+    }
+    return found;
+  };
+  // By default a relation is an onset, a context of any target, and combined with another.
+  CHECK(mine(false) == std::vector<bool>{true, true, true, true});
+  // context_for: the context of a reward's action, alone.
+  CHECK(mine(true) == std::vector<bool>{true, false, false, false});
+  const std::string ok =
+      R"("targets": ["R", "holding"], "actions": ["try"], "antecedents": ["by", "try"])";
+  CHECK_THROWS_WITH(
+      MinerOptions::parse("{" + ok + R"(, "context_for": {"near": ["R"]}})", "m.json"),
+      "m.json: context_for: 'near' is not one of the antecedents");
+  CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "context_for": {"by": ["S"]}})", "m.json"),
+                    "m.json: context_for: 'S' is not one of the targets");
+  CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "context_for": ["by"]})", "m.json"),
+                    "m.json: context_for: expected an object of antecedent: [targets]");
 }

@@ -510,9 +510,10 @@ struct Perceiving {
   agent::PredicateSet set = agent::PredicateSet::load(FETCHWORLD_AGENT_DATA_DIR "/predicates.json");
   agent::PredicateEvaluator predicates{set, space, events};
   explicit Perceiving(DefaultRoom& r) : room(r) {}
-  void tick() {
+  void tick(bool new_episode = false) {
     room.world.advancePercept();
-    const wire::Percept p = frame(room.world, room.builder, room.dog);
+    wire::Percept p = frame(room.world, room.builder, room.dog);
+    p.set_episode_reset(new_episode);
     recognizer.update(p);
     predicates.update(p, recognizer);
   }
@@ -570,6 +571,22 @@ TEST_CASE("what the agent handled lies by another thing until it is taken away")
   world.setObjectMotion(ball, me + Vector3d(-1, -2.2, -0.15), Vector3d::Zero());
   for (int i = 0; i < 3; ++i) tick();
   CHECK_FALSE(events.isOpen(ball_by_crate));
+  // Handled a moment ago, then a new episode sets the world anew: the ball
+  // put back by the block is not something the agent did.
+  world.setObjectMotion(ball, me + Vector3d(0, -0.6, -0.15), Vector3d::Zero());
+  for (int i = 0; i < 3; ++i) tick();
+  REQUIRE(world.lift(dog, world.objectState(ball).position, 1).accepted());
+  tick();
+  REQUIRE(world.drop(dog, 2).accepted());
+  world.setObjectMotion(ball, me + Vector3d(-0.42, -2.2, -0.15), Vector3d::Zero());
+  for (int i = 0; i < 5; ++i) tick();
+  CHECK(events.isOpen(ball_by_crate));
+  world.setObjectMotion(block, me + Vector3d(1.5, -1.5, -0.15), Vector3d::Zero());
+  world.setObjectMotion(ball, me + Vector3d(1.5, -1.2, -0.15), Vector3d::Zero());
+  mind.tick(true);
+  for (int i = 0; i < 5; ++i) tick();
+  CHECK_FALSE(events.isOpen(ball_by_crate));
+  CHECK_FALSE(events.latest(relation(ball, block)));
 }
 
 TEST_CASE("a relation predicate states its distance, and only it has an attention time") {

@@ -268,10 +268,14 @@ void AgentMind::rejected(std::uint64_t request_id, double time, wire::RejectCode
   const auto remedy = executor_.rejected(request_id, time, code, plan_, last_plan_);
   if (!remedy) return;
   const std::vector<std::string> arguments = {remedy->object};
-  plan_.steps.insert(
-      plan_.steps.begin(),
-      pln::SchemaStep{executionLink(space_, predicates_, remedy->action->name, arguments),
-                      remedy->action->name, arguments});
+  const Handle execution = executionLink(space_, predicates_, remedy->action->name, arguments);
+  // A remedy that leads to what is avoided is not taken: the step cannot be.
+  if (planner_.avoids(execution)) {
+    planStepFailed(plan_.steps.front().execution, time);
+    return;
+  }
+  plan_.steps.insert(plan_.steps.begin(),
+                     pln::SchemaStep{execution, remedy->action->name, arguments});
 }
 
 }  // namespace fetchworld::agent

@@ -89,7 +89,7 @@ class AgentMind {
   void checkExpectations(double now);
   void disappointed(Handle implication, double now, const char* why);
   bool goalSince(double time) const;  // the goal came at or after `time`
-  bool avoided(const Intent& intent) { return planner_.avoids(intent); }
+  bool avoided(const Intent& intent) { return planner_.avoids(intent.execution); }
 
   AgentConfig config_;
   std::mt19937_64 rng_;

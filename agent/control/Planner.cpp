@@ -193,9 +193,9 @@ void Planner::findAvoided(pln::ChainerOptions& o) {
   }
 }
 
-bool Planner::avoids(const Intent& intent) {
+bool Planner::avoids(Handle execution) {
   return !avoided_.empty() &&
-         avoided_.count(reads_.predicates.evaluation(action_predicate_, {intent.execution}));
+         avoided_.count(reads_.predicates.evaluation(action_predicate_, {execution}));
 }
 
 }  // namespace fetchworld::agent

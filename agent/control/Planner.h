@@ -75,8 +75,8 @@ class Planner {
   const std::vector<Handle>& currentFacts() const { return current_facts_; }
   // Of those, the ones the agent does not learn to bring about, sorted.
   std::vector<Handle> givenFacts() const { return reads_.present.given(current_facts_); }
-  // Whether `intent` begins one of the likeliest ways to what is to be avoided.
-  bool avoids(const Intent& intent);
+  // Whether the action `execution` begins one of the likeliest ways to what is to be avoided.
+  bool avoids(Handle execution);
   const std::string& actionPredicate() const { return action_predicate_; }
 
  private:

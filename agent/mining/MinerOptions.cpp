@@ -15,6 +15,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
                "actions",
                "single_case_targets",
                "action_targets",
+               "context_for",
                "context_gap",
                "k",
                "lookback",
@@ -62,6 +63,26 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   for (const auto& t : o.action_targets) {
     if (std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) {
       r.fail("action_targets", "'" + t + "' is not one of the targets");
+    }
+  }
+  if (r.has("context_for")) {
+    const auto& m = r.json().at("context_for");
+    const char* expected = "expected an object of antecedent: [targets]";
+    if (!m.is_object()) r.fail("context_for", expected);
+    for (const auto& [antecedent, targets] : m.items()) {
+      if (!o.antecedents.empty() && std::find(o.antecedents.begin(), o.antecedents.end(),
+                                              antecedent) == o.antecedents.end()) {
+        r.fail("context_for", "'" + antecedent + "' is not one of the antecedents");
+      }
+      if (!targets.is_array()) r.fail("context_for", expected);
+      auto& list = o.context_for[antecedent];
+      for (const auto& t : targets) {
+        if (!t.is_string()) r.fail("context_for", expected);
+        list.push_back(t.get<std::string>());
+        if (std::find(o.targets.begin(), o.targets.end(), list.back()) == o.targets.end()) {
+          r.fail("context_for", "'" + list.back() + "' is not one of the targets");
+        }
+      }
     }
   }
   auto positive = [&](const std::string& key, double fallback) {

@@ -4,6 +4,7 @@
 // the data file names the predicates and what it changes.
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,13 @@ struct MinerOptions {
   // onset of another state alone proposes none of them. A relation between
   // things is made by what the agent does, not by another relation beginning.
   std::vector<std::string> action_targets;
+  // Antecedents that are only the context of an action, and only for the
+  // targets listed, never a cause by their onset alone: where things lie
+  // (the ball by the crate) is the context of what the teacher rewards next,
+  // while what the agent's own actions bring about (holding, near, by) rests
+  // on the agent's own state; and a relation the agent's drop began predicts
+  // by its onset only what that drop brought about at once.
+  std::map<std::string, std::vector<std::string>> context_for;
   double context_gap = 1.0;  // seconds before an action within which its context holds
   double k = 1.0;            // seconds, of the time weight k / (diff + k)
   double lookback = 30.0;    // seconds before a target in which events propose candidates

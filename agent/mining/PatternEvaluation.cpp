@@ -140,8 +140,17 @@ void PatternMiner::propose(Handle target, double start) {
   const bool by_action_only =
       std::find(options_.action_targets.begin(), options_.action_targets.end(),
                 predicateOf(target)) != options_.action_targets.end();
+  // An antecedent of context_for: whether it may be in this target's context.
+  const auto& context_for = options_.context_for;
+  auto contextual = [&](Handle atom) { return context_for.find(predicateOf(atom)); };
+  auto allowed = [&](Handle atom) {
+    const auto it = contextual(atom);
+    return it == context_for.end() ||
+           std::find(it->second.begin(), it->second.end(), predicateOf(target)) != it->second.end();
+  };
   for (const Event* action : recent) {
     if (by_action_only && !isAction(action->atom)) continue;
+    if (!isAction(action->atom) && contextual(action->atom) != context_for.end()) continue;
     // The context: what held as the last event (an action, or a state's onset)
     // began, latest onset kept first.
     std::vector<const Event*> context;
@@ -150,7 +159,7 @@ void PatternMiner::propose(Handle target, double start) {
     for (auto it = around.rbegin(); it != around.rend(); ++it) {
       const Event* e = *it;
       if (e->atom == target || e->atom == action->atom || isAction(e->atom) ||
-          !isAntecedent(e->atom)) {
+          !isAntecedent(e->atom) || !allowed(e->atom)) {
         continue;
       }
       if (!inContext(*e, action->start)) continue;
@@ -168,8 +177,16 @@ void PatternMiner::propose(Handle target, double start) {
     // as it drops it where the drop is rewarded).
     if (!isAction(action->atom)) context.clear();
     const int n = static_cast<int>(context.size());
+    // One such antecedent (a relation) in a context at most: where one thing
+    // lies is the context of what is done next, and combinations of them are
+    // more than the few cases of a reward can tell apart.
+    unsigned relations = 0;
+    for (int i = 0; i < n; ++i) {
+      if (contextual(context[i]->atom) != context_for.end()) relations |= 1u << i;
+    }
     for (int mask = 0; mask < (1 << n); ++mask) {
       if (__builtin_popcount(static_cast<unsigned>(mask)) > options_.max_length - 1) continue;
+      if (__builtin_popcount(static_cast<unsigned>(mask) & relations) > 1) continue;
       std::vector<Handle> elements;
       for (int i = 0; i < n; ++i) {
         if (mask & (1 << i)) elements.push_back(context[i]->atom);

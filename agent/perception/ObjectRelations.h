@@ -30,6 +30,9 @@ class ObjectRelations {
   // `before` are the pairs that were.
   std::vector<Pair> update(const ObjectRecognizer& objects, double now,
                            const std::vector<Pair>& before);
+  // A new episode: the world was set anew, and what the agent handled before
+  // says nothing of where things lie now (a ball put back by the block).
+  void forget() { active_.clear(); }
   // The gap between two objects' footprints on the floor (m, 0 when they overlap).
   static double gap(const PerceivedObject& a, const PerceivedObject& b);
 

@@ -146,6 +146,10 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
     settle(d, now, t);
   }
   for (Relation& relation : relations_) {
+    if (p.episode_reset()) {
+      relation.source.forget();
+      relation.now.clear();
+    }
     relation.now = relation.source.update(objects, t, relation.now);
     const PredicateDefinition& d = predicates_.predicates[relation.predicate];
     std::unordered_set<Handle> now;
