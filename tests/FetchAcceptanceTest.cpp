@@ -464,65 +464,54 @@ std::string stepsText(const LearnedPlan& plan) {
 
 // The knowledge of a chain is planned from where each part leaves the agent:
 // from nothing, its first part; with the state it brings about, the next.
-// (From nothing the chainer does not plan the whole chain: the ExceptionRule
-// weighs an implication's extra conditions against the present, and all
-// cases of the last part began by the crate, which the agent is not now.)
-const std::string kByCrate =
-    "(EvaluationLink (PredicateNode \"by\") (ListLink (ConceptNode \"ball-1\") (ConceptNode "
-    "\"crate-1\")))";
+// (From nothing the chainer does not always plan the whole chain: the
+// ExceptionRule weighs an implication's extra conditions against the present,
+// and every case of the last part began by the place, where the agent is not now.)
+std::string byFact(const std::string& thing, const std::string& other) {
+  return "(EvaluationLink (PredicateNode \"by\") (ListLink (ConceptNode \"" + thing +
+         "\") (ConceptNode \"" + other + "\")))";
+}
 std::string nearMe(const std::string& thing) {
   return "(EvaluationLink (PredicateNode \"near\") (ListLink (ConceptNode \"me\") (ConceptNode \"" +
          thing + "\")))";
 }
 
-// The plan brings `thing` to `place` (lift it, go there, drop it), then
-// perhaps goes on with `then` as its last step.
-void checkBrings(const LearnedPlan& plan, const std::string& thing, const std::string& place,
-                 const std::string& then = "") {
-  INFO(stepsText(plan) << "\n" << plan.trajectory);
-  const std::size_t lift = stepAt(plan, "lift " + thing);
-  const std::size_t there = stepAt(plan, "goto " + place, lift);
-  const std::size_t drop = stepAt(plan, "drop " + thing, there);
-  REQUIRE(drop < plan.steps.size());
-  if (drop + 1 < plan.steps.size()) CHECK(plan.steps.back() == then);
+// A chain of `curriculum` (floor 25): the ball brought to `place`, then
+// `then`. From nothing the plan brings it there (and perhaps goes on with
+// `then`); just after the drop, the ball by the place and the agent near
+// both, the plan is `then`, resting on where the ball lies.
+void checkBringThen(const std::string& curriculum, const std::string& place,
+                    const std::string& then) {
+  for (int seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    std::vector<teacher::EpisodeRecord> episodes;
+    const std::string kb = trainTaskKb("fetch-room.json", curriculum, seed, &episodes);
+    CHECK(episodes.size() <= 35);
+    const LearnedPlan plan = learnedPlan(kb);
+    INFO(stepsText(plan) << "\n" << plan.trajectory);
+    const std::size_t lift = stepAt(plan, "lift ball-1");
+    const std::size_t drop = stepAt(plan, "drop ball-1", stepAt(plan, "goto " + place, lift));
+    REQUIRE(drop < plan.steps.size());
+    if (drop + 1 < plan.steps.size()) CHECK(plan.steps.back() == then);
+    const LearnedPlan after =
+        learnedPlan(kb, byFact("ball-1", place) + nearMe(place) + nearMe("ball-1"));
+    INFO(stepsText(after) << "\n" << after.trajectory);
+    CHECK(after.steps == std::vector<std::string>{then});
+    CHECK(after.implication.find("by(ball-1, " + place + ")") != std::string::npos);
+    std::remove(kb.c_str());
+  }
 }
 
 TEST_CASE("acceptance: put the ball by the crate, then come: where the ball lies decides",
           "[acceptance][learning]") {
   // The reward comes as the agent reaches the teacher; only where the ball
   // lies tells this from walking by the crate and on.
-  for (int seed : {1, 2, 3}) {
-    INFO("seed " << seed);
-    std::vector<teacher::EpisodeRecord> episodes;
-    const std::string kb = trainTaskKb("fetch-room.json", "put-by-then-come.json", seed, &episodes);
-    CHECK(episodes.size() <= 35);  // the floor is 25 (5 + 10 + 10)
-    checkBrings(learnedPlan(kb), "ball-1", "crate-1", "goto person-1");
-    // Just after the drop: the ball by the crate, the agent near both.
-    const LearnedPlan then = learnedPlan(kb, kByCrate + nearMe("crate-1") + nearMe("ball-1"));
-    INFO(stepsText(then) << "\n" << then.trajectory);
-    CHECK(then.steps == std::vector<std::string>{"goto person-1"});
-    CHECK(then.implication.find("by(ball-1, crate-1)") != std::string::npos);
-    std::remove(kb.c_str());
-  }
+  checkBringThen("put-by-then-come.json", "crate-1", "goto person-1");
 }
 
 TEST_CASE("acceptance: fetch, then sit by the teacher: the sit where the ball was brought",
           "[acceptance][learning]") {
-  const std::string by_teacher =
-      "(EvaluationLink (PredicateNode \"by\") (ListLink (ConceptNode \"ball-1\") (ConceptNode "
-      "\"person-1\")))";
-  for (int seed : {1, 2, 3}) {
-    INFO("seed " << seed);
-    std::vector<teacher::EpisodeRecord> episodes;
-    const std::string kb = trainTaskKb("fetch-room.json", "fetch-then-sit.json", seed, &episodes);
-    CHECK(episodes.size() <= 35);  // the floor is 25
-    checkBrings(learnedPlan(kb), "ball-1", "person-1", "sit");
-    const LearnedPlan then = learnedPlan(kb, by_teacher + nearMe("person-1") + nearMe("ball-1"));
-    INFO(stepsText(then) << "\n" << then.trajectory);
-    CHECK(then.steps == std::vector<std::string>{"sit"});
-    CHECK(then.implication.find("by(ball-1, person-1)") != std::string::npos);
-    std::remove(kb.c_str());
-  }
+  checkBringThen("fetch-then-sit.json", "person-1", "sit");
 }
 
 TEST_CASE("acceptance: tidy up: both things brought to the crate, one relation after the other",
