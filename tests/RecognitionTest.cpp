@@ -517,6 +517,13 @@ struct Perceiving {
     recognizer.update(p);
     predicates.update(p, recognizer);
   }
+  // The node of the object recognized within `within` of `at` on the floor (none: none there).
+  agent::Handle nodeAt(const Vector3d& at, double within) {
+    for (const auto& o : recognizer.objects()) {
+      if ((o.position - at).head<2>().norm() < within) return predicates.objectNode(o.name);
+    }
+    return agent::Handle();
+  }
 };
 }  // namespace
 
@@ -529,19 +536,12 @@ TEST_CASE("what the agent handled lies by another thing until it is taken away")
   const int block = world.findObject("block");
   const int crate = world.findObject("crate");
   Perceiving mind(room);
-  ObjectRecognizer& recognizer = mind.recognizer;
   EventStore& events = mind.events;
   PredicateEvaluator& predicates = mind.predicates;
   const PredicateDefinition* by = mind.set.bySource(PredicateSource::kNearObjects);
   REQUIRE(by);
   auto tick = [&] { mind.tick(); };
-  auto named = [&](int object) {
-    const Vector3d at = world.objectState(object).position;
-    for (const auto& o : recognizer.objects()) {
-      if ((o.position - at).norm() < 0.3) return predicates.objectNode(o.name);
-    }
-    return Handle();
-  };
+  auto named = [&](int object) { return mind.nodeAt(world.objectState(object).position, 0.3); };
   // The crate before the dog, and the block touching it: neither was handled.
   const Vector3d me = world.avatarState(dog).position;
   world.setObjectMotion(crate, me + Vector3d(0, -2.2, 0), Vector3d::Zero());
@@ -621,7 +621,6 @@ TEST_CASE("another body carrying a thing: picked up, carried about, put down") {
   const int ball = world.findObject("ball");
   const int crate = world.findObject("crate");
   Perceiving mind(room);
-  ObjectRecognizer& recognizer = mind.recognizer;
   EventStore& events = mind.events;
   PredicateEvaluator& predicates = mind.predicates;
   const PredicateDefinition* carrying = mind.set.bySource(PredicateSource::kCarried);
@@ -633,12 +632,7 @@ TEST_CASE("another body carrying a thing: picked up, carried about, put down") {
   world.setObjectMotion(crate, t + Vector3d(0.3, -1.2, -0.65), Vector3d::Zero());
   face(world, dog, t);
   tick();
-  auto nodeAt = [&](const Vector3d& at) {
-    for (const auto& o : recognizer.objects()) {
-      if ((o.position - at).head<2>().norm() < 0.35) return predicates.objectNode(o.name);
-    }
-    return Handle();
-  };
+  auto nodeAt = [&](const Vector3d& at) { return mind.nodeAt(at, 0.35); };
   const Handle person = nodeAt(t), ball_node = nodeAt(world.objectState(ball).position);
   REQUIRE(person);
   REQUIRE(ball_node);

@@ -5,6 +5,44 @@
 #include "common/ConfigReader.h"
 
 namespace fetchworld::agent {
+namespace {
+
+bool among(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// Fails `key` unless each of `names` is one of `listed` (the `what`).
+void requireListed(const ConfigReader& r, const std::string& key,
+                   const std::vector<std::string>& names, const std::vector<std::string>& listed,
+                   const std::string& what) {
+  for (const auto& n : names) {
+    if (!among(listed, n)) r.fail(key, "'" + n + "' is not one of the " + what);
+  }
+}
+
+// "context_for": {antecedent: [targets]}.
+std::map<std::string, std::vector<std::string>> contextFor(const ConfigReader& r,
+                                                           const MinerOptions& o) {
+  std::map<std::string, std::vector<std::string>> out;
+  if (!r.has("context_for")) return out;
+  const auto& m = r.json().at("context_for");
+  const char* expected = "expected an object of antecedent: [targets]";
+  if (!m.is_object()) r.fail("context_for", expected);
+  for (const auto& [antecedent, targets] : m.items()) {
+    if (!o.antecedents.empty())
+      requireListed(r, "context_for", {antecedent}, o.antecedents, "antecedents");
+    if (!targets.is_array()) r.fail("context_for", expected);
+    auto& list = out[antecedent];
+    for (const auto& t : targets) {
+      if (!t.is_string()) r.fail("context_for", expected);
+      list.push_back(t.get<std::string>());
+    }
+    requireListed(r, "context_for", list, o.targets, "targets");
+  }
+  return out;
+}
+
+}  // namespace
 
 MinerOptions MinerOptions::parse(const std::string& json_text, const std::string& source) {
   const nlohmann::json doc = ConfigReader::parseObject(json_text, source);
@@ -54,37 +92,10 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
     r.fail("actions", "expected the predicate(s) of the agent's own actions, e.g. [\"try\"]");
   }
   o.single_case_targets = names("single_case_targets");
-  for (const auto& t : o.single_case_targets) {
-    if (std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) {
-      r.fail("single_case_targets", "'" + t + "' is not one of the targets");
-    }
-  }
+  requireListed(r, "single_case_targets", o.single_case_targets, o.targets, "targets");
   o.action_targets = names("action_targets");
-  for (const auto& t : o.action_targets) {
-    if (std::find(o.targets.begin(), o.targets.end(), t) == o.targets.end()) {
-      r.fail("action_targets", "'" + t + "' is not one of the targets");
-    }
-  }
-  if (r.has("context_for")) {
-    const auto& m = r.json().at("context_for");
-    const char* expected = "expected an object of antecedent: [targets]";
-    if (!m.is_object()) r.fail("context_for", expected);
-    for (const auto& [antecedent, targets] : m.items()) {
-      if (!o.antecedents.empty() && std::find(o.antecedents.begin(), o.antecedents.end(),
-                                              antecedent) == o.antecedents.end()) {
-        r.fail("context_for", "'" + antecedent + "' is not one of the antecedents");
-      }
-      if (!targets.is_array()) r.fail("context_for", expected);
-      auto& list = o.context_for[antecedent];
-      for (const auto& t : targets) {
-        if (!t.is_string()) r.fail("context_for", expected);
-        list.push_back(t.get<std::string>());
-        if (std::find(o.targets.begin(), o.targets.end(), list.back()) == o.targets.end()) {
-          r.fail("context_for", "'" + list.back() + "' is not one of the targets");
-        }
-      }
-    }
-  }
+  requireListed(r, "action_targets", o.action_targets, o.targets, "targets");
+  o.context_for = contextFor(r, o);
   auto positive = [&](const std::string& key, double fallback) {
     const double v = r.number(key, fallback);
     if (!(v > 0)) r.fail(key, "expected a positive number");

@@ -120,6 +120,29 @@ void PredicateEvaluator::settle(const PredicateDefinition& predicate,
   was = now_true;
 }
 
+void PredicateEvaluator::updateRelations(const wire::Percept& p, const ObjectRecognizer& objects) {
+  const double t = p.time();
+  for (Relation& relation : relations_) {
+    if (p.episode_reset()) {
+      relation.source.forget();
+      relation.now.clear();
+    }
+    relation.now = relation.source.update(objects, t, relation.now);
+    const PredicateDefinition& d = predicates_.predicates[relation.predicate];
+    std::unordered_set<Handle> now;
+    for (const auto& [a, b] : relation.now)
+      now.insert(evaluation(d.name, {objectNode(a), objectNode(b)}));
+    settle(d, now, t);
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kCarried)) {
+    std::unordered_set<Handle> now;
+    for (const auto& [carrier, thing] : carriedObjects(objects, CarryingOptions{})) {
+      now.insert(evaluation(d->name, {objectNode(carrier), objectNode(thing)}));
+    }
+    settle(*d, now, t);
+  }
+}
+
 void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& objects) {
   const double t = p.time();
   // Each object is a ConceptNode; its kind is knowledge about it.
@@ -145,25 +168,7 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
     }
     settle(d, now, t);
   }
-  for (Relation& relation : relations_) {
-    if (p.episode_reset()) {
-      relation.source.forget();
-      relation.now.clear();
-    }
-    relation.now = relation.source.update(objects, t, relation.now);
-    const PredicateDefinition& d = predicates_.predicates[relation.predicate];
-    std::unordered_set<Handle> now;
-    for (const auto& [a, b] : relation.now)
-      now.insert(evaluation(d.name, {objectNode(a), objectNode(b)}));
-    settle(d, now, t);
-  }
-  if (const auto* d = predicates_.bySource(PredicateSource::kCarried)) {
-    std::unordered_set<Handle> now;
-    for (const auto& [carrier, thing] : carriedObjects(objects, CarryingOptions{})) {
-      now.insert(evaluation(d->name, {objectNode(carrier), objectNode(thing)}));
-    }
-    settle(*d, now, t);
-  }
+  updateRelations(p, objects);
   if (const auto* d = predicates_.bySource(PredicateSource::kHolding)) {
     std::unordered_set<Handle> now;
     if (const auto* held = objects.held())

@@ -76,6 +76,8 @@ class PredicateEvaluator {
  private:
   void settle(const PredicateDefinition& predicate, const std::unordered_set<Handle>& now_true,
               double time);
+  // Things by each other, and things others carry.
+  void updateRelations(const wire::Percept& p, const ObjectRecognizer& objects);
 
   PredicateSet predicates_;
   AtomSpace& space_;
