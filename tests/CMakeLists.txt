@@ -11,16 +11,18 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 #define FETCHWORLD_TEST_DATA_DIR \"${PROJECT_SOURCE_DIR}/tests/data\"
 #define FETCHWORLD_AGENT_DATA_DIR \"${PROJECT_SOURCE_DIR}/agent/data\"
 #define FETCHWORLD_CURRICULA_DIR \"${PROJECT_SOURCE_DIR}/teacher/curricula\"
+#define FETCHWORLD_PYTHON_DIR \"${FETCHWORLD_PYTHON_DIR}\"
 ")
 
 # Helpers shared by the integration tests and the benchmarks.
 find_package(ZLIB REQUIRED)
 add_library(fetchworld_testsupport STATIC support/ServerProcess.cpp support/ChildProcess.cpp
+            support/FrameProxy.cpp
             support/HeadlessBrowser.cpp support/PngImage.cpp)
 target_include_directories(fetchworld_testsupport PUBLIC ${CMAKE_CURRENT_BINARY_DIR} support)
 target_link_libraries(fetchworld_testsupport PUBLIC fetchworld_simserver nlohmann_json::nlohmann_json
                       PRIVATE ZLIB::ZLIB fetchworld_warnings)
-add_dependencies(fetchworld_testsupport simserver agentd baseline-agent)
+add_dependencies(fetchworld_testsupport simserver agentd baseline-agent fetchworld_python)
 
 add_executable(fetchworld_tests
   main.cpp
@@ -36,6 +38,7 @@ add_executable(fetchworld_tests
   PerceptBuilderTest.cpp
   ServerIntegrationTest.cpp
   ServerLimitsTest.cpp
+  PerceptConflationTest.cpp
   TruthFormulasTest.cpp
   AtomSpaceTest.cpp
   BackwardChainerTest.cpp

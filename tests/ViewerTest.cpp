@@ -457,3 +457,54 @@ TEST_CASE("a Mind from an agent reaches teachers and observers once, and later o
   CHECK(gone[0].summary() == "disconnected");
   CHECK(server.stop() == 0);
 }
+
+TEST_CASE("a page paced to 30 percepts a second still sees every world event once, in order",
+          "[viewer][integration][conflation]") {
+  ServerProcess server({"--speed", "max", "--http", "0"});
+  JsonSocket page(server.httpPort());
+  page.send(hello("ROLE_OBSERVER"));
+  REQUIRE(page.receiveWith("welcome").is_object());
+  constexpr int kCount = 30;
+  // The world runs thousands of frames a second, the page gets 30 of them:
+  // every other percept is dropped, what happened in it carried.
+  std::thread teacher_thread([port = server.port()] {
+    Client teacher;
+    teacher.connect("127.0.0.1", port);
+    teacher.hello(wire::ROLE_TEACHER, "teacher");
+    for (int i = 1; i <= kCount + 1; ++i) {
+      wire::Command say;
+      say.mutable_say()->set_text(i <= kCount ? "w" + std::to_string(i) : "end");
+      teacher.send(say);
+      while (teacher.receive(0ms)) {
+      }
+      std::this_thread::sleep_for(30ms);
+    }
+  });
+  std::vector<std::string> said;
+  std::uint64_t conflated = 0, last_frame = 0;
+  bool gaps_accounted = true, ended = false;
+  for (int i = 0; i < 2000 && !ended; ++i) {
+    const auto m = page.receive();
+    REQUIRE_FALSE(m.is_null());
+    if (!m.contains("percept")) continue;
+    const auto& p = m["percept"];
+    const std::uint64_t frame = std::stoull(p.value("frame", std::string("0")));
+    const std::uint64_t merged = p.value("framesConflated", std::uint64_t{0});
+    REQUIRE(frame > 0);
+    if (last_frame != 0 && frame != last_frame + 1 + merged) gaps_accounted = false;
+    last_frame = frame;
+    conflated += merged;
+    for (const auto& e : p.value("events", nlohmann::json::array())) {
+      if (e.value("kind", "") != "SAID" || e.value("actor", "") != "teacher") continue;
+      if (e["text"] == "end") ended = true;
+      if (e["text"] != "end") said.push_back(e["text"]);
+    }
+  }
+  teacher_thread.join();
+  REQUIRE(ended);
+  CHECK(conflated > 0);
+  CHECK(gaps_accounted);
+  std::vector<std::string> expected;
+  for (int i = 1; i <= kCount; ++i) expected.push_back("w" + std::to_string(i));
+  CHECK(said == expected);
+}

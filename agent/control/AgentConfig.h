@@ -70,6 +70,11 @@ struct ExecutionOptions {
   // names (out of reach: a goto to the object; hands full: a drop) is taken
   // again after the remedy.
   double remedy_chance = 1.0;
+  // Simulated seconds after its latest command within which a running step's
+  // status must come (beyond the world's own goto timeout, 30 s by default):
+  // one that never comes (a lost frame, a world that forgot it) fails the
+  // step, so that the agent goes on acting.
+  double step_timeout = 40.0;
 };
 
 struct AgentConfig {

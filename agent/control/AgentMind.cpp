@@ -112,6 +112,15 @@ bool AgentMind::finishSteps(const wire::Percept& p, std::optional<Intent>& searc
     if (refused && refused->from_plan) planStepFailed(refused->execution, now);
     finished = true;
   }
+  if (executor_.overdue(now)) {
+    const auto lost = executor_.finish();
+    FW_LOG(kWarn, "agent") << "t=" << now << " no status of "
+                           << pln::shorthand(space_, lost->execution) << " (request "
+                           << lost->request_id << ") within " << config_.execution.step_timeout
+                           << " s: given up";
+    if (lost->from_plan) planStepFailed(lost->execution, now);
+    finished = true;
+  }
   return finished;
 }
 

@@ -24,6 +24,7 @@ void StepExecutor::started(std::uint64_t request_id, const Intent& intent, doubl
   r.request_id = request_id;
   r.execution = intent.execution;
   r.started = continues ? running_->started : time;
+  r.sent = time;
   // Every accepted action reports done or failed, at once or later: wait for it.
   const auto& exec = reads_.space.outgoing(intent.execution);
   if (intent.command.has_goto_() && exec.size() > 1) {

@@ -36,6 +36,7 @@ class StepExecutor {
     bool from_plan = false;
     Handle execution;
     double started = 0;  // when the action was first sent
+    double sent = 0;     // when its latest command was (a re-aimed goto's)
   };
   // The parts it reads are the caller's, and outlive it.
   struct Reads {
@@ -61,6 +62,10 @@ class StepExecutor {
     bool not_found = false;
   };
   SearchStep searchOn(const wire::ActionStatus& status, const Eigen::Vector3d& self);
+  // No status of the running step came within step_timeout of its latest command.
+  bool overdue(double now) const {
+    return running_ && now - running_->sent > options_.step_timeout;
+  }
   // The running step ended; it is returned.
   std::optional<Running> finish();
   // Whether the running step was refused without a remedy since last asked.

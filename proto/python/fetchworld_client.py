@@ -14,7 +14,7 @@ import struct
 import fetchworld_pb2 as wire
 
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 1
+PROTOCOL_MINOR = 2
 MAX_FRAME_BYTES = 16 << 20  # what the server may send
 
 

@@ -7,6 +7,7 @@
 #include "common/Framing.h"
 #include "common/Log.h"
 #include "common/Version.h"
+#include "simserver/net/PerceptConflation.h"
 
 namespace fetchworld::sim {
 namespace asio = boost::asio;
@@ -125,13 +126,14 @@ void WebSocketLink::received(const std::string& message, bool binary) {
 void WebSocketLink::send(std::shared_ptr<const std::string> frame, bool is_percept) {
   if (closed_ || closing_) return;
   if (is_percept) {
-    // One percept waits at most: a slow page sees the newest.
-    for (auto it = queue_.begin(); it != queue_.end();) {
-      if (it->is_percept) {
-        it = queue_.erase(it);
+    // One percept waits at most: a slow page sees the newest view, and
+    // every event of the ones it missed.
+    for (std::size_t i = 0; i < queue_.size();) {
+      if (queue_[i].is_percept) {
+        dropPercept(queue_, i, frame);
         counters_->percepts_dropped.fetch_add(1, std::memory_order_relaxed);
       } else {
-        ++it;
+        ++i;
       }
     }
   }

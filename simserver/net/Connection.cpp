@@ -8,6 +8,7 @@
 
 #include "common/Log.h"
 #include "common/Version.h"
+#include "simserver/net/PerceptConflation.h"
 
 namespace asio = boost::asio;
 
@@ -30,8 +31,9 @@ void keepAlive(asio::ip::tcp::socket& socket) {
 
 // What a queued frame holds of memory: its bytes and its bookkeeping (a
 // client that never reads its replies queues many small frames).
+constexpr std::size_t kFrameOverhead = 128;
 std::size_t cost(const std::string& frame) {
-  return frame.size() + 128;
+  return frame.size() + kFrameOverhead;
 }
 
 wire::Error limitError(wire::ErrorCode code, const std::string& message) {
@@ -194,12 +196,15 @@ void Connection::send(std::shared_ptr<const std::string> frame, bool is_percept)
   if (closed_ || closing_) return;
   if (is_percept) {
     // Keep at most max_queued_percepts waiting; the one being written stays.
+    // What happened in a dropped one goes out with the next.
     std::size_t waiting = 0;
     for (std::size_t i = in_flight_; i < queue_.size(); ++i) waiting += queue_[i].is_percept;
     for (std::size_t i = in_flight_; waiting >= limits_.max_queued_percepts && i < queue_.size();) {
       if (queue_[i].is_percept) {
-        queued_bytes_ -= cost(*queue_[i].frame);
-        queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
+        const std::ptrdiff_t freed = dropPercept(queue_, i, frame);
+        queued_bytes_ =
+            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(queued_bytes_) - freed) -
+            kFrameOverhead;
         --waiting;
         counters_->percepts_dropped.fetch_add(1, std::memory_order_relaxed);
       } else {
