@@ -53,6 +53,11 @@ TEST_CASE("connections that never say Hello are closed, and their slots serve ot
     idle.back()->connect("127.0.0.1", server.port());
   }
   idle[2]->sendRaw(std::string("\0\0", 2));  // half a length prefix
+  // A whole frame that is not a Hello greets no more than nothing does.
+  wire::Envelope wait;
+  wait.set_protocol_major(1);
+  wait.mutable_command()->mutable_wait();
+  idle[1]->sendEnvelope(wait);
   std::this_thread::sleep_for(200ms);
   Client late;
   late.connect("127.0.0.1", server.port());
@@ -60,7 +65,9 @@ TEST_CASE("connections that never say Hello are closed, and their slots serve ot
   CHECK(full.code() == wire::ERROR_NO_SLOT);
   CHECK_THAT(full.message(), Catch::Contains("server is full (3 clients)"));
   for (auto& c : idle) {
-    const wire::Error e = awaitError(*c, 4000ms);
+    wire::Error e = awaitError(*c, 4000ms);
+    // (The Wait is answered first: not welcomed, and the connection stays.)
+    if (e.code() == wire::ERROR_NOT_WELCOMED) e = awaitError(*c, 4000ms);
     CHECK(e.code() == wire::ERROR_TIMEOUT);
     CHECK_THAT(e.message(), Catch::Contains("no Hello within"));
   }

@@ -3,6 +3,8 @@
 // (Debian's headless Chromium). Real processes and sockets throughout.
 #include <catch2/catch.hpp>
 
+#include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <boost/beast/core.hpp>
@@ -66,6 +68,9 @@ class JsonSocket {
   explicit JsonSocket(std::uint16_t port) {
     asio::connect(ws_.next_layer(), tcp::resolver(io_).resolve("127.0.0.1", std::to_string(port)));
     ws_.handshake("127.0.0.1", "/ws");
+    // A read that waits 20 s has failed: a test must end, not hang.
+    const timeval wait{20, 0};
+    ::setsockopt(ws_.next_layer().native_handle(), SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
   }
   // False when the server closed the socket before the message was written.
   bool sendText(const std::string& text) {
@@ -193,7 +198,7 @@ TEST_CASE("simserver --http serves the page and three.js, and nothing outside th
 }
 
 TEST_CASE("bad HTTP or WebSocket input closes only that connection", "[viewer][integration]") {
-  ServerProcess server({"--http", "0"});
+  ServerProcess server({"--http", "0", "--hello-timeout", "1"});
   const std::uint16_t port = server.httpPort();
   Client agent;
   agent.connect("127.0.0.1", server.port());
@@ -234,6 +239,10 @@ TEST_CASE("bad HTTP or WebSocket input closes only that connection", "[viewer][i
     const auto error = ws.receiveWith("error");
     REQUIRE(error.is_object());
     CHECK(error["error"]["code"] == "ERROR_NOT_WELCOMED");
+    // It greeted no one: --hello-timeout closes it as a silent one.
+    const auto timeout = ws.receiveWith("error");
+    REQUIRE(timeout.is_object());
+    CHECK(timeout["error"]["code"] == "ERROR_TIMEOUT");
   }
   {
     JsonSocket ws(port);

@@ -118,7 +118,7 @@ void WebSocketLink::received(const std::string& message, bool binary) {
     sendFatal(makeError(wire::ERROR_BAD_FRAME, why));
     return;
   }
-  greeted_ = true;
+  if (envelope.has_hello()) greeted_ = true;  // anything else first does not hold the slot
   counters_->pending.fetch_add(1, std::memory_order_acq_rel);
   on_envelope_(id_, std::move(envelope));
 }

@@ -180,7 +180,9 @@ void Connection::drain() {
       sendFatal(error);
       return;
     }
-    greeted_ = true;
+    // Only a Hello greets: a client sending anything else first holds its slot
+    // no longer than --hello-timeout.
+    if (envelope.has_hello()) greeted_ = true;
     partial_since_ = now;  // progress: what is left is a new frame's beginning
     tokens_ -= 1;
     account();

@@ -64,7 +64,7 @@ class Connection : public ClientLink, public std::enable_shared_from_this<Connec
   boost::asio::steady_timer pause_;
   boost::asio::steady_timer watchdog_;
   bool paused_ = false;
-  bool greeted_ = false;  // a whole frame has arrived
+  bool greeted_ = false;  // a Hello has arrived
   std::chrono::steady_clock::time_point started_, partial_since_, refilled_, closing_since_;
   double tokens_ = 0;
   std::array<char, 64 * 1024> buffer_{};
