@@ -3,6 +3,8 @@
 // hangs or reads what it should not (a directory, /dev/zero).
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -101,4 +103,22 @@ TEST_CASE("agentd exits 2 for a bad file or field its configuration names",
   }
   refused({FETCHWORLD_AGENTD_EXE, "--port", "7", "--config", config}, config + ": goal:");
   fs::remove_all(dir);
+}
+
+TEST_CASE("a teacher's token that no client could send is refused at start",
+          "[integration][bad-input]") {
+  const std::string file = fs::temp_directory_path() / ("fw-token-" + std::to_string(getpid()));
+  auto tokenIs = [&](const std::string& text) { std::ofstream(file, std::ios::binary) << text; };
+  tokenIs("  \n");
+  refused({FETCHWORLD_SIMSERVER_EXE, "--teacher-token-file", file}, file + ": holds no token");
+  tokenIs("caf\xc3\xa9-ok-but-\xff\xfe");
+  refused({FETCHWORLD_SIMSERVER_EXE, "--teacher-token-file", file}, "is not UTF-8 text");
+  refused({FETCHWORLD_TEACHER_EXE, "--port", "7", "--token-file", file}, "is not UTF-8 text");
+  tokenIs("\xed\xa0\x80");  // a surrogate, which UTF-8 may not carry
+  refused({FETCHWORLD_SIMSERVER_EXE, "--teacher-token-file", file}, "is not UTF-8 text");
+  tokenIs(std::string(5000, 'k'));
+  refused({FETCHWORLD_SIMSERVER_EXE, "--teacher-token-file", file}, "the token has 5000 bytes");
+  refused({FETCHWORLD_SIMSERVER_EXE, "--teacher-token-file", fs::temp_directory_path().string()},
+          "is a directory, not a file");
+  fs::remove(file);
 }

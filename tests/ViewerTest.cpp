@@ -517,3 +517,49 @@ TEST_CASE("a page paced to 30 percepts a second still sees every world event onc
   for (int i = 1; i <= kCount; ++i) expected.push_back("w" + std::to_string(i));
   CHECK(said == expected);
 }
+
+TEST_CASE("connections holding half a request cannot keep the page or a WebSocket from others",
+          "[viewer][integration]") {
+  ServerProcess server({"--http", "0"});
+  const std::uint16_t port = server.httpPort();
+  asio::io_context io;
+  std::vector<std::unique_ptr<tcp::socket>> crowd;
+  auto holdHalfRequests = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      auto s = std::make_unique<tcp::socket>(io);
+      s->connect({asio::ip::make_address("127.0.0.1"), port});
+      asio::write(*s, asio::buffer(std::string("GET / HTTP/1.1\r\nHost: x\r\nX-Slow: ")));
+      crowd.push_back(std::move(s));
+    }
+    std::this_thread::sleep_for(300ms);
+  };
+  // The memory of 4 MB of empty header lines is not kept: a 400 at the limit.
+  const auto rss = [&] {
+    std::ifstream status("/proc/" + std::to_string(server.pid()) + "/status");
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+    }
+    return 0L;
+  };
+  const long before = rss();
+  std::string lines;
+  for (int i = 0; i < 1000000; ++i) lines += "X:\r\n";
+  tcp::socket s(io);
+  s.connect({asio::ip::make_address("127.0.0.1"), port});
+  boost::system::error_code ec;
+  asio::write(s, asio::buffer("GET / HTTP/1.1\r\nHost: x\r\n" + lines + "\r\n"), ec);
+  std::array<char, 64> answer{};
+  const std::size_t n = s.read_some(asio::buffer(answer), ec);
+  CHECK_THAT(std::string(answer.data(), n), Catch::StartsWith("HTTP/1.1 400"));
+  CHECK(rss() - before < 32 * 1024);  // kB
+  // More than every HTTP slot (64), then as many again, as a crowd that reconnects would.
+  for (int round = 0; round < 2; ++round) {
+    holdHalfRequests(70);
+    CHECK_THAT(get(port, "/"), Catch::StartsWith("HTTP/1.1 200"));
+    JsonSocket page(port);
+    page.send(hello("ROLE_OBSERVER"));
+    CHECK(page.receiveWith("welcome").is_object());
+  }
+  CHECK(server.stop() == 0);
+}

@@ -19,7 +19,9 @@ using asio::ip::tcp;
 
 namespace {
 class HttpSession;
-}
+constexpr std::size_t kMaxHeaderBytes = 16 * 1024;
+constexpr std::size_t kMaxRequestBytes = 2 * kMaxHeaderBytes;
+}  // namespace
 
 struct HttpHost : std::enable_shared_from_this<HttpHost> {
   asio::io_context& io;
@@ -40,6 +42,7 @@ struct HttpHost : std::enable_shared_from_this<HttpHost> {
                {"/three/", options.three_dir}}) {}
 
   void accept();
+  void evictStalest();
 };
 
 namespace {
@@ -50,6 +53,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void start() { read(); }
 
+  // Waiting for a request (or the rest of one) since `since()`.
+  bool waiting() const { return waiting_; }
+  std::chrono::steady_clock::time_point since() const { return since_; }
+
   void close() {
     beast::error_code ec;
     stream_.socket().shutdown(tcp::socket::shutdown_both, ec);
@@ -58,14 +65,55 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
  private:
   void read() {
+    waiting_ = true;
+    since_ = std::chrono::steady_clock::now();
     parser_.emplace();
-    parser_->header_limit(16 * 1024);
-    parser_->body_limit(16 * 1024);
+    parser_->header_limit(kMaxHeaderBytes);
+    parser_->body_limit(kMaxHeaderBytes);
     stream_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(server_->options.idle_timeout)));
-    http::async_read(
-        stream_, buffer_, *parser_,
-        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->onRequest(ec); });
+    parsed_ = 0;
+    // A request already buffered behind the last one is parsed first.
+    parse();
+  }
+
+  // A request is read from the socket and parsed here, its bytes counted:
+  // Beast's header_limit does not count empty header lines ("X:"), and 4 MB
+  // of them in one write were answered 200 while the server held 78 MB.
+  void readSome() {
+    if (parsed_ > kMaxRequestBytes) {
+      onRequest(http::error::header_limit);
+      return;
+    }
+    stream_.async_read_some(buffer_.prepare(kMaxRequestBytes - buffer_.size()),
+                            [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+                              if (ec == asio::error::eof) ec = http::error::end_of_stream;
+                              if (ec) {
+                                self->onRequest(ec);
+                                return;
+                              }
+                              self->buffer_.commit(n);
+                              self->parsed_ += n;
+                              self->parse();
+                            });
+  }
+
+  void parse() {
+    beast::error_code ec;
+    while (buffer_.size() > 0 && !parser_->is_done()) {
+      const std::size_t used = parser_->put(buffer_.data(), ec);
+      buffer_.consume(used);
+      if (ec == http::error::need_more) break;
+      if (ec) {
+        onRequest(ec);
+        return;
+      }
+    }
+    if (parser_->is_done()) {
+      onRequest({});
+    } else {
+      readSome();
+    }
   }
 
   void finish() {
@@ -74,6 +122,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   void onRequest(beast::error_code ec) {
+    waiting_ = false;
     if (ec == http::error::end_of_stream || ec == beast::error::timeout ||
         ec == asio::error::operation_aborted || ec == asio::error::connection_reset) {
       finish();
@@ -169,7 +218,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   beast::tcp_stream stream_;
-  beast::flat_buffer buffer_;
+  bool waiting_ = false;
+  std::chrono::steady_clock::time_point since_;
+  beast::flat_buffer buffer_{kMaxRequestBytes};
+  std::size_t parsed_ = 0;  // bytes of the request being read
   std::optional<http::request_parser<http::empty_body>> parser_;
   std::shared_ptr<HttpHost> server_;
 };
@@ -184,8 +236,12 @@ void HttpHost::accept() {
       }
       return;
     }
+    // Full: the connection that has waited longest for its request makes room.
+    // A crowd that sends half a request and holds on cannot keep the page
+    // from a viewer, whose requests come whole at once.
+    if (self->sessions.size() >= self->options.max_sessions) self->evictStalest();
     if (self->sessions.size() >= self->options.max_sessions) {
-      // Refused at once: a crowd of idle HTTP connections cannot grow without bound.
+      // Refused at once: a crowd of busy HTTP connections cannot grow without bound.
       beast::error_code ignored;
       socket.close(ignored);
     } else {
@@ -195,6 +251,17 @@ void HttpHost::accept() {
     }
     self->accept();
   });
+}
+
+void HttpHost::evictStalest() {
+  std::shared_ptr<HttpSession> stalest;
+  for (const auto& s : sessions) {
+    if (s->waiting() && (!stalest || s->since() < stalest->since())) stalest = s;
+  }
+  if (!stalest) return;
+  FW_LOG(kDebug, "http") << "full: closing the connection that waited longest for a request";
+  stalest->close();
+  sessions.erase(stalest);
 }
 
 HttpServer::HttpServer(asio::io_context& io, HttpOptions options, ConnectionLimits limits,
