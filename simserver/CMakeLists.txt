@@ -21,6 +21,7 @@ fetchworld_server_room(fetchworld_world simserver/world
   DEPENDS fetchworld_common PkgConfig::ODE)
 fetchworld_server_room(fetchworld_server_net simserver/net
   SOURCES net/Connection.cpp net/Inbox.cpp net/Handshake.cpp net/PerceptConflation.cpp
+          net/HelloPacing.cpp
   DEPENDS fetchworld_world fetchworld_client)
 fetchworld_server_room(fetchworld_server_http simserver/http
   SOURCES http/StaticFiles.cpp http/WebSocketLink.cpp http/HttpServer.cpp

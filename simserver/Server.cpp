@@ -7,6 +7,7 @@
 
 #include "common/Log.h"
 #include "common/Version.h"
+#include "simserver/net/HelloPacing.h"
 #include "simserver/replay/Replay.h"
 
 namespace asio = boost::asio;
@@ -30,6 +31,7 @@ struct Server::Impl {
   std::unique_ptr<HttpServer> http;
   std::uint64_t next_id = 1;
   std::unique_ptr<Service> simulation;
+  std::unique_ptr<HelloPacing> pacing;  // where the teacher role needs a token
   std::shared_ptr<FrameBudget> frame_budget = std::make_shared<FrameBudget>();
   struct Unsent {
     std::uint64_t client;
@@ -71,6 +73,11 @@ struct Server::Impl {
         if (it != connections.end()) it->second->sendFatal(error);
       });
     };
+    if (!options.simulation.teacher_token.empty()) {
+      pacing = std::make_unique<HelloPacing>(io, [this](std::uint64_t id, wire::Envelope&& e) {
+        simulation->received(id, std::move(e));
+      });
+    }
     if (options.replay.empty()) {
       simulation = std::make_unique<Simulation>(spec, options.simulation, std::move(outbox));
     } else {
@@ -136,12 +143,19 @@ struct Server::Impl {
   }
 
   std::function<void(std::uint64_t, wire::Envelope&&)> received() {
-    return [this](std::uint64_t id, wire::Envelope&& e) { simulation->received(id, std::move(e)); };
+    return [this](std::uint64_t id, wire::Envelope&& e) {
+      if (pacing) {
+        pacing->received(id, std::move(e));
+      } else {
+        simulation->received(id, std::move(e));
+      }
+    };
   }
   std::function<void(std::uint64_t)> closed() {
     return [this](std::uint64_t id) {
       // Erase later: the link is still on the call stack.
       asio::post(io, [this, id] { connections.erase(id); });
+      if (pacing) pacing->closed(id);
       simulation->disconnected(id);
     };
   }

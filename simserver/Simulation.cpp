@@ -36,6 +36,7 @@ struct Simulation::Client {
   int avatar = -1;
   std::uint64_t salt = 0;
   bool minds_sent = false;  // a teacher's or observer's first percept carries every Mind
+  bool refused = false;     // its token was wrong: nothing more it sends is looked at
 };
 
 Simulation::Simulation(const WorldSpec& spec, SimulationOptions options, Outbox outbox)
@@ -125,6 +126,8 @@ void Simulation::handle(Incoming& item) {
       Client& c = *it->second;
       // Handled: the connection may read more (ConnectionLimits::max_pending).
       if (c.counters) c.counters->pending.fetch_sub(1, std::memory_order_acq_rel);
+      // One guess per connection: Hellos sent behind a wrong token are not checked.
+      if (c.refused) return;
       const wire::Envelope& e = item.envelope;
       switch (e.body_case()) {
         case wire::Envelope::kHello:
@@ -191,6 +194,7 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
   if (hello.role() == wire::ROLE_TEACHER && !options_.teacher_token.empty() &&
       !constantTimeEqual(hello.options().token(), options_.teacher_token)) {
     ++live_.auth_refusals;
+    c.refused = true;
     FW_LOG(kWarn, "sim") << "client " << c.id << " '" << hello.name()
                          << "' asked for the teacher role without the token; refused";
     sendError(c, e.request_id(), wire::ERROR_UNAUTHORIZED,

@@ -131,10 +131,11 @@ int main(int argc, char** argv) {
       }
       curriculum.stages.erase(curriculum.stages.begin(), curriculum.stages.begin() + first - 1);
     }
-    Client client;
-    client.connect(vm["host"].as<std::string>(), *port);
+    // Every input file is read before connecting: a bad one is bad usage.
     wire::HelloOptions hello;
     hello.set_token(teacherToken(vm));
+    Client client;
+    client.connect(vm["host"].as<std::string>(), *port);
     const wire::Welcome welcome = client.hello(wire::ROLE_TEACHER, "teacher-bot", hello);
     std::string agent;
     for (const auto& a : welcome.world().avatars()) {

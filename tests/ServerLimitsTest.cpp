@@ -3,6 +3,7 @@
 // finished, a crowd of nearly whole frames, and a command flood.
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -248,4 +249,51 @@ TEST_CASE("a welcomed client whose frame never finishes is closed after the fram
   CHECK(e.code() == wire::ERROR_TIMEOUT);
   CHECK_THAT(e.message(), Catch::Contains("still not whole"));
   CHECK(perceptsWithin(agent, 500ms) >= 3);  // the others are served all along
+}
+
+TEST_CASE("wrong tokens are tried ten a second at most, and the real teacher still gets in",
+          "[integration]") {
+  // Refusals were answered at full speed: thousands of guesses a second.
+  const std::string token_file = "/tmp/fetchworld-token-pace-" + std::to_string(getpid());
+  std::ofstream(token_file) << "the-real-secret\n";
+  ServerProcess server({"--teacher-token-file", token_file, "--stats", "--duration", "1000"});
+  std::atomic<bool> stop{false};
+  std::atomic<int> refused{0};
+  std::vector<std::thread> guessers;
+  const auto start = std::chrono::steady_clock::now();
+  for (int g = 0; g < 8; ++g) {
+    guessers.emplace_back([&, g] {
+      for (int i = 0; !stop; ++i) {
+        try {
+          Client c;
+          c.connect("127.0.0.1", server.port());
+          wire::HelloOptions o;
+          o.set_token("guess-" + std::to_string(g) + "-" + std::to_string(i));
+          c.hello(wire::ROLE_TEACHER, "guesser", o, 20000ms);
+        } catch (const ServerError& e) {
+          if (e.error().code() == wire::ERROR_UNAUTHORIZED) ++refused;
+        } catch (const ClientError&) {
+        }
+      }
+    });
+  }
+  std::this_thread::sleep_for(1000ms);
+  const auto asked = std::chrono::steady_clock::now();
+  Client teacher;
+  teacher.connect("127.0.0.1", server.port());
+  wire::HelloOptions o;
+  o.set_token("the-real-secret");
+  CHECK_FALSE(teacher.hello(wire::ROLE_TEACHER, "teacher", o, 20000ms).avatar().empty());
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+  std::this_thread::sleep_for(1000ms);
+  stop = true;
+  for (auto& t : guessers) t.join();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  INFO("refusals " << refused << " in " << seconds << " s; the teacher waited " << waited << " s");
+  CHECK(refused <= 10 + 10 * seconds + 1);  // a burst of 10, then 10 a second
+  CHECK(refused >= 5);                      // the guessers were answered, only slowly
+  CHECK(waited < 8 / 10.0 + 1.5);           // at most its place behind the 8 guessers' Hellos
+  std::remove(token_file.c_str());
 }

@@ -316,7 +316,12 @@ WorldSpec WorldSpec::parse(const std::string& json_text, const std::string& sour
     r.fail("perception.percept_period", "expected at least one physics step");
   }
   std::set<std::string> names;
-  for (const auto& o : r.optionalArray("objects")) {
+  const auto objects = r.optionalArray("objects");
+  if (objects.size() > WorldSpec::kMaxObjects) {
+    r.fail("objects", "has " + std::to_string(objects.size()) + " objects; a world has at most " +
+                          std::to_string(WorldSpec::kMaxObjects));
+  }
+  for (const auto& o : objects) {
     w.objects.push_back(parseObject(o));
     checkInside(o, w.room, w.objects.back().position);
     if (!names.insert(w.objects.back().name).second) {

@@ -104,6 +104,9 @@ struct ActionSpec {
 };
 
 struct WorldSpec {
+  // More would not start in seconds (the room's checks, ODE's bodies, the
+  // first percepts): a world file with more is refused.
+  static constexpr std::size_t kMaxObjects = 10000;
   std::string name = "world";
   RoomSpec room;
   PhysicsSpec physics;
