@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -17,11 +18,21 @@ void ConfigReader::requireFile(const std::string& path) {
 
 std::string ConfigReader::readFile(const std::string& path) {
   requireFile(path);
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, "", "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // Read a part at a time up to the bound: /dev/zero, or a world of a million
+  // objects (178 MB, 1.5 GB parsed), is refused at once, not read whole.
+  std::string text;
+  std::array<char, 1 << 16> part{};
+  while (in.read(part.data(), part.size()) || in.gcount() > 0) {
+    text.append(part.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) {
+      throw ConfigError(path, "",
+                        "is larger than " + std::to_string(kMaxFileBytes >> 20) +
+                            " MiB: no configuration, world or curriculum is that large");
+    }
+  }
+  return text;
 }
 
 nlohmann::json ConfigReader::loadFile(const std::string& path) {

@@ -26,6 +26,8 @@ class ConfigReader {
   static nlohmann::json loadFile(const std::string& path);
   static nlohmann::json parseText(const std::string& text, const std::string& source);
   // The text of a file; throws ConfigError when it cannot be read.
+  // Larger input files are refused (a 10,000-object world is 1.8 MB).
+  static constexpr std::size_t kMaxFileBytes = 16u << 20;
   static std::string readFile(const std::string& path);
   // Throws ConfigError naming `path` when it is a directory (which opens, and reads as nothing).
   static void requireFile(const std::string& path);

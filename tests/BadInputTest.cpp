@@ -122,3 +122,21 @@ TEST_CASE("a teacher's token that no client could send is refused at start",
           "is a directory, not a file");
   fs::remove(file);
 }
+
+TEST_CASE("a world too large to start in seconds is refused at once", "[integration][bad-input]") {
+  // A million objects once kept simserver busy past 60 s without a word.
+  const std::string file = fs::temp_directory_path() / ("fw-world-" + std::to_string(getpid()));
+  {
+    std::ofstream out(file);
+    out << R"({"objects": [)";
+    for (int i = 0; i < 10001; ++i) out << (i ? ",{}" : "{}");
+    out << R"(], "avatars": []})";
+  }
+  refused({FETCHWORLD_SIMSERVER_EXE, "--world", file},
+          "objects: has 10001 objects; a world has at most 10000");
+  fs::remove(file);
+  // Nor is an endless file read whole.
+  refused({FETCHWORLD_SIMSERVER_EXE, "--world", "/dev/zero"}, "/dev/zero: is larger than 16 MiB");
+  refused({FETCHWORLD_TEACHER_EXE, "--port", "7", "--curriculum", "/dev/zero"},
+          "is larger than 16 MiB");
+}

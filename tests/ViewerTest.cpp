@@ -563,3 +563,21 @@ TEST_CASE("connections holding half a request cannot keep the page or a WebSocke
   }
   CHECK(server.stop() == 0);
 }
+
+TEST_CASE("the teacher's avatar is free as soon as the page that held it goes",
+          "[viewer][integration]") {
+  ServerProcess server({"--http", "0"});
+  const std::uint16_t port = server.httpPort();
+  const auto start = std::chrono::steady_clock::now();
+  for (int reload = 0; reload < 3; ++reload) {
+    // A page reloaded: its socket closed, a new one at once.
+    JsonSocket page(port);
+    page.send(hello("ROLE_TEACHER"));
+    const auto answer = page.receiveWith("welcome");
+    REQUIRE(answer.is_object());
+    CHECK(answer.contains("welcome"));
+    REQUIRE(page.receiveWith("percept").is_object());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(seconds < 2);
+}
