@@ -195,10 +195,19 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
       !constantTimeEqual(hello.options().token(), options_.teacher_token)) {
     ++live_.auth_refusals;
     c.refused = true;
+    const bool none = hello.options().token().empty();
     FW_LOG(kWarn, "sim") << "client " << c.id << " '" << hello.name()
-                         << "' asked for the teacher role without the token; refused";
+                         << "' asked for the teacher role "
+                         << (none ? "without a token" : "with a wrong token") << "; refused";
+    // Told apart, and where a token comes from: a user's first question.
     sendError(c, e.request_id(), wire::ERROR_UNAUTHORIZED,
-              "the teacher role needs the server's token (HelloOptions.token)", true);
+              none ? "the teacher role needs the server's token, and none was given: the "
+                     "file of simserver's --teacher-token-file holds it (teacher-bot and "
+                     "scripted-demo take --token-file FILE; the page, ?token=)"
+                   : "the token given is not the server's: the file of simserver's "
+                     "--teacher-token-file holds it (teacher-bot and scripted-demo take "
+                     "--token-file FILE; the page, ?token=)",
+              true);
     return;
   }
   if (hello.role() != wire::ROLE_OBSERVER) {

@@ -195,9 +195,10 @@ TEST_CASE("with a token file, only a client with the secret is the teacher", "[i
       return std::string(e.what());
     }
   };
-  CHECK_THAT(tryTeacher(""), Catch::Contains("the teacher role needs the server's token"));
-  CHECK_THAT(tryTeacher("s3cret-tokeN"),
-             Catch::Contains("the teacher role needs the server's token"));
+  CHECK_THAT(tryTeacher(""),
+             Catch::Contains("the teacher role needs the server's token, and none"));
+  CHECK_THAT(tryTeacher(""), Catch::Contains("--token-file"));
+  CHECK_THAT(tryTeacher("s3cret-tokeN"), Catch::Contains("the token given is not the server's"));
   Client agent;
   agent.connect("127.0.0.1", server.port());
   agent.hello(wire::ROLE_AGENT, "agent");
@@ -224,7 +225,7 @@ TEST_CASE("with a token file, only a client with the secret is the teacher", "[i
   CHECK(teacher.awaitReply(teacher.send(reward)).accepted());
   CHECK(server.stop() == 0);
   const std::string stats = server.readStdout();
-  CHECK_THAT(stats, Catch::Contains("\"auth_refusals\":2"));
+  CHECK_THAT(stats, Catch::Contains("\"auth_refusals\":3"));
   std::remove(token_file.c_str());
 }
 

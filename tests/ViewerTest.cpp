@@ -578,6 +578,45 @@ TEST_CASE("the teacher's avatar is free as soon as the page that held it goes",
     CHECK(answer.contains("welcome"));
     REQUIRE(page.receiveWith("percept").is_object());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   CHECK(seconds < 2);
+}
+
+TEST_CASE("a page whose teacher's place is taken watches, says so, and teaches once it is free",
+          "[viewer][browser][integration]") {
+  const std::string token = writeToken("page-secret");
+  ServerProcess server({"--http", "0", "--teacher-token-file", token});
+  const std::uint16_t port = server.httpPort();
+  // Started first: chromium would inherit the bot's socket and hold it open.
+  test::HeadlessBrowser browser;
+  // teacher-bot, say, holds the teacher's avatar.
+  auto bot = std::make_unique<Client>();
+  bot->connect("127.0.0.1", server.port());
+  wire::HelloOptions o;
+  o.set_token("page-secret");
+  bot->hello(wire::ROLE_TEACHER, "teacher-bot", o);
+  browser.open("http://127.0.0.1:" + std::to_string(port) + "/?token=page-secret", 1000, 600);
+  // It watches the world (once it retried forever and showed none), and says why.
+  CHECK(
+      browser.waitFor("window.viewerStats.percepts >= 5 && objects.has('ball') && "
+                      "document.getElementById('status').textContent"
+                      ".includes('another client is the teacher; watching')",
+                      30));
+  CHECK(browser.evaluate("document.getElementById('console-actions').hidden") == true);
+  // The place frees: the page takes it without a click.
+  bot.reset();
+  const std::string teaching =
+      "!document.getElementById('console-actions').hidden && "
+      "document.getElementById('status').textContent.startsWith('teacher of')";
+  CHECK(browser.waitFor(teaching, 15));
+  // Reloaded, it is the teacher again at once (the old page's socket closes as it goes;
+  // once a reload met ERROR_NO_SLOT for some 6 s).
+  const auto reloaded = std::chrono::steady_clock::now();
+  browser.navigate("http://127.0.0.1:" + std::to_string(port) + "/?token=page-secret");
+  CHECK(browser.waitFor(teaching + " && document.getElementById('console-log').textContent"
+                                   ".indexOf('ERROR_NO_SLOT') < 0",
+                        10));
+  CHECK(std::chrono::steady_clock::now() - reloaded < 3s);
+  std::remove(token.c_str());
 }

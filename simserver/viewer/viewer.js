@@ -265,22 +265,64 @@ function command(action, what) {
   send({command: action}, id);
 }
 
-function connect(token) {
+const socketUrl = () => `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
+const helloOf = (token) => ({hello: {protocolMajor: PROTOCOL_MAJOR, protocolMinor: PROTOCOL_MINOR,
+                                     role: token ? 'ROLE_TEACHER' : 'ROLE_OBSERVER',
+                                     name: token ? 'browser teacher' : 'browser',
+                                     options: {token: token || ''}}});
+let waitingToTeach = null;  // the token to try again while another holds the teacher's place
+
+// As an observer, or as the teacher with `token`; `watching`: an observer
+// that waits for the teacher's place to free (another teacher holds it).
+function connect(token, watching = false) {
   if (ws) { ws.onclose = null; ws.close(); }
   welcome = null;
-  ws = new WebSocket(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
+  const asTeacher = Boolean(token) && !watching;
+  ws = new WebSocket(socketUrl());
   ws.onopen = () => {
-    role = token ? 'ROLE_TEACHER' : 'ROLE_OBSERVER';
-    send({hello: {protocolMajor: PROTOCOL_MAJOR, protocolMinor: PROTOCOL_MINOR, role,
-                  name: token ? 'browser teacher' : 'browser', options: {token: token || ''}}});
+    role = asTeacher ? 'ROLE_TEACHER' : 'ROLE_OBSERVER';
+    ws.send(JSON.stringify(helloOf(asTeacher ? token : '')));
     $('status').textContent = 'connected, waiting for the Welcome';
   };
   ws.onmessage = (message) => handle(JSON.parse(message.data));
   ws.onclose = () => {
     $('status').textContent = 'disconnected; retrying';
-    setTimeout(() => connect(token), 1000);
+    setTimeout(() => connect(token, watching), 1000);
   };
 }
+
+// While another client is the teacher, the page watches, and asks again
+// every few seconds on a second socket; the first Welcome makes it the teacher.
+function askToTeach() {
+  if (!waitingToTeach) return;
+  const token = waitingToTeach;
+  const probe = new WebSocket(socketUrl());
+  probe.onopen = () => probe.send(JSON.stringify(helloOf(token)));
+  probe.onmessage = (message) => {
+    const envelope = JSON.parse(message.data);
+    if (envelope.welcome) {
+      waitingToTeach = null;
+      if (ws) { ws.onclose = null; ws.close(); }
+      ws = probe;
+      role = 'ROLE_TEACHER';
+      ws.onmessage = (m) => handle(JSON.parse(m.data));
+      ws.onclose = () => {
+        $('status').textContent = 'disconnected; retrying';
+        setTimeout(() => connect(token), 1000);
+      };
+      handle(envelope);
+    } else if (envelope.error) {
+      probe.onclose = null;
+      probe.close();
+      if (envelope.error.code === 'ERROR_NO_SLOT') setTimeout(askToTeach, 3000);
+      else handle(envelope);
+    }
+  };
+  probe.onclose = () => setTimeout(askToTeach, 3000);
+}
+
+// A reloaded page's new socket should not find the old one still holding the avatar.
+window.addEventListener('pagehide', () => { if (ws) { ws.onclose = null; ws.close(); } });
 
 function handle(envelope) {
   if (envelope.welcome) {
@@ -290,9 +332,12 @@ function handle(envelope) {
     buildRoom(world.roomSize || {});
     changed();
     $('status').textContent = `${role === 'ROLE_TEACHER' ? 'teacher' : 'observer'} of '${world.name}'` +
-                              (welcome.lockstep ? ' (lockstep)' : '');
+                              (welcome.lockstep ? ' (lockstep)' : '') +
+                              (waitingToTeach ? ': another client is the teacher; watching, and ' +
+                                                'asking again every 3 s' : '');
     $('console-actions').hidden = role !== 'ROLE_TEACHER';
-    $('console-login').hidden = role === 'ROLE_TEACHER' || Boolean(welcome.replay);
+    $('console-login').hidden = role === 'ROLE_TEACHER' || Boolean(welcome.replay) ||
+                                Boolean(waitingToTeach);
     $('replay-controls').hidden = !welcome.replay;
     if (welcome.replay) {
       $('replay-seek').min = welcome.replayStart || 0;
@@ -321,6 +366,12 @@ function handle(envelope) {
     log(`error ${envelope.error.code}: ${envelope.error.message}`);
     $('status').textContent = `error: ${envelope.error.message}`;
     if (envelope.error.code === 'ERROR_UNAUTHORIZED') { ws.onclose = null; }
+    if (envelope.error.code === 'ERROR_NO_SLOT' && role === 'ROLE_TEACHER') {
+      // Another client is the teacher (teacher-bot, another page): watch, and say so.
+      const token = waitingToTeach = $('token').value || params.get('token') || '';
+      connect(token, true);
+      setTimeout(askToTeach, 3000);
+    }
   }
 }
 
