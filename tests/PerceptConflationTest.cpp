@@ -74,9 +74,22 @@ wire::Command reward(const std::string& agent, double value) {
   return c;
 }
 
-void drain(Client& c) {
-  while (c.receive(0ms)) {
+// The teacher's i-th word and reward ("w<i>", i), then what it was sent is read.
+void sayAndReward(Client& teacher, int i) {
+  teacher.send(say("w" + std::to_string(i)));
+  teacher.send(reward("dog", i));
+  while (teacher.receive(0ms)) {
   }
+}
+
+// The words and rewards of sayAndReward 1 to n.
+std::pair<std::vector<std::string>, std::vector<double>> saidAndGiven(int n) {
+  std::pair<std::vector<std::string>, std::vector<double>> out;
+  for (int i = 1; i <= n; ++i) {
+    out.first.push_back("w" + std::to_string(i));
+    out.second.push_back(i);
+  }
+  return out;
 }
 
 }  // namespace
@@ -164,9 +177,7 @@ TEST_CASE("a client that stops reading gets every status, word and reward once, 
     wire::Command bark;
     bark.mutable_bark();
     barks.push_back(slow.send(bark));
-    teacher.send(say("w" + std::to_string(i)));
-    teacher.send(reward("dog", i));
-    drain(teacher);
+    sayAndReward(teacher, i);
     std::this_thread::sleep_for(50ms);
   }
   teacher.send(say("end"));
@@ -197,14 +208,11 @@ TEST_CASE("a client that stops reading gets every status, word and reward once, 
   REQUIRE(ended);
   CHECK(conflated > 0);  // percepts were dropped, and carried
   CHECK(gaps_accounted);
-  std::vector<std::string> said;
-  std::vector<double> given;
+  const auto [said, given] = saidAndGiven(kCount);
   std::vector<std::pair<std::uint64_t, wire::ActionState>> reported;
-  for (int i = 1; i <= kCount; ++i) {
-    said.push_back("w" + std::to_string(i));
-    given.push_back(i);
-    reported.emplace_back(barks[i - 1], wire::ACTION_STARTED);
-    reported.emplace_back(barks[i - 1], wire::ACTION_DONE);
+  for (std::uint64_t bark : barks) {
+    reported.emplace_back(bark, wire::ACTION_STARTED);
+    reported.emplace_back(bark, wire::ACTION_DONE);
   }
   // "woof" is the agent's own bark, heard too; only the teacher's words count.
   CHECK(words == said);
@@ -232,9 +240,7 @@ TEST_CASE("an agent paused with SIGSTOP hears every word and gets every reward o
     // Paused for the middle third: the world runs on.
     if (i == kCount / 3) ::kill(listener.pid(), SIGSTOP);
     if (i == 2 * kCount / 3) ::kill(listener.pid(), SIGCONT);
-    teacher.send(say("w" + std::to_string(i)));
-    teacher.send(reward("dog", i));
-    drain(teacher);
+    sayAndReward(teacher, i);
     std::this_thread::sleep_for(100ms);
   }
   teacher.send(say("end"));
@@ -255,12 +261,7 @@ TEST_CASE("an agent paused with SIGSTOP hears every word and gets every reward o
   std::fclose(out);
   REQUIRE(ended);
   CHECK(conflated > 0);
-  std::vector<std::string> said;
-  std::vector<double> given;
-  for (int i = 1; i <= kCount; ++i) {
-    said.push_back("w" + std::to_string(i));
-    given.push_back(i);
-  }
+  const auto [said, given] = saidAndGiven(kCount);
   CHECK(words == said);
   CHECK(rewards == given);
   for (int i = 0; i < 100 && listener.running(); ++i) std::this_thread::sleep_for(50ms);

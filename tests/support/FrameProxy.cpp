@@ -53,13 +53,15 @@ void FrameProxy::serve(std::uint16_t server_port) {
 }
 
 void FrameProxy::forward(tcp::socket& from, tcp::socket& to, bool down) {
+  // Plain system calls on the two descriptors: one thread reads a socket that
+  // the other writes, which Asio's socket objects do not promise to allow.
+  const int in = from.native_handle(), out = to.native_handle();
   FrameDecoder decoder;
   std::array<char, 64 * 1024> buffer{};
-  boost::system::error_code ec;
   while (!stopping_) {
-    const std::size_t n = from.read_some(asio::buffer(buffer), ec);
-    if (ec) break;
-    decoder.feed(std::string_view(buffer.data(), n));
+    const ssize_t n = ::recv(in, buffer.data(), buffer.size(), 0);
+    if (n <= 0) break;
+    decoder.feed(std::string_view(buffer.data(), static_cast<std::size_t>(n)));
     wire::Envelope envelope;
     FrameDecoder::Status status;
     while ((status = decoder.next(envelope)) == FrameDecoder::Status::kFrame) {
@@ -69,8 +71,11 @@ void FrameProxy::forward(tcp::socket& from, tcp::socket& to, bool down) {
         up_(envelope);
       }
       const std::string frame = encodeFrame(envelope);
-      asio::write(to, asio::buffer(frame), ec);
-      if (ec) return;
+      for (std::size_t sent = 0; sent < frame.size();) {
+        const ssize_t k = ::send(out, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
+        if (k <= 0) return;
+        sent += static_cast<std::size_t>(k);
+      }
       envelope.Clear();
     }
     if (status != FrameDecoder::Status::kNeedMore) return;
