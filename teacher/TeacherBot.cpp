@@ -369,6 +369,7 @@ std::optional<EpisodeRecord> TeacherBot::onPercept(const wire::Percept& p, Clien
           reward.mutable_reward()->set_value(rule.value);
           reward.set_more(true);
           client.send(reward);
+          ++rewards_given_;
         }
         episode_reward_ += rule.value;
         punishments_ += rule.value < 0;
@@ -419,16 +420,32 @@ std::string TeacherBot::progressLine() const {
   return s.str();
 }
 
+std::string TeacherBot::progressInWords() const {
+  const bool last = stage_index_ + 1 == curriculum_.stages.size();
+  const Criterion& c = last || !stage().until ? curriculum_.criterion : *stage().until;
+  const int window = std::min(c.of_last, stage_episodes_);
+  int recent = 0;
+  for (int i = 0; i < window; ++i) recent += episodes_[episodes_.size() - 1 - i].success;
+  std::ostringstream s;
+  s << "stage " << stage_index_ + 1 << " of " << curriculum_.stages.size() << " (" << stage().name
+    << "), episode " << episodes_.size() << ": " << recent << " of the last " << window << " met; "
+    << (last ? "criterion " : "next stage at ") << c.successes << " of " << c.of_last;
+  if (criterion_met_) s << ", met at episode " << episodes_to_criterion_;
+  return s.str();
+}
+
 wire::Mind TeacherBot::publicMind() const {
   wire::Mind mind;
-  mind.set_summary(progressLine());
+  mind.set_summary(progressInWords());
   int successes = 0;
   for (const auto& e : episodes_) successes += e.success;
   auto& counters = *mind.mutable_counters();
   counters["episode"] = static_cast<double>(episodes_.size());
   counters["stage"] = static_cast<double>(stage_index_ + 1);
+  counters["stages"] = static_cast<double>(curriculum_.stages.size());
   counters["stage_episodes"] = stage_episodes_;
   counters["successes"] = successes;
+  counters["rewards"] = rewards_given_;
   counters["criterion_met"] = criterion_met_ ? 1 : 0;
   return mind;
 }

@@ -56,9 +56,12 @@ class TeacherBot {
   nlohmann::json summary(double sim_seconds, double wall_seconds) const;
   // "stage 1, episode 4: 3 successes (last: success in 5.2 s)"
   std::string progressLine() const;
-  // The progress for those who watch (wire::Mind): the line above, and
-  // episode, stage, stage_episodes, successes and criterion_met as counters.
+  // The progress for those who watch (wire::Mind): progressInWords, and
+  // episode, stage, stages, stage_episodes, successes, rewards (given, all
+  // episodes) and criterion_met as counters: a page that joins late shows these.
   wire::Mind publicMind() const;
+  // "stage 2 of 2 (fetch), episode 14: 6 of the last 10 met; criterion 9 of 10"
+  std::string progressInWords() const;
 
  private:
   enum class State { kReset, kSetup, kScript, kWatching, kPause };
@@ -98,6 +101,7 @@ class TeacherBot {
   std::vector<std::size_t> cue_round_;  // balanced cues not yet said this round
   std::size_t cue_round_stage_ = 0;
   double thrown_at_ = 0, pause_until_ = 0, episode_reward_ = 0;
+  int rewards_given_ = 0;  // rewards and punishments sent, all episodes
   int agent_commands_ = 0, punishments_ = 0;
   bool finished_ = false, criterion_met_ = false, names_checked_ = false;
   int episodes_to_criterion_ = -1;

@@ -620,3 +620,32 @@ TEST_CASE("a page whose teacher's place is taken watches, says so, and teaches o
   CHECK(std::chrono::steady_clock::now() - reloaded < 3s);
   std::remove(token.c_str());
 }
+
+TEST_CASE("a page that joins late shows the teacher's counts, not what it saw",
+          "[viewer][browser][integration]") {
+  ServerProcess server({"--http", "0"});
+  test::HeadlessBrowser browser;  // first: chromium would inherit the teacher's socket
+  Client teacher;
+  teacher.connect("127.0.0.1", server.port());
+  teacher.hello(wire::ROLE_TEACHER, "teacher-bot");
+  // What teacher-bot publishes after its fifth episode.
+  wire::Envelope e;
+  e.set_protocol_major(1);
+  wire::Mind& mind = *e.mutable_mind();
+  mind.set_summary("stage 2 of 2 (fetch), episode 5: 4 of the last 5 met; criterion 9 of 10");
+  (*mind.mutable_counters())["episode"] = 5;
+  (*mind.mutable_counters())["rewards"] = 7;
+  teacher.sendEnvelope(e);
+  std::this_thread::sleep_for(300ms);
+  browser.open("http://127.0.0.1:" + std::to_string(server.httpPort()) + "/", 1000, 600);
+  REQUIRE(browser.waitFor("window.viewerStats.percepts >= 3", 30));
+  CHECK(browser.waitFor("document.getElementById('episode').textContent === '5'", 5));
+  CHECK(browser.evaluate("document.getElementById('teacher-counters').textContent") ==
+        "stage 2 of 2 (fetch), episode 5: 4 of the last 5 met; criterion 9 of 10");
+  // A reward given since is counted on top of the teacher's.
+  wire::Command reward;
+  reward.mutable_reward()->set_agent("dog");
+  reward.mutable_reward()->set_value(1);
+  REQUIRE(teacher.awaitReply(teacher.send(reward)).accepted());
+  CHECK(browser.waitFor("document.getElementById('rewards').textContent === '8'", 5));
+}

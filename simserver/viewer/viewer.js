@@ -195,12 +195,12 @@ function flash(value) {
 function onEvent(e) {
   if (e.kind === 'REWARDED') {
     rewardCount += 1;
-    $('rewards').textContent = rewardCount;
+    showCounts();
     $('last-reward').textContent = `${(e.value || 0).toFixed(2)} by ${e.actor || '?'} at ${(e.time || 0).toFixed(1)} s`;
     flash(e.value || 0);
   } else if (e.kind === 'EPISODE_RESET') {
     episodes += 1;
-    $('episode').textContent = episodes;
+    showCounts();
     clearTrails();
   } else if (e.kind === 'THROWN') {
     const entry = objects.get(e.object);
@@ -220,12 +220,22 @@ function setList(id, items, running) {
 }
 
 const minds = new Map();  // avatar -> the last Mind it published
+// The teacher's own counts, when it publishes them (teacher-bot does): what
+// the page saw since it joined would be wrong for a late joiner, and after a seek.
+// It publishes after each episode: rewards seen since then are added.
+let teacherCounts = null, rewardsAtCounts = 0;
+function showCounts() {
+  const c = teacherCounts;
+  $('episode').textContent = c && c.episode !== undefined ? c.episode : episodes;
+  $('rewards').textContent =
+      c && c.rewards !== undefined ? c.rewards + rewardCount - rewardsAtCounts : rewardCount;
+}
+
 function showMinds() {
-  const counters = [];
+  let progress = '';
   for (const [avatar, mind] of minds) {
     if (mind.role === 'ROLE_TEACHER') {
-      for (const [key, value] of Object.entries(mind.counters || {})) counters.push(`${key} ${value}`);
-      if (mind.summary) counters.push(mind.summary);
+      progress = mind.summary || '';
       continue;
     }
     $('mind-agent').textContent = `${avatar}: ${mind.summary || ''}`;
@@ -236,7 +246,8 @@ function showMinds() {
     setList('beliefs', mind.beliefs);
     setList('attending', mind.attending);
   }
-  $('teacher-counters').textContent = counters.join(' · ');
+  $('teacher-counters').textContent = progress;
+  showCounts();
 }
 $('show-proof').addEventListener('click', () => {
   $('proof').hidden = !$('proof').hidden;
@@ -354,7 +365,13 @@ function handle(envelope) {
     updateObjects(p.objects);
     updateAvatars(p.avatars);
     for (const e of p.events || []) onEvent(e);
-    for (const m of p.minds || []) minds.set(m.avatar, m);
+    for (const m of p.minds || []) {
+      minds.set(m.avatar, m);
+      if (m.role === 'ROLE_TEACHER') {
+        teacherCounts = m.summary === 'disconnected' ? null : (m.counters || null);
+        rewardsAtCounts = rewardCount;
+      }
+    }
     if ((p.minds || []).length) showMinds();
     // In lockstep the world waits for the teacher's turn: the console answers each frame.
     if (welcome && welcome.lockstep && role === 'ROLE_TEACHER') send({command: {wait: {}}}, 0);
