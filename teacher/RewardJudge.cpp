@@ -36,6 +36,14 @@ Footprint objectFootprint(const wire::SeenObject& o) {
   return Footprint::circle(floor(o.position()), std::min(size.x(), size.y()) / 2);
 }
 
+// Whether `name` was placed, or everything reset, in this frame.
+bool placedNow(const wire::Percept& p, const std::string& name) {
+  return std::any_of(p.events().begin(), p.events().end(), [&](const wire::WorldEvent& e) {
+    return e.kind() == wire::WorldEvent::EPISODE_RESET ||
+           (e.kind() == wire::WorldEvent::PLACED && e.object() == name);
+  });
+}
+
 // Where a drop put the object: its footprint there.
 Footprint droppedFootprint(const wire::WorldEvent& e, const wire::Percept& p) {
   for (const auto& o : p.objects()) {
@@ -231,6 +239,8 @@ bool RewardJudge::holds(const Condition& c, const wire::Percept& p, Progress& g)
       for (const auto& [n, at] : resolve(c.targets[0], p, trial)) {
         auto was = last_seen_.find(n);
         if (found || was == last_seen_.end() || !(p.time() > last_time_)) continue;
+        // Put somewhere by the teacher (or a reset) is no motion of its own.
+        if (placedNow(p, n)) continue;
         const double speed = (at.centre - was->second).norm() / (p.time() - last_time_);
         if (speed > curriculum_.moving_speed) {
           bind(c.targets[0], n);

@@ -202,6 +202,18 @@ TEST_CASE("'for S': a state held throughout an interval, 'moving T' from frame t
   CHECK(t - 0.1 - still_from == Approx(3).margin(0.11));
 }
 
+TEST_CASE("'moving T': put somewhere by the teacher is no motion of its own") {
+  // An episode's set-up that placed the agent was punished as its moving after "stay".
+  const Curriculum c = curriculum(R"J([{"when": ["moving agent"]}])J");
+  RewardJudge judge(c, "dog", "teacher");
+  judge.start(c.stages[0].rewards, 0, "", "");
+  CHECK(judge.judge(Scene(0.1, {0, 0, 0}).p).empty());
+  CHECK(judge.judge(Scene(0.2, {2, 0, 0}).event(wire::WorldEvent::PLACED, "teacher", "dog", "").p)
+            .empty());
+  CHECK(judge.judge(Scene(0.3, {2, 0, 0}).p).empty());
+  CHECK(judge.judge(Scene(0.4, {2.5, 0, 0}).p) == std::vector<std::size_t>{0});
+}
+
 TEST_CASE("'and': states that hold together, in one frame, in any order") {
   const Curriculum c = curriculum(
       R"J([{"when": ["near red_ball corner and near blue_ball corner", "done goto teacher"]}])J");

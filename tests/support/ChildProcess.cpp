@@ -28,6 +28,9 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, bool pipe_stdout, bool
     } else if (log >= 0) {
       dup2(log, STDOUT_FILENO);
     }
+    // Nothing else of the test's: a socket it holds (Asio's are not
+    // close-on-exec) would stay open in the child after the test closed it.
+    close_range(3, ~0U, 0);
     std::vector<char*> args;
     for (auto& a : argv) args.push_back(a.data());
     args.push_back(nullptr);
