@@ -649,3 +649,36 @@ TEST_CASE("a page that joins late shows the teacher's counts, not what it saw",
   REQUIRE(teacher.awaitReply(teacher.send(reward)).accepted());
   CHECK(browser.waitFor("document.getElementById('rewards').textContent === '8'", 5));
 }
+
+TEST_CASE("the page names what it draws, the agent in a colour of its own, the held thing lit",
+          "[viewer][browser][integration]") {
+  ServerProcess server({"--http", "0"});
+  test::HeadlessBrowser browser;
+  browser.open("http://127.0.0.1:" + std::to_string(server.httpPort()) + "/", 1000, 600);
+  REQUIRE(
+      browser.waitFor("window.viewerStats.percepts >= 3 && objects.has('ball') && "
+                      "avatars.has('dog')",
+                      30));
+  // Every object and avatar has its name above it.
+  CHECK(browser.evaluate(
+            "[...objects.keys()].every(n => objects.get(n).label.userData.label === n)") == true);
+  CHECK(browser.evaluate(
+            "avatars.get('dog').children.some(c => c.userData.label === 'dog (agent)')") == true);
+  // The agent's body is far in colour from every object's.
+  CHECK(browser.evaluate(
+            "(() => { const a = avatars.get('dog').children[0].material.color;"
+            " return [...objects.values()].every(o => {"
+            "   const c = o.mesh.material.color;"
+            "   return Math.hypot(a.r - c.r, a.g - c.g, a.b - c.b) > 0.35; }); })()") == true);
+  // What is held glows, and stops when put down.
+  CHECK(browser.evaluate("(() => { const b = objects.get('ball');"
+                         " updateObjects([{id: 'ball', held: true, position: b.position}]);"
+                         " const lit = b.mesh.material.emissive.getHex() !== 0;"
+                         " updateObjects([{id: 'ball', held: false, position: b.position}]);"
+                         " return lit && b.mesh.material.emissive.getHex() === 0; })()") == true);
+  // Following, the camera is behind the agent, looking along its heading.
+  CHECK(browser.evaluate("(() => { follow.checked = true; const dog = avatars.get('dog');"
+                         " dog.rotation.z = 1.2; updateFollow();"
+                         " const d = controls.target.clone().sub(camera.position);"
+                         " return Math.abs(Math.atan2(d.y, d.x) - 1.2) < 0.01; })()") == true);
+}

@@ -89,7 +89,31 @@ function shapeMesh(shape, size, colour) {
 
 const objects = new Map();  // name -> {mesh, trail, points}
 const avatars = new Map();  // name -> group
-const ROLE_COLOURS = {ROLE_AGENT: 0xc8823c, ROLE_TEACHER: 0x4a78d0, ROLE_OBSERVER: 0x888888};
+// The agent in a colour no object of the shipped worlds has (the crate is
+// orange, the ball red, the block green), the teacher in blue.
+const ROLE_COLOURS = {ROLE_AGENT: 0xd23cd2, ROLE_TEACHER: 0x4a78d0, ROLE_OBSERVER: 0x888888};
+const showLabels = params.get('labels') !== '0';
+
+// A name that always faces the camera, above what it names.
+function labelSprite(text, height) {
+  const canvas = document.createElement('canvas');
+  const context = canvas.getContext('2d');
+  context.font = '28px sans-serif';
+  canvas.width = Math.ceil(context.measureText(text).width) + 12;
+  canvas.height = 36;
+  context.font = '28px sans-serif';
+  context.fillStyle = 'rgba(0, 0, 0, 0.55)';
+  context.fillRect(0, 0, canvas.width, canvas.height);
+  context.fillStyle = '#ffffff';
+  context.fillText(text, 6, 28);
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial(
+      {map: new THREE.CanvasTexture(canvas), depthTest: false}));
+  sprite.scale.set(0.3 * canvas.width / canvas.height, 0.3, 1);
+  sprite.position.set(0, 0, height + 0.25);
+  sprite.userData.label = text;
+  sprite.visible = showLabels;
+  return sprite;
+}
 
 function trailFor(entry) {
   if (!entry.trail) {
@@ -108,6 +132,8 @@ function updateObjects(seen) {
     let entry = objects.get(o.id);
     if (!entry) {
       entry = {mesh: shapeMesh(o.shape, o.size, o.colour)};
+      entry.label = labelSprite(o.id, vec(o.size).z / 2);
+      entry.mesh.add(entry.label);
       scene.add(entry.mesh);
       objects.set(o.id, entry);
       refreshObjectChoices();
@@ -115,6 +141,8 @@ function updateObjects(seen) {
     const p = vec(o.position);
     entry.mesh.position.copy(p);
     entry.mesh.rotation.z = o.yaw || 0;
+    // What is held glows: who carries what is seen at a glance.
+    entry.mesh.material.emissive.setHex(o.held ? 0x666633 : 0x000000);
     entry.position = p;
     // The flight of a thrown object: a trail while it moves fast and free.
     const speed = vec(o.velocity).length();
@@ -156,6 +184,8 @@ function updateAvatars(seen) {
       nose.rotation.z = -Math.PI / 2;
       nose.position.set((s.x || 0.6) / 2 + 0.1, 0, (s.z || 0.5) * 0.25);
       group.add(nose);
+      const role = (a.role || '').replace('ROLE_', '').toLowerCase();
+      group.add(labelSprite(`${name} (${role})`, (s.z || 0.5) / 2));
       group.userData = {role: a.role};
       scene.add(group);
       avatars.set(name, group);
@@ -168,19 +198,20 @@ function updateAvatars(seen) {
 // --- Follow camera -----------------------------------------------------------
 const follow = document.getElementById('follow');
 follow.checked = params.get('follow') === '1';
-let followed = null;  // the agent's last position
+follow.addEventListener('change', () => changed());
 function updateFollow() {
   let agent = null;
   for (const group of avatars.values()) if (group.userData.role === 'ROLE_AGENT') { agent = group; break; }
   if (!agent) return;
   const p = agent.position.clone();
-  if (follow.checked && followed) {
-    const delta = p.clone().sub(followed);
-    camera.position.add(delta);
-    controls.target.add(delta);
+  if (follow.checked) {
+    // Behind the agent and above it, turning as it turns, looking where it looks.
+    const yaw = agent.rotation.z;
+    const behind = new THREE.Vector3(-Math.cos(yaw) * 3, -Math.sin(yaw) * 3, 1.8);
+    camera.position.copy(p.clone().add(behind));
+    controls.target.copy(p.clone().add(new THREE.Vector3(Math.cos(yaw), Math.sin(yaw), 0)));
     controls.update();
   }
-  followed = p;
 }
 
 // --- Counters, flash, minds --------------------------------------------------
