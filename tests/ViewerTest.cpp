@@ -682,3 +682,30 @@ TEST_CASE("the page names what it draws, the agent in a colour of its own, the h
                          " const d = controls.target.clone().sub(camera.position);"
                          " return Math.abs(Math.atan2(d.y, d.x) - 1.2) < 0.01; })()") == true);
 }
+
+TEST_CASE("the proof tree folds by its premises and keeps its indentation",
+          "[viewer][browser][integration]") {
+  ServerProcess server({"--http", "0"});
+  test::HeadlessBrowser browser;  // first: chromium would inherit the agent's socket
+  Client agent;
+  agent.connect("127.0.0.1", server.port());
+  agent.hello(wire::ROLE_AGENT, "agent");
+  wire::Envelope e;
+  e.set_protocol_major(1);
+  e.mutable_mind()->set_summary("following a plan to Reward");
+  e.mutable_mind()->set_proof(
+      "Reward <0.55, 0.012> [1] by ModusPonensRule from\n"
+      "  PredImp(holding ball-1, Reward) <0.89, 0.012> (axiom)\n"
+      "  holding ball-1 <0.50, 0.02> [2] by ModusPonensRule from\n"
+      "    PredImp(try lift ball-1, holding ball-1) <0.61, 0.025> (axiom)\n"
+      "    try lift ball-1 <1.00, 1> (axiom)\n");
+  agent.sendEnvelope(e);
+  browser.open("http://127.0.0.1:" + std::to_string(server.httpPort()) + "/", 1000, 600);
+  REQUIRE(browser.waitFor("document.querySelectorAll('#proof details').length === 2", 30));
+  // Two lines with premises fold; the three axioms are leaves, indented as sent.
+  CHECK(browser.evaluate("document.querySelectorAll('#proof div').length") == 3);
+  CHECK(browser.evaluate("document.querySelector('#proof details details summary').textContent") ==
+        "  holding ball-1 <0.50, 0.02> [2] by ModusPonensRule from");
+  CHECK(browser.evaluate("(() => { const top = document.querySelector('#proof details');"
+                         " top.querySelector('summary').click(); return top.open; })()") == false);
+}

@@ -273,13 +273,47 @@ function showMinds() {
     $('mind-agent').className = '';
     setList('plan', mind.plan, mind.runningStep === undefined ? 0 : mind.runningStep);
     $('rests-on').textContent = mind.restsOn || '';
-    $('proof').textContent = mind.proof || '(no proof)';
+    showProof(mind.proof);
     setList('beliefs', mind.beliefs);
     setList('attending', mind.attending);
   }
   $('teacher-counters').textContent = progress;
   showCounts();
 }
+// The trajectory as a tree that folds: each line that has premises (the
+// lines indented under it) opens and closes them; the indentation is kept.
+function showProof(text) {
+  const box = $('proof');
+  if (box.dataset.text === (text || '')) return;  // unchanged: keep what the reader folded
+  box.dataset.text = text || '';
+  box.textContent = '';
+  if (!text) {
+    box.textContent = '(no proof)';
+    return;
+  }
+  const lines = text.split('\n').filter((l) => l.trim() !== '');
+  const depth = (l) => l.length - l.trimStart().length;
+  const stack = [{el: box, depth: -1}];
+  lines.forEach((line, i) => {
+    while (stack.length > 1 && stack[stack.length - 1].depth >= depth(line)) stack.pop();
+    const parent = stack[stack.length - 1].el;
+    const hasPremises = i + 1 < lines.length && depth(lines[i + 1]) > depth(line);
+    if (hasPremises) {
+      const node = document.createElement('details');
+      node.open = true;
+      const head = document.createElement('summary');
+      head.textContent = line;
+      node.appendChild(head);
+      parent.appendChild(node);
+      stack.push({el: node, depth: depth(line)});
+    } else {
+      const leaf = document.createElement('div');
+      leaf.textContent = line;
+      parent.appendChild(leaf);
+    }
+  });
+}
+
 $('show-proof').addEventListener('click', () => {
   $('proof').hidden = !$('proof').hidden;
   $('show-proof').textContent = $('proof').hidden ? 'show the proof tree' : 'hide the proof tree';
