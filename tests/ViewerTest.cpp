@@ -109,6 +109,14 @@ nlohmann::json hello(const std::string& role, const std::string& token = "") {
        {{"protocolMajor", 1}, {"role", role}, {"name", "ws"}, {"options", {{"token", token}}}}}};
 }
 
+// A Mind sent as an agent or the teacher publishes one.
+void publish(Client& client, const wire::Mind& mind) {
+  wire::Envelope e;
+  e.set_protocol_major(1);
+  *e.mutable_mind() = mind;
+  client.sendEnvelope(e);
+}
+
 std::string writeToken(const std::string& secret) {
   const std::string path = "/tmp/fetchworld-viewer-token-" + std::to_string(getpid());
   std::ofstream(path) << secret << "\n";
@@ -588,7 +596,6 @@ TEST_CASE("a page whose teacher's place is taken watches, says so, and teaches o
   const std::string token = writeToken("page-secret");
   ServerProcess server({"--http", "0", "--teacher-token-file", token});
   const std::uint16_t port = server.httpPort();
-  // Started first: chromium would inherit the bot's socket and hold it open.
   test::HeadlessBrowser browser;
   // teacher-bot, say, holds the teacher's avatar.
   auto bot = std::make_unique<Client>();
@@ -624,18 +631,16 @@ TEST_CASE("a page whose teacher's place is taken watches, says so, and teaches o
 TEST_CASE("a page that joins late shows the teacher's counts, not what it saw",
           "[viewer][browser][integration]") {
   ServerProcess server({"--http", "0"});
-  test::HeadlessBrowser browser;  // first: chromium would inherit the teacher's socket
+  test::HeadlessBrowser browser;
   Client teacher;
   teacher.connect("127.0.0.1", server.port());
   teacher.hello(wire::ROLE_TEACHER, "teacher-bot");
   // What teacher-bot publishes after its fifth episode.
-  wire::Envelope e;
-  e.set_protocol_major(1);
-  wire::Mind& mind = *e.mutable_mind();
+  wire::Mind mind;
   mind.set_summary("stage 2 of 2 (fetch), episode 5: 4 of the last 5 met; criterion 9 of 10");
   (*mind.mutable_counters())["episode"] = 5;
   (*mind.mutable_counters())["rewards"] = 7;
-  teacher.sendEnvelope(e);
+  publish(teacher, mind);
   std::this_thread::sleep_for(300ms);
   browser.open("http://127.0.0.1:" + std::to_string(server.httpPort()) + "/", 1000, 600);
   REQUIRE(browser.waitFor("window.viewerStats.percepts >= 3", 30));
@@ -686,20 +691,19 @@ TEST_CASE("the page names what it draws, the agent in a colour of its own, the h
 TEST_CASE("the proof tree folds by its premises and keeps its indentation",
           "[viewer][browser][integration]") {
   ServerProcess server({"--http", "0"});
-  test::HeadlessBrowser browser;  // first: chromium would inherit the agent's socket
+  test::HeadlessBrowser browser;
   Client agent;
   agent.connect("127.0.0.1", server.port());
   agent.hello(wire::ROLE_AGENT, "agent");
-  wire::Envelope e;
-  e.set_protocol_major(1);
-  e.mutable_mind()->set_summary("following a plan to Reward");
-  e.mutable_mind()->set_proof(
+  wire::Mind mind;
+  mind.set_summary("following a plan to Reward");
+  mind.set_proof(
       "Reward <0.55, 0.012> [1] by ModusPonensRule from\n"
       "  PredImp(holding ball-1, Reward) <0.89, 0.012> (axiom)\n"
       "  holding ball-1 <0.50, 0.02> [2] by ModusPonensRule from\n"
       "    PredImp(try lift ball-1, holding ball-1) <0.61, 0.025> (axiom)\n"
       "    try lift ball-1 <1.00, 1> (axiom)\n");
-  agent.sendEnvelope(e);
+  publish(agent, mind);
   browser.open("http://127.0.0.1:" + std::to_string(server.httpPort()) + "/", 1000, 600);
   REQUIRE(browser.waitFor("document.querySelectorAll('#proof details').length === 2", 30));
   // Two lines with premises fold; the three axioms are leaves, indented as sent.
