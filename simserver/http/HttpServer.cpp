@@ -81,7 +81,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   // Beast's header_limit does not count empty header lines ("X:"), and 4 MB
   // of them in one write were answered 200 while the server held 78 MB.
   void readSome() {
-    if (parsed_ > kMaxRequestBytes) {
+    // (A full buffer the parser cannot take from is over the limit too.)
+    if (parsed_ > kMaxRequestBytes || buffer_.size() >= kMaxRequestBytes) {
       onRequest(http::error::header_limit);
       return;
     }
