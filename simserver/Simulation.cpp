@@ -8,7 +8,6 @@
 #include "common/Commands.h"
 #include "common/Framing.h"
 #include "common/Log.h"
-#include "common/TokenFile.h"
 #include "common/Version.h"
 #include "common/WireGeometry.h"
 #include "simserver/CommandRouting.h"
@@ -191,23 +190,12 @@ void Simulation::handleHello(Client& c, const wire::Envelope& e) {
               "Hello needs a role: agent, teacher or observer", true);
     return;
   }
-  if (hello.role() == wire::ROLE_TEACHER && !options_.teacher_token.empty() &&
-      !constantTimeEqual(hello.options().token(), options_.teacher_token)) {
+  if (const auto refusal = checkTeacherToken(hello, options_.teacher_token)) {
     ++live_.auth_refusals;
     c.refused = true;
-    const bool none = hello.options().token().empty();
     FW_LOG(kWarn, "sim") << "client " << c.id << " '" << hello.name()
-                         << "' asked for the teacher role "
-                         << (none ? "without a token" : "with a wrong token") << "; refused";
-    // Told apart, and where a token comes from: a user's first question.
-    sendError(c, e.request_id(), wire::ERROR_UNAUTHORIZED,
-              none ? "the teacher role needs the server's token, and none was given: the "
-                     "file of simserver's --teacher-token-file holds it (teacher-bot and "
-                     "scripted-demo take --token-file FILE; the page, ?token=)"
-                   : "the token given is not the server's: the file of simserver's "
-                     "--teacher-token-file holds it (teacher-bot and scripted-demo take "
-                     "--token-file FILE; the page, ?token=)",
-              true);
+                         << "' asked for the teacher role: " << refusal->message;
+    sendError(c, e.request_id(), refusal->code, refusal->message, refusal->fatal);
     return;
   }
   if (hello.role() != wire::ROLE_OBSERVER) {

@@ -2,6 +2,7 @@
 
 #include "common/Commands.h"
 #include "common/Framing.h"
+#include "common/TokenFile.h"
 #include "common/Version.h"
 
 namespace fetchworld::sim {
@@ -21,6 +22,22 @@ std::optional<Refusal> checkHello(const wire::Hello& hello, bool welcomed) {
                    "name longer than " + std::to_string(kMaxClientName) + " bytes", true};
   }
   return std::nullopt;
+}
+
+std::optional<Refusal> checkTeacherToken(const wire::Hello& hello, const std::string& token) {
+  if (hello.role() != wire::ROLE_TEACHER || token.empty() ||
+      constantTimeEqual(hello.options().token(), token)) {
+    return std::nullopt;
+  }
+  // Where a token comes from: a user's first question.
+  const std::string where =
+      ": the file of simserver's --teacher-token-file holds it (teacher-bot and scripted-demo "
+      "take --token-file FILE; the page, ?token=)";
+  return Refusal{wire::ERROR_UNAUTHORIZED,
+                 hello.options().token().empty()
+                     ? "the teacher role needs the server's token, and none was given" + where
+                     : "the token given is not the server's" + where,
+                 true};
 }
 
 void sendError(const Outbox& outbox, std::uint64_t client, std::uint64_t request_id,

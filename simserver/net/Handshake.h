@@ -22,6 +22,9 @@ struct Refusal {
 // A second Hello, another protocol major version, an over-long name; the
 // checks of roles and slots are the caller's.
 std::optional<Refusal> checkHello(const wire::Hello& hello, bool welcomed);
+// A Hello for the teacher role without the server's token (none required
+// when `token` is empty): a missing one and a wrong one told apart.
+std::optional<Refusal> checkTeacherToken(const wire::Hello& hello, const std::string& token);
 
 // An Error to `client` (fatal: the connection is closed after it).
 void sendError(const Outbox& outbox, std::uint64_t client, std::uint64_t request_id,
