@@ -18,7 +18,9 @@ fetchworld_agent_layer(pln
           pln/KindAbstraction.cpp pln/Analogy.cpp pln/ImplicationIndex.cpp
           pln/rules/RuleSet.cpp pln/rules/StoredFact.cpp pln/rules/CrispUnification.cpp
           pln/rules/Conjunction.cpp pln/rules/ModusPonens.cpp pln/rules/Exception.cpp
-          pln/rules/Deduction.cpp
+          pln/rules/Deduction.cpp pln/rules/Inversion.cpp pln/rules/Similarity.cpp
+          pln/rules/Disjunction.cpp pln/rules/Negation.cpp pln/rules/ExtensionalDeduction.cpp
+          pln/rules/MemberDeduction.cpp pln/rules/EvaluationImplication.cpp
   DEPENDS fetchworld_agent_atoms)
 fetchworld_agent_layer(events
   SOURCES events/EventStore.cpp

@@ -10,6 +10,7 @@
 #include "agent/pln/KindAbstraction.h"
 #include "agent/pln/Schematizer.h"
 #include "agent/pln/TrajectoryPrinter.h"
+#include "agent/pln/rules/Rules.h"
 #include "common/CommandLine.h"
 #include "common/ConfigReader.h"
 #include "common/DataPaths.h"
@@ -52,14 +53,32 @@ int prove(AtomSpace& space, Handle target, const pln::ChainerOptions& o, const s
   const pln::ProofTree proof = chainer.prove(target);
   const auto& st = chainer.stats();
   std::cout << "target: " << pln::shorthand(space, target) << "\n";
+  std::cout << "rules: "
+            << pln::rules::ruleIds(o.rule_set ? *o.rule_set : pln::rules::planningRules()) << "\n";
   std::cout << "chainer: " << st.steps << " steps, " << st.goals << " goals, " << st.seconds * 1e3
             << " ms" << (st.budget_exhausted ? ", budget exhausted" : "") << "\n";
   if (!proof.found) {
     std::cout << "no proof found\n";
     return kExitFailure;
   }
-  std::cout << "\nplan:\n" << pln::schematize(space, proof).toString() << "\ntrajectory:\n";
+  const pln::ProofNode& root = proof.rootNode();
+  std::cout << "result: " << pln::shorthand(space, root.atom) << " " << root.tv.toString() << "\n";
+  if (root.acts) std::cout << "\nplan:\n" << pln::schematize(space, proof).toString();
+  std::cout << "\ntrajectory:\n";
   pln::writeTrajectory(space, proof, std::cout);
+  // (--proofs all) The others: what the result is not already written as.
+  std::vector<std::size_t> others;
+  for (std::size_t i : proof.alternatives) {
+    const pln::ProofNode& n = proof.nodes[i];
+    if (n.rule != root.rule || n.premises != root.premises) others.push_back(i);
+  }
+  if (o.all_proofs) std::cout << "\nother proofs of the target: " << others.size() << "\n";
+  for (std::size_t i = 0; i < others.size(); ++i) {
+    pln::ProofTree one = proof;
+    one.root = others[i];
+    std::cout << "\nproof " << i + 2 << ":\n";
+    pln::writeTrajectory(space, one, std::cout);
+  }
   if (!dot.empty()) {
     std::ofstream out(dot);
     pln::writeTrajectoryDot(space, proof, out);
@@ -89,7 +108,16 @@ int main(int argc, char** argv) {
       "instance implications, for these objects, and leave out actions on known objects not at "
       "hand, as agentd does")(
       "prototypes", po::value<std::string>()->default_value(dataFile("agent/prototypes.json")),
-      "the kinds and their properties, with --at-hand");
+      "the kinds and their properties, with --at-hand")(
+      "rules", po::value<std::string>(),
+      "the rules to use, comma-separated: all, planning, or rule ids (axiom, deduction, "
+      "inversion, ...; an unknown one lists them). Default: planning (agentd's) for a plan, "
+      "all for any other target")(
+      "proofs", po::value<std::string>()->default_value("best"),
+      "best: the best proof of the target (revised with its stored value); all: also every proof "
+      "of the target found, best first")(
+      "max-depth", po::value<std::size_t>()->default_value(defaults.max_depth),
+      "goals more than this many sub-goals below the target are not expanded (0: no limit)");
   po::variables_map vm;
   if (auto exit = parseCommandLine(argc, argv, "pln-query",
                                    "Backward chaining with PLN over Atomese knowledge files.",
@@ -111,14 +139,36 @@ int main(int argc, char** argv) {
       std::cerr << "pln-query: --target must be exactly one atom\n";
       return kExitUsage;
     }
-    pln::ChainerOptions o;
+    const Handle t = targets[0];
+    const bool plan =
+        vm.count("at-hand") || (isImplication(space.type(t)) &&
+                                space.type(space.outgoing(t, 0)) == AtomType::kVariableNode);
+    // A plan is searched for as agentd does; any other target is a PLN query.
+    pln::ChainerOptions o = plan ? pln::ChainerOptions{} : pln::ChainerOptions::query();
+    std::vector<pln::rules::RuleStep> chosen;
+    if (vm.count("rules")) {
+      try {
+        chosen = pln::rules::selectRules(vm["rules"].as<std::string>());
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "pln-query: --rules: " << e.what() << "\n";
+        return kExitUsage;
+      }
+      o.rule_set = &chosen;
+    }
+    const std::string proofs = vm["proofs"].as<std::string>();
+    if (proofs != "best" && proofs != "all") {
+      std::cerr << "pln-query: --proofs must be best or all, not '" << proofs << "'\n";
+      return kExitUsage;
+    }
+    o.all_proofs = proofs == "all";
+    o.max_depth = vm["max-depth"].as<std::size_t>();
     o.max_steps = vm["max-steps"].as<std::size_t>();
     o.max_seconds = vm["max-seconds"].as<double>();
     if (vm.count("at-hand") && !applyKinds(space, vm["at-hand"].as<std::vector<std::string>>(),
-                                           vm["prototypes"].as<std::string>(), targets[0], o)) {
+                                           vm["prototypes"].as<std::string>(), t, o)) {
       return kExitUsage;
     }
-    return prove(space, targets[0], o, vm.count("dot") ? vm["dot"].as<std::string>() : "");
+    return prove(space, t, o, vm.count("dot") ? vm["dot"].as<std::string>() : "");
   } catch (const AtomeseError& e) {
     FW_LOG(kError, "pln-query") << e.what();
     return kExitUsage;

@@ -5,6 +5,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/TestPaths.h CONTENT
 #define FETCHWORLD_AGENTD_EXE \"$<TARGET_FILE:agentd>\"
 #define FETCHWORLD_BASELINE_EXE \"$<TARGET_FILE:baseline-agent>\"
 #define FETCHWORLD_TEACHER_EXE \"$<TARGET_FILE:teacher-bot>\"
+#define FETCHWORLD_PLN_QUERY_EXE \"$<TARGET_FILE:pln-query>\"
 #define FETCHWORLD_BUILD_DIR \"${PROJECT_BINARY_DIR}\"
 #define FETCHWORLD_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\"
 #define FETCHWORLD_WORLDS_DIR \"${PROJECT_SOURCE_DIR}/simserver/worlds\"
@@ -22,7 +23,7 @@ add_library(fetchworld_testsupport STATIC support/ServerProcess.cpp support/Chil
 target_include_directories(fetchworld_testsupport PUBLIC ${CMAKE_CURRENT_BINARY_DIR} support)
 target_link_libraries(fetchworld_testsupport PUBLIC fetchworld_simserver nlohmann_json::nlohmann_json
                       PRIVATE ZLIB::ZLIB fetchworld_warnings)
-add_dependencies(fetchworld_testsupport simserver agentd baseline-agent fetchworld_python)
+add_dependencies(fetchworld_testsupport simserver agentd baseline-agent pln-query fetchworld_python)
 
 add_executable(fetchworld_tests
   main.cpp
@@ -42,6 +43,7 @@ add_executable(fetchworld_tests
   TruthFormulasTest.cpp
   AtomSpaceTest.cpp
   BackwardChainerTest.cpp
+  PlnQueryTest.cpp
   KindAbstractionTest.cpp
   ObjectSearchTest.cpp
   RecognitionTest.cpp

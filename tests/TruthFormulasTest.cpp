@@ -51,6 +51,31 @@ TEST_CASE("inconsistent deduction premises give no conclusion") {
   CHECK_FALSE(consistentConditional(0.5, 0.4, 0.81));
 }
 
+TEST_CASE("inversion is Bayes' rule and refuses what the term probabilities rule out") {
+  // P(A|B) = P(B|A) P(A) / P(B) = 0.6 * 0.2 / 0.4.
+  const auto ba = inversion({0.6, 0.5}, 0.2, 0.4, 0.9);
+  REQUIRE(ba);
+  CHECK(ba->strength() == Approx(0.3));
+  CHECK(ba->confidence() == Approx(0.45));
+  CHECK_FALSE(inversion({0.6, 0.5}, 0.8, 0.1, 0.9));  // P(B|A) <= P(B) / P(A) = 0.125
+  CHECK_FALSE(inversion({0.6, 0.5}, 0.0, 0.4, 0.9));
+}
+
+TEST_CASE("similarity from two inheritances, Or and Not") {
+  const TruthValue sim = similarityFromInheritance({0.9, 0.8}, {0.6, 0.7});
+  CHECK(sim.strength() == Approx(1.0 / (1.0 / 0.9 + 1.0 / 0.6 - 1.0)));
+  CHECK(sim.confidence() == Approx(0.7));
+  CHECK(similarityFromInheritance({1, 0.5}, {1, 0.5}).strength() == Approx(1.0));
+  CHECK(similarityFromInheritance({0, 0.5}, {0.7, 0.5}).strength() == 0.0);
+  const TruthValue parts[] = {{0.5, 0.9}, {0.4, 0.8}};
+  const TruthValue either = disjunction(parts);
+  CHECK(either.strength() == Approx(0.7));
+  CHECK(either.confidence() == Approx(0.8));
+  CHECK(disjunction({}).isUnknown());
+  CHECK(negation({0.3, 0.6}).strength() == Approx(0.7));
+  CHECK(negation({0.3, 0.6}).confidence() == Approx(0.6));
+}
+
 TEST_CASE("SimpleAND multiplies strengths and takes the least confidence") {
   const TruthValue tvs[] = {{0.5, 0.2}, {0.8, 0.1}, {1.0, 0.9}};
   const TruthValue and3 = simpleAnd(tvs);

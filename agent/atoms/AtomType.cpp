@@ -28,7 +28,8 @@ constexpr std::array<std::string_view, kAtomTypeCount> kNames = {"ConceptNode",
                                                                  "VariableList",
                                                                  "TypedVariableLink",
                                                                  "ImplicationScopeLink",
-                                                                 "PredictiveImplicationScopeLink"};
+                                                                 "PredictiveImplicationScopeLink",
+                                                                 "SimilarityLink"};
 }  // namespace
 
 bool isNode(AtomType type) {
@@ -40,7 +41,8 @@ bool isImplication(AtomType type) {
 }
 
 bool isUnordered(AtomType type) {
-  return type == AtomType::kAndLink || type == AtomType::kOrLink || type == AtomType::kSetLink;
+  return type == AtomType::kAndLink || type == AtomType::kOrLink || type == AtomType::kSetLink ||
+         type == AtomType::kSimilarityLink;
 }
 
 bool isConjunction(AtomType type) {
@@ -89,6 +91,7 @@ std::optional<std::string> formError(AtomType type, const std::vector<AtomType>&
     case AtomType::kPredictiveImplicationLink:
     case AtomType::kInheritanceLink:
     case AtomType::kMemberLink:
+    case AtomType::kSimilarityLink:
       if (out.size() != 2) {
         return std::string(typeName(type)) + " takes two atoms";
       }

@@ -39,7 +39,9 @@ enum class AtomType : unsigned char {
   kTypedVariableLink,
   kImplicationScopeLink,
   kPredictiveImplicationScopeLink,
-  kCount  // not a type: the number of types
+  kSimilarityLink,  // (SimilarityLink A B): symmetric, unordered (last: earlier values keep their
+                    // numbers)
+  kCount            // not a type: the number of types
 };
 
 inline constexpr int kAtomTypeCount = static_cast<int>(AtomType::kCount);
@@ -50,7 +52,8 @@ inline bool isLink(AtomType type) {
 }
 // Implication-like links: outgoing = (antecedent, consequent).
 bool isImplication(AtomType type);
-// Links whose outgoing set has no order (OpenCog's UnorderedLink): AndLink, OrLink, SetLink.
+// Links whose outgoing set has no order (OpenCog's UnorderedLink): AndLink, OrLink, SetLink,
+// SimilarityLink.
 bool isUnordered(AtomType type);
 // Conjunctions the SimpleAND rule builds.
 bool isConjunction(AtomType type);

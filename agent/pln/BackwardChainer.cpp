@@ -10,6 +10,14 @@
 
 namespace fetchworld::agent::pln {
 
+ChainerOptions ChainerOptions::query() {
+  ChainerOptions o;
+  o.rule_set = &rules::allRules();
+  o.derive_target = false;
+  o.revise_stored = true;
+  return o;
+}
+
 BackwardChainer::BackwardChainer(AtomSpace& space, ChainerOptions options, ImplicationIndex* index)
     : space_(space), options_(std::move(options)), index_(index) {
   if (!index_) index_ = &own_index_.emplace(space_);
@@ -42,6 +50,8 @@ ProofTree BackwardChainer::prove(Handle target) {
   cuts_.clear();
   axiom_nodes_.clear();
   implication_nodes_.clear();
+  stored_.clear();
+  depth_ = 0;
   collectQuantified();
   action_predicate_ = space_.findNode(AtomType::kPredicateNode, options_.action_predicate);
 
@@ -76,6 +86,11 @@ ProofTree BackwardChainer::prove(Handle target) {
 
 double BackwardChainer::score(const TruthValue& tv) const {
   return evidenceWeighted(tv, options_.evidence_prior);
+}
+
+double BackwardChainer::termProbability(Handle h) const {
+  const TruthValue& tv = tvOf(h);
+  return tv.isUnknown() ? options_.rules.default_term_probability : tv.strength();
 }
 
 double BackwardChainer::bestThrough(const TruthValue& implication) const {
@@ -131,6 +146,28 @@ std::size_t BackwardChainer::addNode(Handle atom, const TruthValue& tv, Rule rul
   return tree_.nodes.size() - 1;
 }
 
+const std::vector<Handle>& BackwardChainer::stored(Handle atom, AtomType type,
+                                                   std::size_t position) {
+  const std::uint64_t key = (std::uint64_t{atom.index()} << 9) |
+                            (std::uint64_t{static_cast<unsigned char>(type)} << 1) | position;
+  auto [it, inserted] = stored_.try_emplace(key);
+  if (inserted) {
+    for (Handle l : space_.incoming(atom)) {
+      if (space_.type(l) == type && space_.outgoing(l).size() == 2 &&
+          space_.outgoing(l, position) == atom && !tvOf(l).isUnknown()) {
+        it->second.push_back(l);
+      }
+    }
+  }
+  return it->second;
+}
+
+bool BackwardChainer::usable(Handle premise) {
+  if (!path_.count(premise)) return true;
+  cuts_.push_back(premise);
+  return false;
+}
+
 std::size_t BackwardChainer::axiomNode(Handle atom) {
   auto [it, inserted] = axiom_nodes_.try_emplace(atom, 0);
   if (inserted) {
@@ -167,6 +204,7 @@ void BackwardChainer::consider(Candidate& best, const TruthValue& tv, Rule rule,
     for (std::size_t p : premises) acts = acts || tree_.nodes[p].acts;
     if (!acts) return;
   }
+  if (best.offered) best.offered->push_back({tv, rule, premises});
   if (best.ok && score(tv) <= score(best.tv)) return;
   best.ok = true;
   best.tv = tv;
@@ -182,8 +220,28 @@ std::optional<std::size_t> BackwardChainer::implicationNode(Handle l) {
   return node;
 }
 
+std::optional<BackwardChainer::Result> BackwardChainer::revised(Handle goal,
+                                                                const std::vector<Proof>& offered) {
+  const Proof* stored = nullptr;
+  const Proof* derived = nullptr;
+  for (const Proof& p : offered) {
+    if (p.rule == Rule::kAxiom && p.premises.empty()) {
+      stored = &p;
+    } else if (!derived || score(p.tv) > score(derived->tv)) {
+      derived = &p;
+    }
+  }
+  if (!stored || !derived) return std::nullopt;
+  const TruthValue tv = revision(stored->tv, derived->tv, options_.rules.revision_overlap);
+  const std::size_t s = addNode(goal, stored->tv, Rule::kAxiom, {});
+  const std::size_t d = addNode(goal, derived->tv, derived->rule, derived->premises);
+  return Result{true, addNode(goal, tv, Rule::kRevision, {s, d}), tv};
+}
+
 BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool after_action) {
-  const std::uint64_t key = (std::uint64_t{goal.index()} << 1) | (after_action ? 1 : 0);
+  // (With a depth limit, a goal's proof depends on how deep it is met.)
+  const std::uint64_t key = (std::uint64_t{goal.index()} << 1) | (after_action ? 1 : 0) |
+                            (options_.max_depth ? std::uint64_t{depth_} << 33 : 0);
   if (auto it = memo_.find(key); it != memo_.end()) {
     const auto& cuts = it->second.cuts;
     if (std::all_of(cuts.begin(), cuts.end(), [&](Handle c) { return path_.count(c) > 0; })) {
@@ -196,13 +254,22 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
     return {};
   }
   if (overBudget() || options_.context.unavailable.count(goal)) return {};
+  if (options_.max_depth && depth_ > options_.max_depth) return {};
   ++stats_.steps;
   path_.insert(goal);
   std::vector<Handle> outer_cuts = std::exchange(cuts_, {});
   Candidate best;
   best.require_action = is_target && options_.require_action;
+  std::vector<Proof> offered;
+  const bool all = is_target && options_.all_proofs;
+  if (options_.revise_stored || all) best.offered = &offered;
   const Goal g{goal, space_.type(goal), is_target, after_action};
-  for (const rules::RuleStep& rule : rules::standardRules()) rule.apply(*this, g, best);
+  ++depth_;  // (the depth of this goal's sub-goals)
+  for (const rules::RuleStep& rule :
+       options_.rule_set ? *options_.rule_set : rules::planningRules()) {
+    rule.apply(*this, g, best);
+  }
+  --depth_;
 
   path_.erase(goal);
   std::erase(cuts_, goal);
@@ -210,8 +277,15 @@ BackwardChainer::Result BackwardChainer::solve(Handle goal, bool is_target, bool
   cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   Result result;
   if (best.ok) {
-    result = {true, addNode(goal, best.tv, best.rule, std::move(best.premises)), best.tv};
+    const auto r = options_.revise_stored ? revised(goal, offered) : std::nullopt;
+    result = r ? *r : Result{true, addNode(goal, best.tv, best.rule, best.premises), best.tv};
     ++stats_.proved;
+  }
+  if (all) {
+    std::stable_sort(offered.begin(), offered.end(),
+                     [&](const Proof& a, const Proof& b) { return score(a.tv) > score(b.tv); });
+    for (const Proof& p : offered)
+      tree_.alternatives.push_back(addNode(goal, p.tv, p.rule, p.premises));
   }
   ++stats_.goals;
   memo_[key] = {result, cuts_};

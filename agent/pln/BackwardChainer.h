@@ -1,7 +1,11 @@
 #pragma once
-// Backward chaining over an AtomSpace with the PLN rules of section 5 of the
-// paper: axioms (stored facts), CrispUnification, SimpleAND, ModusPonens
-// (Rewriting through crisp implications) and Deduction.
+// Backward chaining over an AtomSpace with PLN's rules (agent/pln/rules/):
+// those of section 5 of the paper that the planner uses (axioms, that is
+// stored facts, CrispUnification, SimpleAND, ModusPonens, Rewriting through
+// crisp implications, Deduction), and the other first-order ones a PLN query
+// may use (inversion, induction, abduction, similarity, Or, Not, member and
+// evaluation deduction). The search (this class: memo, cycles, budget, depth,
+// the choice among proofs) is apart from the rules, as in OpenCog's URE.
 //
 // Each sub-goal is proved once per search and its best proof reused; a goal
 // already on the current path fails (cycles never loop). A proof found while
@@ -43,6 +47,10 @@
 
 namespace fetchworld::agent::pln {
 
+namespace rules {
+struct RuleStep;
+}
+
 struct ChainerOptions {
   std::size_t max_steps = 20000;  // goal expansions (the 2008 PLN fetch test allowed 20,000)
   double max_seconds = 1.0;       // wall time
@@ -58,6 +66,24 @@ struct ChainerOptions {
   // Count only proofs of the target that try some action: for planning, where
   // a proof that the goal holds by itself gives nothing to do.
   bool require_action = false;
+
+  // The rules a goal tries, in order (rules/Rules.h: allRules, selectRules),
+  // kept alive by the caller; none: planningRules(), agentd's.
+  const std::vector<rules::RuleStep>* rule_set = nullptr;
+  // The target must be derived by a rule (a plan: that Reward is known to
+  // have come gives nothing to do). A query takes a stored target as evidence.
+  bool derive_target = true;
+  // A goal's stored truth value is revised with its best derived proof
+  // (RevisionRule), as PLN merges what it infers into what it knows; the
+  // planner keeps the best proof alone.
+  bool revise_stored = false;
+  // Goals this many rule applications below the target are not expanded (0: no limit).
+  std::size_t max_depth = 0;
+  // Keep every proof of the target found (ProofTree::alternatives), not only the best.
+  bool all_proofs = false;
+
+  // A PLN query (pln-query's): every rule, a stored target as evidence, revision.
+  static ChainerOptions query();
 };
 
 struct ChainerStats {
@@ -77,7 +103,8 @@ class BackwardChainer {
                            ImplicationIndex* index = nullptr);
 
   // Proves `target`: a ground atom such as (EvaluationLink (PredicateNode
-  // "Reward")), which must be derived by a rule rather than looked up; or an
+  // "Reward")), which must be derived by a rule rather than looked up unless
+  // ChainerOptions::derive_target is off (a query); or an
   // Implication/PredictiveImplication whose antecedent is a VariableNode, in
   // which case the consequent is proved and the variable filled with the
   // SequentialAnd of the actions tried in that proof. Instantiated atoms are
@@ -86,6 +113,9 @@ class BackwardChainer {
 
   const ChainerStats& stats() const { return stats_; }
   double score(const TruthValue& tv) const;
+  // P(h) as the rules need it (deduction, inversion): its strength when it
+  // has a truth value, RuleParameters::default_term_probability otherwise.
+  double termProbability(Handle h) const;
   // The best score a proof through an implication of this value can have.
   double bestThrough(const TruthValue& implication) const;
 
@@ -96,12 +126,19 @@ class BackwardChainer {
     std::size_t node = 0;
     TruthValue tv;
   };
+  struct Proof {
+    TruthValue tv;
+    Rule rule = Rule::kAxiom;
+    std::vector<std::size_t> premises;
+  };
   struct Candidate {
     bool require_action = false;  // only proofs that try some action count (the target's)
     bool ok = false;
     TruthValue tv;
     Rule rule = Rule::kAxiom;
     std::vector<std::size_t> premises;
+    // Every proof offered, when revision or all proofs need them (else null).
+    std::vector<Proof>* offered = nullptr;
   };
   struct Goal {
     Handle atom;
@@ -115,6 +152,18 @@ class BackwardChainer {
   void consider(Candidate& best, const TruthValue& tv, Rule rule,
                 std::vector<std::size_t> premises) const;
   std::size_t axiomNode(Handle atom);
+  // The links of `type` with a truth value that have `atom` first (from) or
+  // second (to) in their outgoing set: what the first-order rules chain
+  // through. Read once per search and atom (an atom's incoming set can be
+  // long with links that say nothing, such as instantiated sub-goals).
+  const std::vector<Handle>& storedFrom(Handle atom, AtomType type) {
+    return stored(atom, type, 0);
+  }
+  const std::vector<Handle>& storedTo(Handle atom, AtomType type) { return stored(atom, type, 1); }
+  // Whether a stored premise may be used here: not while it is itself being
+  // proved above (a proof of A->B must not rest on A->B). A refusal is a cut,
+  // as a cycle is: what is proved without it is reused only where it is cut too.
+  bool usable(Handle premise);
   std::size_t addNode(Handle atom, const TruthValue& tv, Rule rule,
                       std::vector<std::size_t> premises);
   // An atom's truth value in this search's context.
@@ -139,6 +188,9 @@ class BackwardChainer {
  private:
   bool overBudget();
   void collectQuantified();
+  const std::vector<Handle>& stored(Handle atom, AtomType type, std::size_t position);
+  // The best of `offered` revised with the stored value among them, or nothing.
+  std::optional<Result> revised(Handle goal, const std::vector<Proof>& offered);
 
   AtomSpace& space_;
   ChainerOptions options_;
@@ -157,6 +209,8 @@ class BackwardChainer {
   ImplicationIndex* index_;
   std::vector<Handle> quantified_facts_;         // known atoms with variables
   std::vector<Handle> quantified_implications_;  // known implications with a variable consequent
+  std::unordered_map<std::uint64_t, std::vector<Handle>> stored_;  // by atom, type, position
+  std::size_t depth_ = 0;  // of the goal being expanded, below the target
   std::chrono::steady_clock::time_point deadline_;
   Handle action_predicate_;
 };

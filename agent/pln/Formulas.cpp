@@ -43,6 +43,33 @@ std::optional<TruthValue> deduction(const TruthValue& ab, const TruthValue& bc, 
                     confidence_factor * std::min(ab.confidence(), bc.confidence()));
 }
 
+std::optional<TruthValue> inversion(const TruthValue& ab, double sA, double sB,
+                                    double confidence_factor) {
+  if (!consistentConditional(sA, sB, ab.strength()) || !(sB > 0)) return std::nullopt;
+  return TruthValue(std::clamp(ab.strength() * sA / sB, 0.0, 1.0),
+                    confidence_factor * ab.confidence());
+}
+
+TruthValue similarityFromInheritance(const TruthValue& ab, const TruthValue& ba) {
+  const double c = std::min(ab.confidence(), ba.confidence());
+  if (!(ab.strength() > 0) || !(ba.strength() > 0)) return {0.0, c};
+  return {1.0 / (1.0 / ab.strength() + 1.0 / ba.strength() - 1.0), c};
+}
+
+TruthValue disjunction(std::span<const TruthValue> disjuncts) {
+  if (disjuncts.empty()) return TruthValue::unknown();
+  double none = 1.0, c = 1.0;
+  for (const TruthValue& t : disjuncts) {
+    none *= 1.0 - t.strength();
+    c = std::min(c, t.confidence());
+  }
+  return {1.0 - none, c};
+}
+
+TruthValue negation(const TruthValue& tv) {
+  return {1.0 - tv.strength(), tv.confidence()};
+}
+
 TruthValue simpleAnd(std::span<const TruthValue> conjuncts) {
   if (conjuncts.empty()) return TruthValue::unknown();
   double s = 1.0, c = 1.0;

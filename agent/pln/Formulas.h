@@ -23,6 +23,11 @@ struct RuleParameters {
   // Fraction of the smaller evidence count assumed shared by two revised
   // estimates (the atomspace merge uses 0.2; 0 for disjoint evidence).
   double revision_overlap = 0.0;
+  // P(A) of an atom with no truth value, where a rule needs one (deduction,
+  // inversion). OpenCog gives such atoms (1, 0), which fails deduction's
+  // consistency conditions; this project takes 0.2, the same uninformed guess
+  // as modus ponens' P(B | not A).
+  double default_term_probability = 0.2;
 };
 
 // Implication A B, A |- B. Current PLN's form: sB = sAB sA + d (1 - sA),
@@ -40,6 +45,24 @@ bool consistentConditional(double sA, double sB, double sAB);
 //   cAC = factor * min(cAB, cBC).
 std::optional<TruthValue> deduction(const TruthValue& ab, const TruthValue& bc, double sA,
                                     double sB, double sC, double confidence_factor);
+
+// Inversion (Bayes' rule), A->B |- B->A: sBA = sAB sA / sB, cBA = factor *
+// cAB (OpenCog's takes min(cA, cB, cAB); term probabilities here are often
+// the default, which has no confidence, so the rule's own discount stands in,
+// as in deduction). Nothing when A->B is inconsistent with sA and sB.
+std::optional<TruthValue> inversion(const TruthValue& ab, double sA, double sB,
+                                    double confidence_factor);
+
+// Similarity from the two inheritances, Inh(A, B), Inh(B, A) |- Sim(A, B):
+// |A & B| / |A or B| = 1 / (1/sAB + 1/sBA - 1) (0 when either is 0),
+// c = min(cAB, cBA).
+TruthValue similarityFromInheritance(const TruthValue& ab, const TruthValue& ba);
+
+// OR of independent disjuncts: s = 1 - prod(1 - s_i), c = min c_i.
+TruthValue disjunction(std::span<const TruthValue> disjuncts);
+
+// NOT: s = 1 - s, the same confidence.
+TruthValue negation(const TruthValue& tv);
 
 // SimpleAND: each conjunct on its own, assumed independent: s = product,
 // c = min. Used for AndLink, SequentialAndLink and SimultaneousAndLink alike

@@ -28,6 +28,24 @@ const char* ruleName(Rule rule) {
       return "GeneralisationRule";
     case Rule::kKindInstantiation:
       return "KindInstantiationRule";
+    case Rule::kInversion:
+      return "InversionRule";
+    case Rule::kInduction:
+      return "InductionRule";
+    case Rule::kAbduction:
+      return "AbductionRule";
+    case Rule::kSimilarity:
+      return "InheritanceToSimilarityRule";
+    case Rule::kDisjunction:
+      return "SimpleORRule";
+    case Rule::kNegation:
+      return "NOTRule";
+    case Rule::kMemberDeduction:
+      return "MemberDeductionRule";
+    case Rule::kEvaluationImplication:
+      return "EvaluationImplicationRule";
+    case Rule::kRevision:
+      return "RevisionRule";
   }
   return "?";
 }

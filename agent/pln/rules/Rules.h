@@ -7,6 +7,8 @@
 // (Formulas.h) and a line in RuleSet.cpp.
 
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "agent/pln/BackwardChainer.h"
@@ -18,11 +20,22 @@ using Candidate = BackwardChainer::Candidate;
 using Step = void (*)(BackwardChainer& chainer, const Goal& goal, Candidate& best);
 
 struct RuleStep {
+  const char* id;    // what --rules calls it: "deduction"
   const char* name;  // what it is, for readers of the rule set
   Step apply;
 };
-// The rule set of every search, in the order tried.
-const std::vector<RuleStep>& standardRules();
+// Every rule, in the order a goal tries them.
+const std::vector<RuleStep>& allRules();
+// The rules agentd plans with (a search with no ChainerOptions::rule_set),
+// in the same order: axiom, crisp-unification, conjunction, modus-ponens,
+// quantified-modus-ponens, deduction.
+const std::vector<RuleStep>& planningRules();
+// The rules `spec` names, comma-separated ids or the sets "planning" and
+// "all", in the order of allRules(). Throws std::invalid_argument naming an
+// unknown rule and the known ones.
+std::vector<RuleStep> selectRules(std::string_view spec);
+// "axiom, crisp-unification, ...": the ids of `rules`.
+std::string ruleIds(const std::vector<RuleStep>& rules);
 
 // A stored fact is an axiom (the target itself must be derived, or nothing would be planned).
 void byStoredFact(BackwardChainer& chainer, const Goal& goal, Candidate& best);
@@ -39,6 +52,36 @@ void byModusPonens(BackwardChainer& chainer, const Goal& goal, Candidate& best);
 void byQuantifiedModusPonens(BackwardChainer& chainer, const Goal& goal, Candidate& best);
 // Deduction over implications and over inheritance (ball-1 -> ball -> toy) alike.
 void byDeduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+
+// InversionRule: Inh/Imp(A, B) from Inh/Imp(B, A), stored or derived.
+void byInversion(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// InductionRule: A->C from the stored B->A and B->C (B->A inverted, then deduction).
+void byInduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// AbductionRule: A->C from the stored A->B and C->B (C->B inverted, then deduction).
+void byAbduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// InheritanceToSimilarityRule: Sim(A, B) from Inh(A, B) and Inh(B, A).
+void bySimilarity(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// SimpleORRule: Or(A, B, ...) from its disjuncts.
+void byDisjunction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// NOTRule: Not(A) from A, and A from a known Not(A).
+void byNegation(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// MemberDeductionRule: Member(x, C) from a stored Member(x, B) and Inh(B, C).
+void byMemberDeduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// EvaluationImplicationRule: Evaluation(Q, x) from a stored Evaluation(P, x) and Imp(P, Q).
+void byEvaluationImplication(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+
+// The inversion of the link proved at node `ab` (B->A from A->B), as a proof
+// node; none when inconsistent.
+std::optional<std::size_t> invertedNode(BackwardChainer& chainer, std::size_t ab);
+// Deduction's conclusion `ac` from the proofs at `ab` and `bc`, offered to `best` as `rule`.
+void deduce(BackwardChainer& chainer, Handle ac, std::size_t ab, std::size_t bc, Rule rule,
+            Candidate& best);
+
+// Deduction through a membership (Member(x, B) for Member(x, C), via Inh(B, C))
+// or an evaluation (Evaluation(P, x) for Evaluation(Q, x), via Imp(P, Q)):
+// `xb` the stored premise, `via` the link type of the proved one.
+void extensionalDeduction(BackwardChainer& chainer, Handle xc, Handle xb, AtomType via, Rule rule,
+                          Candidate& best);
 
 // Modus ponens or rewriting from the implication at `implication_node` to `antecedent`'s proof.
 void throughImplication(BackwardChainer& chainer, std::size_t implication_node, Handle antecedent,
