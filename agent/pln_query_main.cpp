@@ -111,8 +111,9 @@ int main(int argc, char** argv) {
       "the kinds and their properties, with --at-hand")(
       "rules", po::value<std::string>(),
       "the rules to use, comma-separated: all, planning, or rule ids (axiom, deduction, "
-      "inversion, ...; an unknown one lists them). Default: planning (agentd's) for a plan, "
-      "all for any other target")(
+      "inversion, ...; an unknown one lists them). Default: planning (agentd's) for a plan (the "
+      "goal of --config, an implication with a VariableNode antecedent, or --at-hand), all for "
+      "any other target")(
       "proofs", po::value<std::string>()->default_value("best"),
       "best: the best proof of the target (revised with its stored value); all: also every proof "
       "of the target found, best first")(
@@ -140,9 +141,9 @@ int main(int argc, char** argv) {
       return kExitUsage;
     }
     const Handle t = targets[0];
-    const bool plan =
-        vm.count("at-hand") || (isImplication(space.type(t)) &&
-                                space.type(space.outgoing(t, 0)) == AtomType::kVariableNode);
+    const bool plan = !vm.count("target") || vm.count("at-hand") ||
+                      (isImplication(space.type(t)) &&
+                       space.type(space.outgoing(t, 0)) == AtomType::kVariableNode);
     // A plan is searched for as agentd does; any other target is a PLN query.
     pln::ChainerOptions o = plan ? pln::ChainerOptions{} : pln::ChainerOptions::query();
     std::vector<pln::rules::RuleStep> chosen;
