@@ -12,15 +12,13 @@ endfunction()
 fetchworld_agent_layer(atoms
   SOURCES atoms/TruthValue.cpp atoms/AtomType.cpp atoms/AtomSpace.cpp atoms/Atomese.cpp
   DEPENDS fetchworld_common)
+# A rule is a file of pln/rules/ (and its entry in pln/rules/RuleSet.cpp).
+file(GLOB pln_rules CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pln/rules/*.cpp)
 fetchworld_agent_layer(pln
   SOURCES pln/Formulas.cpp pln/TemporalFormulas.cpp pln/Unifier.cpp pln/ProofTree.cpp
           pln/BackwardChainer.cpp pln/Schematizer.cpp pln/TrajectoryPrinter.cpp
           pln/KindAbstraction.cpp pln/Analogy.cpp pln/ImplicationIndex.cpp
-          pln/rules/RuleSet.cpp pln/rules/StoredFact.cpp pln/rules/CrispUnification.cpp
-          pln/rules/Conjunction.cpp pln/rules/ModusPonens.cpp pln/rules/Exception.cpp
-          pln/rules/Deduction.cpp pln/rules/Inversion.cpp pln/rules/Similarity.cpp
-          pln/rules/Disjunction.cpp pln/rules/Negation.cpp pln/rules/ExtensionalDeduction.cpp
-          pln/rules/MemberDeduction.cpp pln/rules/EvaluationImplication.cpp
+          ${pln_rules}
   DEPENDS fetchworld_agent_atoms)
 fetchworld_agent_layer(events
   SOURCES events/EventStore.cpp

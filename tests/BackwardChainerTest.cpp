@@ -221,7 +221,7 @@ TEST_CASE("deduction chains implications when the node probabilities are known")
   BackwardChainer chainer(s);
   const ProofTree proof = chainer.prove(goal);
   REQUIRE(proof.found);
-  CHECK(proof.rootNode().rule == pln::Rule::kDeduction);
+  CHECK(std::string(proof.rootNode().rule.name) == "DeductionRule");
   CHECK(proof.rootNode().tv.strength() == Approx(0.6333333333));
 }
 
@@ -241,7 +241,7 @@ TEST_CASE("deduction chains inheritance too, with the same formula") {
   BackwardChainer chainer(s);
   const ProofTree proof = chainer.prove(goal);
   REQUIRE(proof.found);
-  CHECK(proof.rootNode().rule == pln::Rule::kDeduction);
+  CHECK(std::string(proof.rootNode().rule.name) == "DeductionRule");
   // sAC = sAB sBC + (1 - sAB)(sC - sB sBC) / (1 - sB) = 0.42 + 0.4 (0.6 - 0.28) / 0.6.
   CHECK(proof.rootNode().tv.strength() == Approx(0.42 + 0.4 * 0.32 / 0.6));
   CHECK(proof.rootNode().tv.confidence() == Approx(0.9 * 0.1));
@@ -391,7 +391,7 @@ TEST_CASE("an implication is used for what it says of the present case (Exceptio
   CHECK(plan(s, proof) == "try goto X\ntry lift X\ntry goto T\ntry drop X\n");
   bool exception = false;
   for (const auto& n : proof.nodes) {
-    if (n.rule != pln::Rule::kException) continue;
+    if (std::string(n.rule.name) != "ExceptionRule") continue;
     exception = true;
     CHECK(n.tv.strength() == Approx(0.1).margin(0.005));
     CHECK(n.tv.count() == Approx(8).margin(0.1));
@@ -408,7 +408,7 @@ TEST_CASE("an index kept between searches reads the implications learned since")
   ImplicationIndex index(s);
   const auto exceptions = [](const ProofTree& proof) {
     return std::count_if(proof.nodes.begin(), proof.nodes.end(),
-                         [](const auto& n) { return n.rule == pln::Rule::kException; });
+                         [](const auto& n) { return std::string(n.rule.name) == "ExceptionRule"; });
   };
   const ProofTree before = BackwardChainer(s, {}, &index).prove(rewardGoal(s));
   REQUIRE(before.found);

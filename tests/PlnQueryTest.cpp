@@ -75,7 +75,7 @@ TEST_CASE("without revision the best proof alone stands, as the planner keeps it
   const Answer b =
       ask(kb, R"((InheritanceLink (ConceptNode "a") (ConceptNode "c")))", "all", best_only);
   REQUIRE(b.found);
-  CHECK(b.rule == Rule::kDeduction);
+  CHECK(std::string(b.rule.name) == "DeductionRule");
   checkTv(b.tv, 0.8125, 0.72);
 }
 
@@ -103,7 +103,7 @@ TEST_CASE("Not from what it negates, and no Or with a disjunct nothing is known 
 (PredicateNode "B" (stv 0.4 0.8)))";
   const Answer a = ask(kb, R"((NotLink (PredicateNode "A")))");
   REQUIRE(a.found);
-  CHECK(a.rule == Rule::kNegation);
+  CHECK(std::string(a.rule.name) == "NOTRule");
   checkTv(a.tv, 0.7, 0.9);
   // The unknown one could be the one that holds.
   CHECK_FALSE(ask(kb, R"((OrLink (PredicateNode "A") (PredicateNode "D")))").found);
@@ -117,7 +117,7 @@ TEST_CASE("a deduction chain of 100 links") {
   }
   const Answer a = ask(kb, R"((InheritanceLink (ConceptNode "n0") (ConceptNode "n100")))");
   REQUIRE(a.found);
-  CHECK(a.rule == Rule::kDeduction);
+  CHECK(std::string(a.rule.name) == "DeductionRule");
   // From the far end: s_k = deduction(0.95, s_{k+1}) with every term at 0.2.
   TruthValue tv(0.95, 0.9);
   for (int i = 0; i < 99; ++i) tv = *deduction(TruthValue(0.95, 0.9), tv, 0.2, 0.2, 0.2, 0.9);

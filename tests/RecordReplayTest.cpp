@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include "ChildProcess.h"
@@ -155,13 +156,28 @@ TEST_CASE("a recorded lockstep run replays frame for frame, byte for byte",
       mind_recorded = mind_recorded || m.summary() == "recorded thought";
   }
   CHECK(mind_recorded);
-  // What was recorded is what the live observer got (it dropped none at this
-  // pace; the very last may not reach it before the server exits).
-  REQUIRE(live.size() + 1 >= recording.frames().size());
-  for (std::size_t i = 0; i < live.size() && i < recording.frames().size(); ++i) {
-    INFO("frame " << i);
-    CHECK(*recording.frames()[i] == live[i]);
+  // What was recorded is what the live observer got: each percept it got
+  // whole is the recorded one, byte for byte; one that stands for frames it
+  // fell behind on (a loaded machine) covers them; the very last may not
+  // reach it before the server exits.
+  std::map<std::uint64_t, std::size_t> recorded_at;  // frame number -> index
+  for (std::size_t i = 0; i < recording.percepts().size(); ++i) {
+    recorded_at[recording.percepts()[i].frame()] = i;
   }
+  std::size_t covered = 0, whole = 0;
+  for (const std::string& frame : live) {
+    wire::Envelope e;
+    REQUIRE(e.ParseFromArray(frame.data() + 4, static_cast<int>(frame.size() - 4)));
+    covered += 1 + e.percept().frames_conflated();
+    if (e.percept().frames_conflated() > 0) continue;
+    INFO("frame " << e.percept().frame());
+    const auto at = recorded_at.find(e.percept().frame());
+    REQUIRE(at != recorded_at.end());
+    CHECK(*recording.frames()[at->second] == frame);
+    ++whole;
+  }
+  CHECK(covered + 1 >= recording.frames().size());
+  CHECK(whole > 0);
 
   ServerProcess replay({"--replay", file, "--speed", "20", "--wait-clients", "1"});
   RawObserver watcher(replay.port());

@@ -4,52 +4,6 @@
 
 namespace fetchworld::agent::pln {
 
-const char* ruleName(Rule rule) {
-  switch (rule) {
-    case Rule::kAxiom:
-      return "axiom";
-    case Rule::kCrispUnification:
-      return "CrispUnificationRule";
-    case Rule::kSimpleAnd:
-      return "SimpleANDRule";
-    case Rule::kSequentialAnd:
-      return "SequentialANDRule";
-    case Rule::kModusPonens:
-      return "ModusPonensRule";
-    case Rule::kRewriting:
-      return "RewritingRule";
-    case Rule::kDeduction:
-      return "DeductionRule";
-    case Rule::kException:
-      return "ExceptionRule";
-    case Rule::kActionSequenceFill:
-      return "ActionSequenceFill";
-    case Rule::kGeneralisation:
-      return "GeneralisationRule";
-    case Rule::kKindInstantiation:
-      return "KindInstantiationRule";
-    case Rule::kInversion:
-      return "InversionRule";
-    case Rule::kInduction:
-      return "InductionRule";
-    case Rule::kAbduction:
-      return "AbductionRule";
-    case Rule::kSimilarity:
-      return "InheritanceToSimilarityRule";
-    case Rule::kDisjunction:
-      return "SimpleORRule";
-    case Rule::kNegation:
-      return "NOTRule";
-    case Rule::kMemberDeduction:
-      return "MemberDeductionRule";
-    case Rule::kEvaluationImplication:
-      return "EvaluationImplicationRule";
-    case Rule::kRevision:
-      return "RevisionRule";
-  }
-  return "?";
-}
-
 std::vector<std::size_t> ProofTree::reachable() const {
   std::vector<std::size_t> order;
   if (!found) return order;

@@ -5,40 +5,43 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "agent/atoms/AtomSpace.h"
 
 namespace fetchworld::agent::pln {
 
-// The rules a proof node can come from. A new chainer rule adds a value here
-// and its name in ProofTree.cpp.
-enum class Rule : std::uint8_t {
-  kAxiom,                  // a stored fact, or a fact of the chainer's Overlay
-  kCrispUnification,       // a quantified atom with its variables bound
-  kSimpleAnd,              // a conjunction from its conjuncts taken as independent
-  kSequentialAnd,          // the same, earlier states discounted by what the later tries keep
-  kModusPonens,            // Implication A B, A |- B
-  kRewriting,              // modus ponens through a crisp implication
-  kDeduction,              // Implication A B, Implication B C |- Implication A C
-  kException,              // an implication as it applies when a known extra condition is false
-  kActionSequenceFill,     // PredictiveImplication($X, C) with $X the tried actions of C's proof
-  kGeneralisation,         // a kind-level implication from its instances
-  kKindInstantiation,      // a kind-level implication applied to instances of (similar) kinds
-  kInversion,              // A->B |- B->A (Bayes' rule)
-  kInduction,              // B->A, B->C |- A->C (inversion, then deduction)
-  kAbduction,              // A->B, C->B |- A->C (inversion, then deduction)
-  kSimilarity,             // Inh(A, B), Inh(B, A) |- Sim(A, B)
-  kDisjunction,            // Or from its disjuncts taken as independent
-  kNegation,               // Not(A) from A, or A from Not(A)
-  kMemberDeduction,        // Member(x, B), Inh(B, C) |- Member(x, C)
-  kEvaluationImplication,  // Evaluation(P, x), Imp(P, Q) |- Evaluation(Q, x)
-  kRevision,               // a stored truth value revised with a derived one
-};
+// The rule that concluded a proof node, by the name the trajectory printer
+// writes ("ModusPonensRule", "axiom"), as the paper's inference trails do. A
+// rule's own file (rules/) defines its value; those the search and the agent
+// look for are here.
+struct Rule {
+  const char* name = "axiom";
+  bool operator==(const Rule& other) const { return std::string_view(name) == other.name; }
 
-// "ModusPonensRule", "SimpleANDRule", ... ("axiom" for kAxiom): the names the
-// trajectory printer writes, as the paper's inference trails do.
-const char* ruleName(Rule rule);
+  static const Rule kAxiom;          // a stored fact, or a fact of the chainer's Overlay
+  static const Rule kSimpleAnd;      // a conjunction from its conjuncts taken as independent
+  static const Rule kSequentialAnd;  // the same, earlier states discounted by what later tries keep
+  static const Rule kModusPonens;    // Implication A B, A |- B
+  static const Rule kActionSequenceFill;  // PredImp($X, C) with $X the tried actions of C's proof
+  static const Rule kGeneralisation;      // a kind-level implication from its instances
+  static const Rule
+      kKindInstantiation;       // a kind-level implication applied to instances of (similar) kinds
+  static const Rule kRevision;  // a stored truth value revised with a derived one
+};
+inline constexpr Rule Rule::kAxiom{"axiom"};
+inline constexpr Rule Rule::kSimpleAnd{"SimpleANDRule"};
+inline constexpr Rule Rule::kSequentialAnd{"SequentialANDRule"};
+inline constexpr Rule Rule::kModusPonens{"ModusPonensRule"};
+inline constexpr Rule Rule::kActionSequenceFill{"ActionSequenceFill"};
+inline constexpr Rule Rule::kGeneralisation{"GeneralisationRule"};
+inline constexpr Rule Rule::kKindInstantiation{"KindInstantiationRule"};
+inline constexpr Rule Rule::kRevision{"RevisionRule"};
+
+inline const char* ruleName(Rule rule) {
+  return rule.name;
+}
 
 struct ProofNode {
   Handle atom;

@@ -3,6 +3,8 @@
 
 namespace fetchworld::agent::pln::rules {
 
+constexpr Rule kDeduction{"DeductionRule"};
+
 void deduce(BackwardChainer& chainer, Handle ac, std::size_t ab, std::size_t bc, Rule rule,
             Candidate& best) {
   AtomSpace& space = chainer.space();
@@ -34,7 +36,7 @@ void byDeduction(BackwardChainer& chainer, const Goal& g, Candidate& best) {
       continue;
     }
     const BackwardChainer::Result bc = chainer.solve(space.addLink(g.type, {b, c}), false);
-    if (bc.ok) deduce(chainer, g.atom, chainer.axiomNode(ab), bc.node, Rule::kDeduction, best);
+    if (bc.ok) deduce(chainer, g.atom, chainer.axiomNode(ab), bc.node, kDeduction, best);
   }
 }
 

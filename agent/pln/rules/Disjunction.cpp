@@ -3,6 +3,8 @@
 
 namespace fetchworld::agent::pln::rules {
 
+constexpr Rule kDisjunction{"SimpleORRule"};
+
 void byDisjunction(BackwardChainer& chainer, const Goal& g, Candidate& best) {
   if (g.type != AtomType::kOrLink) return;
   std::vector<TruthValue> tvs;
@@ -15,7 +17,7 @@ void byDisjunction(BackwardChainer& chainer, const Goal& g, Candidate& best) {
     tvs.push_back(r.tv);
     premises.push_back(r.node);
   }
-  chainer.consider(best, pln::disjunction(tvs), Rule::kDisjunction, std::move(premises));
+  chainer.consider(best, pln::disjunction(tvs), kDisjunction, std::move(premises));
 }
 
 }  // namespace fetchworld::agent::pln::rules

@@ -5,6 +5,8 @@
 
 namespace fetchworld::agent::pln::rules {
 
+constexpr Rule kException{"ExceptionRule"};
+
 std::optional<std::size_t> exception(BackwardChainer& chainer, Handle l) {
   AtomSpace& space = chainer.space();
   const std::size_t general = chainer.axiomNode(l);
@@ -29,7 +31,7 @@ std::optional<std::size_t> exception(BackwardChainer& chainer, Handle l) {
     // All its evidence had the condition: none speaks for the present case.
     if (tv.isUnknown()) return std::nullopt;
     if (tv.strength() >= nodes[best].tv.strength()) continue;
-    best = chainer.addNode(l, tv, Rule::kException, {general, specific});
+    best = chainer.addNode(l, tv, kException, {general, specific});
   }
   return best;
 }

@@ -2,6 +2,10 @@
 #include "agent/pln/rules/Rules.h"
 
 namespace fetchworld::agent::pln::rules {
+
+constexpr Rule kInversion{"InversionRule"};
+constexpr Rule kInduction{"InductionRule"};
+constexpr Rule kAbduction{"AbductionRule"};
 namespace {
 // Bayes' rule holds for conditional probabilities, not for what follows in time.
 bool invertible(AtomType type) {
@@ -38,7 +42,7 @@ std::optional<std::size_t> invertedNode(BackwardChainer& chainer, std::size_t ab
   const auto tv = pln::inversion(n.tv, chainer.termProbability(a), chainer.termProbability(b),
                                  chainer.options().rules.deduction_confidence_factor);
   if (!tv) return std::nullopt;
-  return chainer.addNode(space.addLink(space.type(n.atom), {b, a}), *tv, Rule::kInversion, {ab});
+  return chainer.addNode(space.addLink(space.type(n.atom), {b, a}), *tv, kInversion, {ab});
 }
 
 void byInversion(BackwardChainer& chainer, const Goal& g, Candidate& best) {
@@ -54,7 +58,7 @@ void byInversion(BackwardChainer& chainer, const Goal& g, Candidate& best) {
   if (!ba.ok) return;
   if (const auto node = invertedNode(chainer, ba.node)) {
     const ProofNode& n = chainer.tree().nodes[*node];
-    chainer.consider(best, n.tv, Rule::kInversion, n.premises);
+    chainer.consider(best, n.tv, kInversion, n.premises);
   }
 }
 
@@ -66,7 +70,7 @@ void byInduction(BackwardChainer& chainer, const Goal& g, Candidate& best) {
        linksThrough(chainer, g.type, space.outgoing(g.atom, 0), space.outgoing(g.atom, 1), 0)) {
     if (!chainer.usable(ba) || !chainer.usable(bc)) continue;
     if (const auto ab = invertedNode(chainer, chainer.axiomNode(ba))) {
-      deduce(chainer, g.atom, *ab, chainer.axiomNode(bc), Rule::kInduction, best);
+      deduce(chainer, g.atom, *ab, chainer.axiomNode(bc), kInduction, best);
     }
   }
 }
@@ -79,7 +83,7 @@ void byAbduction(BackwardChainer& chainer, const Goal& g, Candidate& best) {
        linksThrough(chainer, g.type, space.outgoing(g.atom, 0), space.outgoing(g.atom, 1), 1)) {
     if (!chainer.usable(ab) || !chainer.usable(cb)) continue;
     if (const auto bc = invertedNode(chainer, chainer.axiomNode(cb))) {
-      deduce(chainer, g.atom, chainer.axiomNode(ab), *bc, Rule::kAbduction, best);
+      deduce(chainer, g.atom, chainer.axiomNode(ab), *bc, kAbduction, best);
     }
   }
 }

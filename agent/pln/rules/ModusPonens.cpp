@@ -5,6 +5,8 @@
 
 namespace fetchworld::agent::pln::rules {
 
+constexpr Rule kRewriting{"RewritingRule"};
+
 void throughImplication(BackwardChainer& chainer, std::size_t implication_node, Handle antecedent,
                         Candidate& best) {
   const BackwardChainer::Result a = chainer.solve(antecedent, false);
@@ -13,7 +15,7 @@ void throughImplication(BackwardChainer& chainer, std::size_t implication_node, 
   const RuleParameters& p = chainer.options().rules;
   const bool crisp = itv.strength() >= 1.0 && itv.confidence() >= p.crisp_confidence;
   if (crisp) {
-    chainer.consider(best, rewriting(a.tv), Rule::kRewriting, {implication_node, a.node});
+    chainer.consider(best, rewriting(a.tv), kRewriting, {implication_node, a.node});
   } else {
     chainer.consider(best, pln::modusPonens(itv, a.tv, p.modus_ponens_default), Rule::kModusPonens,
                      {implication_node, a.node});

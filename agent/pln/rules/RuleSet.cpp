@@ -4,6 +4,40 @@
 
 namespace fetchworld::agent::pln::rules {
 
+// Each rule's step, defined in the rule's own file.
+// A stored fact is an axiom (a plan's target itself must be derived, or nothing would be planned).
+void byStoredFact(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// CrispUnification with a quantified fact, e.g. (EvaluationLink try $X).
+void byCrispUnification(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// SimpleAND over the conjuncts; a SequentialAnd's earlier states discounted
+// by what the later conjuncts' tries keep (SequentialANDRule).
+void byConjunction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// Modus ponens (or rewriting, through a crisp implication) through the ground
+// implications to the goal, as each applies now (the ExceptionRule), the most
+// promising first (branch and bound).
+void byModusPonens(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// ...and through quantified implications, instantiated by CrispUnification.
+void byQuantifiedModusPonens(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// Deduction over implications and over inheritance (ball-1 -> ball -> toy) alike.
+void byDeduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+
+// InversionRule: Inh/Imp(A, B) from Inh/Imp(B, A), stored or derived.
+void byInversion(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// InductionRule: A->C from the stored B->A and B->C (B->A inverted, then deduction).
+void byInduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// AbductionRule: A->C from the stored A->B and C->B (C->B inverted, then deduction).
+void byAbduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// InheritanceToSimilarityRule: Sim(A, B) from Inh(A, B) and Inh(B, A).
+void bySimilarity(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// SimpleORRule: Or(A, B, ...) from its disjuncts.
+void byDisjunction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// NOTRule: Not(A) from A, and A from a known Not(A).
+void byNegation(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// MemberDeductionRule: Member(x, C) from a stored Member(x, B) and Inh(B, C).
+void byMemberDeduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+// EvaluationImplicationRule: Evaluation(Q, x) from a stored Evaluation(P, x) and Imp(P, Q).
+void byEvaluationImplication(BackwardChainer& chainer, const Goal& goal, Candidate& best);
+
 const std::vector<RuleStep>& allRules() {
   static const std::vector<RuleStep> rules = {
       {"axiom", "axiom (a stored fact)", byStoredFact},

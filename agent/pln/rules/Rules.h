@@ -2,9 +2,9 @@
 // The backward chainer's rules, one file each, apart from the chainer's
 // search (as OpenCog's URE keeps them): each is a step of a goal's expansion
 // that offers the goal's best proof so far a proof of its own, asking the
-// chainer for sub-goals. The rule set is the list the chainer walks, in order;
-// a new rule is a file here, its Rule id and name (ProofTree.h), its formula
-// (Formulas.h) and a line in RuleSet.cpp.
+// chainer for sub-goals. The rule set is the list the chainer walks, in order:
+// a new rule is a file here (its step, and the Rule value its proofs carry)
+// and its entry in RuleSet.cpp; its formula, if new, goes in Formulas.h.
 
 #include <optional>
 #include <string>
@@ -36,39 +36,6 @@ const std::vector<RuleStep>& planningRules();
 std::vector<RuleStep> selectRules(std::string_view spec);
 // "axiom, crisp-unification, ...": the ids of `rules`.
 std::string ruleIds(const std::vector<RuleStep>& rules);
-
-// A stored fact is an axiom (the target itself must be derived, or nothing would be planned).
-void byStoredFact(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// CrispUnification with a quantified fact, e.g. (EvaluationLink try $X).
-void byCrispUnification(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// SimpleAND over the conjuncts; a SequentialAnd's earlier states discounted
-// by what the later conjuncts' tries keep (SequentialANDRule).
-void byConjunction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// Modus ponens (or rewriting, through a crisp implication) through the ground
-// implications to the goal, as each applies now (the ExceptionRule), the most
-// promising first (branch and bound).
-void byModusPonens(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// ...and through quantified implications, instantiated by CrispUnification.
-void byQuantifiedModusPonens(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// Deduction over implications and over inheritance (ball-1 -> ball -> toy) alike.
-void byDeduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-
-// InversionRule: Inh/Imp(A, B) from Inh/Imp(B, A), stored or derived.
-void byInversion(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// InductionRule: A->C from the stored B->A and B->C (B->A inverted, then deduction).
-void byInduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// AbductionRule: A->C from the stored A->B and C->B (C->B inverted, then deduction).
-void byAbduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// InheritanceToSimilarityRule: Sim(A, B) from Inh(A, B) and Inh(B, A).
-void bySimilarity(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// SimpleORRule: Or(A, B, ...) from its disjuncts.
-void byDisjunction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// NOTRule: Not(A) from A, and A from a known Not(A).
-void byNegation(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// MemberDeductionRule: Member(x, C) from a stored Member(x, B) and Inh(B, C).
-void byMemberDeduction(BackwardChainer& chainer, const Goal& goal, Candidate& best);
-// EvaluationImplicationRule: Evaluation(Q, x) from a stored Evaluation(P, x) and Imp(P, Q).
-void byEvaluationImplication(BackwardChainer& chainer, const Goal& goal, Candidate& best);
 
 // The inversion of the link proved at node `ab` (B->A from A->B), as a proof
 // node; none when inconsistent.

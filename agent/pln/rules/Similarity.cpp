@@ -3,6 +3,8 @@
 
 namespace fetchworld::agent::pln::rules {
 
+constexpr Rule kSimilarity{"InheritanceToSimilarityRule"};
+
 void bySimilarity(BackwardChainer& chainer, const Goal& g, Candidate& best) {
   AtomSpace& space = chainer.space();
   if (g.type != AtomType::kSimilarityLink || space.hasVariables(g.atom)) return;
@@ -13,7 +15,7 @@ void bySimilarity(BackwardChainer& chainer, const Goal& g, Candidate& best) {
   const BackwardChainer::Result ba =
       chainer.solve(space.addLink(AtomType::kInheritanceLink, {b, a}), false);
   if (!ba.ok) return;
-  chainer.consider(best, pln::similarityFromInheritance(ab.tv, ba.tv), Rule::kSimilarity,
+  chainer.consider(best, pln::similarityFromInheritance(ab.tv, ba.tv), kSimilarity,
                    {ab.node, ba.node});
 }
 
