@@ -62,7 +62,7 @@ CommandResult applyCommand(World& w, const CommandSender& sender, const wire::Co
     case Command::kResetObject:
       return w.resetObject(a, cmd.reset_object().object());
     case Command::kResetEpisode:
-      w.resetEpisode(a);
+      w.resetEpisode(a, cmd.reset_episode().timed_out(), cmd.reset_episode().last());
       return CommandResult::ok();
     default:
       break;

@@ -339,7 +339,12 @@ wire::Percept Simulation::buildPercept(Client& c, const std::vector<wire::WorldE
     }
     // Agents see no world events, but may know where an episode begins.
     for (const auto& e : events) {
-      if (e.kind() == wire::WorldEvent::EPISODE_RESET) p.set_episode_reset(true);
+      if (e.kind() == wire::WorldEvent::EPISODE_RESET) {
+        p.set_episode_reset(true);
+        // (The reasons are the event's text: see World::resetEpisode.)
+        if (e.text().find(World::kTimedOut) != std::string::npos) p.set_episode_timed_out(true);
+        if (e.text().find(World::kTeachingEnded) != std::string::npos) p.set_teaching_ended(true);
+      }
     }
   } else {
     // Teachers and observers see every object by name, and every avatar.

@@ -339,14 +339,21 @@ std::optional<EpisodeRecord> TeacherBot::onPercept(const wire::Percept& p, Clien
   std::optional<EpisodeRecord> ended;
   switch (state_) {
     case State::kPause:
-      if (now < pause_until_ || finished_) break;
+      if (now < pause_until_ || ended_told_) break;
       state_ = State::kReset;
       [[fallthrough]];
     case State::kReset: {
       wire::Command reset;
-      reset.mutable_reset_episode();
+      reset.mutable_reset_episode()->set_timed_out(timed_out_);
+      reset.mutable_reset_episode()->set_last(finished_);
+      timed_out_ = false;
       client.send(reset);
-      state_ = State::kSetup;
+      if (finished_) {
+        ended_told_ = true;
+        state_ = State::kPause;
+      } else {
+        state_ = State::kSetup;
+      }
       return ended;
     }
     case State::kSetup:
@@ -382,6 +389,7 @@ std::optional<EpisodeRecord> TeacherBot::onPercept(const wire::Percept& p, Clien
         endEpisode(success && punishments_ == 0, now);
         ended = episodes_.back();
       } else if (now - thrown_at_ > curriculum_.episode_timeout) {
+        timed_out_ = true;  // (told with the reset that ends it)
         endEpisode(false, now);
         ended = episodes_.back();
       }

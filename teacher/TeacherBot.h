@@ -48,7 +48,10 @@ class TeacherBot {
   // Whether teaching ends when the criterion is met (the default) or goes on
   // through the last stage's episodes (a soak, a long demonstration).
   void setStopAtCriterion(bool stop) { stop_at_criterion_ = stop; }
-  bool finished() const { return finished_; }
+  // Done teaching: the last episode ended, and the world was reset once more
+  // so that every agent is told it ended (an agent knows an episode's end
+  // only by the next reset).
+  bool finished() const { return finished_ && ended_told_; }
   bool criterionMet() const { return criterion_met_; }
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
   const Curriculum& curriculum() const { return curriculum_; }
@@ -104,6 +107,8 @@ class TeacherBot {
   int rewards_given_ = 0;  // rewards and punishments sent, all episodes
   int agent_commands_ = 0, punishments_ = 0;
   bool finished_ = false, criterion_met_ = false, names_checked_ = false;
+  bool ended_told_ = false;  // the reset after the last episode was sent
+  bool timed_out_ = false;   // the episode that ended ran out of time
   int episodes_to_criterion_ = -1;
   std::vector<EpisodeRecord> episodes_;
 };

@@ -97,7 +97,10 @@ target_link_libraries(bench-soak PRIVATE fetchworld_testsupport fetchworld_teach
 add_executable(bench-load bench/bench_load.cpp)
 target_link_libraries(bench-load PRIVATE fetchworld_testsupport fetchworld_warnings)
 
-# The Python client, with Debian's python3 and python3-protobuf.
+# The Python package (python/fetchworld), with Debian's python3, python3-protobuf and numpy.
+add_test(NAME "python: the Gymnasium environment with the real server, teacher and curriculum, and pip install"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_env.py
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 add_test(NAME "python: the Python client against the real server"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_client.py
                  $<TARGET_FILE:simserver> ${FETCHWORLD_PYTHON_DIR})

@@ -161,7 +161,7 @@ TEST_CASE("a protocol major mismatch is refused with a clear error", "[integrati
   const wire::Error err = nextError(c);
   CHECK(err.code() == wire::ERROR_VERSION_MISMATCH);
   CHECK(err.fatal());
-  CHECK_THAT(err.message(), Catch::Contains("server speaks protocol 1.2, client sent 2.0"));
+  CHECK_THAT(err.message(), Catch::Contains("server speaks protocol 1.3, client sent 2.0"));
   CHECK_THROWS_AS(c.receive(2000ms), ClientError);  // the server closed the connection
 }
 

@@ -44,6 +44,9 @@ std::string conflatePercepts(const std::string& older, const std::string& newer)
   prepend(n.mutable_events(), o.events());
   prepend(n.mutable_minds(), o.minds());
   n.set_episode_reset(n.episode_reset() || o.episode_reset());
+  // (Of several resets merged, one that ended a timed-out episode says so.)
+  n.set_episode_timed_out(n.episode_timed_out() || o.episode_timed_out());
+  n.set_teaching_ended(n.teaching_ended() || o.teaching_ended());
   n.set_frames_conflated(n.frames_conflated() + 1 + o.frames_conflated());
   return encodeFrame(n_envelope);
 }

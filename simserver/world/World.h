@@ -88,7 +88,11 @@ class World {
                       std::optional<double> yaw = std::nullopt);
   CommandResult resetObject(int by_avatar, const std::string& object);
   // by_avatar -1: nobody (an event without an actor).
-  void resetEpisode(int by_avatar);
+  // `timed_out`: the episode it ends ran out of time; `last`: no episode
+  // follows. The event's text says so: kTimedOut, kTeachingEnded, comma-separated.
+  void resetEpisode(int by_avatar, bool timed_out = false, bool last = false);
+  static constexpr const char* kTimedOut = "timed out";
+  static constexpr const char* kTeachingEnded = "teaching ended";
 
   // Test and benchmark hooks: set an object's pose and velocity directly.
   void setObjectMotion(int object, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,

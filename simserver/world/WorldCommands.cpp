@@ -376,7 +376,7 @@ CommandResult World::resetObject(int by_avatar, const std::string& object) {
   return CommandResult::ok();
 }
 
-void World::resetEpisode(int by_avatar) {
+void World::resetEpisode(int by_avatar, bool timed_out, bool last) {
   Impl& m = *impl_;
   for (std::size_t i = 0; i < m.avatars.size(); ++i) {
     m.finish(static_cast<int>(i), ActionState::kFailed, FailReason::kCancelled);
@@ -386,7 +386,9 @@ void World::resetEpisode(int by_avatar) {
   for (std::size_t i = 0; i < m.objects.size(); ++i) m.resetObjectPose(static_cast<int>(i));
   dRandSetSeed(static_cast<unsigned long>(m.seed));
   m.event(WorldEvent::Kind::kEpisodeReset, checkAvatar(by_avatar, true) ? -1 : by_avatar, -1,
-          Eigen::Vector3d::Zero());
+          Eigen::Vector3d::Zero(),
+          std::string(timed_out ? kTimedOut : "") + (timed_out && last ? ", " : "") +
+              (last ? kTeachingEnded : ""));
 }
 
 }  // namespace fetchworld::sim

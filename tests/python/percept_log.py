@@ -10,10 +10,10 @@ import time
 
 PORT = int(sys.argv.pop(1))
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path[:0] = [os.path.join(HERE, "..", "..", "proto", "python")] + sys.argv[1:]
+sys.path[:0] = [os.path.join(HERE, "..", "..", "python")] + sys.argv[1:]
 
-import fetchworld_client as fw  # noqa: E402
-import fetchworld_pb2 as wire  # noqa: E402
+import fetchworld as fw  # noqa: E402
+from fetchworld import wire  # noqa: E402
 
 client = fw.Client(port=PORT, timeout=60)
 client.hello(wire.ROLE_AGENT, "listener", wire.VISION_POLYGON)

@@ -1,6 +1,6 @@
-"""Tests proto/python/fetchworld_client.py against the real simserver process:
-the handshake, lockstep steps, replies and rejections, a bad frame, and the
-random agent of docs/protocol.md. Run by ctest with Debian's python3:
+"""Tests python/fetchworld's wire client and raw environment against the real
+simserver process: the handshake, lockstep steps, replies and rejections, a
+bad frame, and a server that is not in lockstep. Run by ctest with Debian's python3:
     test_client.py SIMSERVER PYTHONPATH...
 """
 import os
@@ -11,12 +11,11 @@ import unittest
 
 SIMSERVER = sys.argv.pop(1)
 HERE = os.path.dirname(os.path.abspath(__file__))
-CLIENT_DIR = os.path.join(HERE, "..", "..", "proto", "python")
-sys.path[:0] = [CLIENT_DIR] + sys.argv[1:]
+sys.path[:0] = [os.path.join(HERE, "..", "..", "python")] + sys.argv[1:]
 del sys.argv[1:]
 
-import fetchworld_client as fw  # noqa: E402
-import fetchworld_pb2 as wire  # noqa: E402
+import fetchworld as fw  # noqa: E402
+from fetchworld import wire  # noqa: E402
 
 
 class Server:
@@ -44,32 +43,37 @@ class ClientTest(unittest.TestCase):
         self.assertEqual(self.server.stop(), 0)
 
     def test_lockstep_steps_advance_one_frame_each(self):
-        env = fw.LockstepEnv(port=self.server.port)
+        env = fw.FetchWorldEnv(port=self.server.port)
         self.assertIn("goto", env.actions)
-        first = env.reset()
+        first = env._percept
         percept = first
         for i in range(50):
-            percept, reward, episode_started, info = env.step()
+            percept, reward, terminated, truncated, info = env.step(None)
             self.assertTrue(info["reply"].accepted)
             self.assertEqual(percept.frame, first.frame + i + 1)
             self.assertEqual(reward, 0.0)
-            self.assertFalse(episode_started)
+            self.assertFalse(terminated or truncated)  # no teacher: no episode ends
         self.assertAlmostEqual(percept.time, first.time + 5.0, places=6)
         env.close()
 
     def test_a_rejected_command_says_why(self):
-        env = fw.LockstepEnv(port=self.server.port)
-        env.reset()
+        env = fw.FetchWorldEnv(port=self.server.port)
         command = wire.Command()
         command.goto_.object = "no-such-id"
-        _, _, _, info = env.step(command)
+        *_, info = env.step(command)
         self.assertFalse(info["reply"].accepted)
         self.assertEqual(info["reply"].code, wire.REJECT_UNKNOWN_TARGET)
         reward = wire.Command()
         reward.reward.agent = "dog"
         reward.reward.value = 1
-        _, _, _, info = env.step(reward)
+        *_, info = env.step(reward)
         self.assertEqual(info["reply"].code, wire.REJECT_NOT_ALLOWED)
+        env.close()
+
+    def test_with_no_teacher_reset_gives_up_rather_than_hang(self):
+        env = fw.FetchWorldEnv(port=self.server.port, reset_timeout=3.0)
+        with self.assertRaises(TimeoutError):
+            env.reset()
         env.close()
 
     def test_a_bad_frame_gets_a_fatal_error(self):
@@ -79,14 +83,17 @@ class ClientTest(unittest.TestCase):
         with self.assertRaises(fw.ServerError):
             for _ in range(100):
                 client.receive()
+        client.close()
 
-    def test_the_readme_random_agent_runs(self):
-        env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
-        result = subprocess.run(
-            [sys.executable, os.path.join(CLIENT_DIR, "random_agent.py"), str(self.server.port),
-             "200"], capture_output=True, text=True, timeout=60, env=env)
-        self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertRegex(result.stdout, r"^frames \d+, reward ")
+
+class RealTimeTest(unittest.TestCase):
+    def test_the_environment_needs_lockstep(self):
+        server = Server("--speed", "max")
+        try:
+            with self.assertRaisesRegex(ValueError, "lockstep"):
+                fw.FetchWorldEnv(port=server.port)
+        finally:
+            self.assertEqual(server.stop(), 0)
 
 
 if __name__ == "__main__":

@@ -1,20 +1,15 @@
-"""A Python client of simserver, from the same proto/fetchworld.proto (the
-module fetchworld_pb2 is generated at build time into build/proto/python).
-
-Client speaks the wire protocol: 4-byte big-endian length, then one
-Envelope. LockstepEnv wraps it in the reset/step interface users know from
-Gym, for an agent of a server run with --lockstep: step(command) ends the
-agent's turn and returns the next percept. Episodes are the teacher's: a
-percept with episode_reset set begins a new one.
+"""The wire protocol of simserver (docs/protocol.md): a 4-byte big-endian
+length, then one Envelope of proto/fetchworld.proto. FetchWorldEnv (env.py)
+puts the Gymnasium API on it.
 """
 
 import socket
 import struct
 
-import fetchworld_pb2 as wire
+from ._wire import wire
 
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 2
+PROTOCOL_MINOR = 3
 MAX_FRAME_BYTES = 16 << 20  # what the server may send
 
 
@@ -110,36 +105,7 @@ class Client:
 
 
 def wait():
+    """The command that does nothing for a frame (and, in lockstep, ends the turn)."""
     command = wire.Command()
     command.wait.SetInParent()
     return command
-
-
-class LockstepEnv:
-    """reset() and step(command) for an agent of a lockstep server.
-
-    step returns (percept, reward, episode_started, info): the percept of the
-    next frame, the sum of the rewards in it, whether the teacher began a new
-    episode in it, and the reply to the command.
-    """
-
-    def __init__(self, host="127.0.0.1", port=None, name="python-agent", token=""):
-        self.client = Client(host, port)
-        self.welcome = self.client.hello(wire.ROLE_AGENT, name, wire.VISION_OBJECT, token)
-        self.actions = list(self.welcome.world.actions)
-        self._percept = None
-
-    def reset(self):
-        """The current percept (the first one after Hello, or the next)."""
-        self._percept = self.client.next_percept()
-        return self._percept
-
-    def step(self, command=None):
-        request_id = self.client.send(command if command is not None else wait())
-        reply = self.client.await_reply(request_id)
-        self._percept = self.client.next_percept()
-        reward = sum(r.value for r in self._percept.rewards)
-        return self._percept, reward, self._percept.episode_reset, {"reply": reply}
-
-    def close(self):
-        self.client.close()
