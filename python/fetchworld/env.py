@@ -41,6 +41,9 @@ class FetchWorldEnv(_Base):
     """
 
     metadata = {"render_modes": []}
+    render_mode = None  # the world is watched in the browser viewer (simserver --http)
+    spec = None
+    reward_range = (-float("inf"), float("inf"))
     observation_space = None  # a wire.Percept: see wrappers.ObjectObservation
     action_space = None  # a wire.Command: see wrappers.ObjectActions
 
@@ -109,6 +112,13 @@ class FetchWorldEnv(_Base):
             self._episode_start = None
         info["episode_start"] = self._episode_start
         return percept, reward, terminated, truncated, info
+
+    def render(self):
+        return None
+
+    @property
+    def unwrapped(self):
+        return self
 
     def close(self):
         self.client.close()

@@ -37,6 +37,13 @@ class _Wrapper(_Base):
         # (Only called for what this wrapper lacks: the inner environment's.)
         return getattr(self.env, name)
 
+    @property
+    def unwrapped(self):
+        return self.env.unwrapped
+
+    def render(self):
+        return self.env.render()
+
     def close(self):
         self.env.close()
 
