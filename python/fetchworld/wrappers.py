@@ -35,6 +35,8 @@ class _Wrapper(_Base):
 
     def __getattr__(self, name):
         # (Only called for what this wrapper lacks: the inner environment's.)
+        if name == "env":  # not set yet: no inner environment to ask
+            raise AttributeError(name)
         return getattr(self.env, name)
 
     @property
