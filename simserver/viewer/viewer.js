@@ -230,7 +230,8 @@ function onEvent(e) {
     $('last-reward').textContent = `${(e.value || 0).toFixed(2)} by ${e.actor || '?'} at ${(e.time || 0).toFixed(1)} s`;
     flash(e.value || 0);
   } else if (e.kind === 'EPISODE_RESET') {
-    episodes += 1;
+    // (The reset after the last episode begins none.)
+    if (!(e.text || '').includes('teaching ended')) episodes += 1;
     showCounts();
     clearTrails();
   } else if (e.kind === 'THROWN') {
