@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agent/atoms/Atomese.h"
+#include "common/ConfigReader.h"
 
 using namespace fetchworld::agent;
 
@@ -113,7 +114,9 @@ TEST_CASE("Atomese parse errors name the line and column") {
   CHECK_THROWS_WITH(loadAtomeseFile(s, "/no/such.scm"), Catch::StartsWith("/no/such.scm"));
   CHECK_THROWS_WITH(readAtomese(s, "(ConceptNode \"a\" (stv nan nan))", "kb.scm"),
                     "kb.scm:1:23: stv strength and confidence must be in [0, 1]");
-  CHECK_THROWS_WITH(loadAtomeseFile(s, "/tmp"), "/tmp: is a directory, not an Atomese file");
+  // A directory is bad input, as a bad config file is (ConfigError: exit 2 in the executables).
+  CHECK_THROWS_AS(loadAtomeseFile(s, "/tmp"), fetchworld::ConfigError);
+  CHECK_THROWS_WITH(loadAtomeseFile(s, "/tmp"), "/tmp: is a directory, not a file");
   // 50,000 nested links once overflowed the stack (SIGSEGV).
   std::string deep;
   for (int i = 0; i < 50000; ++i) deep += "(ListLink ";

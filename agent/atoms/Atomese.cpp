@@ -13,6 +13,8 @@
 #include <functional>
 #include <sstream>
 
+#include "common/ConfigReader.h"
+
 namespace fetchworld::agent {
 namespace {
 
@@ -296,15 +298,8 @@ std::vector<Handle> readAtomese(AtomSpace& space, const std::string& text,
 }
 
 std::vector<Handle> loadAtomeseFile(AtomSpace& space, const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw std::runtime_error(path + ": is a directory, not an Atomese file");
-  }
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return readAtomese(space, text.str(), path);
+  // (A directory, an unreadable or an oversized file: ConfigError, naming it.)
+  return readAtomese(space, ConfigReader::readFile(path), path);
 }
 
 void saveAtomeseFile(const AtomSpace& space, const std::string& path) {
