@@ -5,7 +5,7 @@ target_include_directories(fetchworld_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(fetchworld_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(fetchworld_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The Python client's module (proto/python/fetchworld_client.py imports it),
+# The Python package's wire module (python/fetchworld imports it from the source tree),
 # from the same .proto, for Debian's python3-protobuf.
 set(FETCHWORLD_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR}/python PARENT_SCOPE)
 add_custom_command(

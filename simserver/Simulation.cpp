@@ -338,14 +338,7 @@ wire::Percept Simulation::buildPercept(Client& c, const std::vector<wire::WorldE
       percepts_->addAvatars(c.avatar, false, c.salt, p);
     }
     // Agents see no world events, but may know where an episode begins.
-    for (const auto& e : events) {
-      if (e.kind() == wire::WorldEvent::EPISODE_RESET) {
-        p.set_episode_reset(true);
-        // (The reasons are the event's text: see World::resetEpisode.)
-        if (e.text().find(World::kTimedOut) != std::string::npos) p.set_episode_timed_out(true);
-        if (e.text().find(World::kTeachingEnded) != std::string::npos) p.set_teaching_ended(true);
-      }
-    }
+    for (const auto& e : events) tellAgent(e, p);
   } else {
     // Teachers and observers see every object by name, and every avatar.
     percepts_->addObjectVision(-1, true, 0, p);

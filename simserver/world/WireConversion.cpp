@@ -1,6 +1,9 @@
 #include "simserver/world/WireConversion.h"
 
+#include <string>
+
 #include "common/WireGeometry.h"
+#include "simserver/world/World.h"
 
 namespace fetchworld::sim {
 
@@ -124,6 +127,14 @@ wire::WorldEvent toWire(const WorldEvent& event) {
   e.set_value(event.value);
   e.set_time(event.time);
   return e;
+}
+
+void tellAgent(const wire::WorldEvent& event, wire::Percept& percept) {
+  if (event.kind() != wire::WorldEvent::EPISODE_RESET) return;
+  percept.set_episode_reset(true);
+  const std::string& why = event.text();
+  if (why.find(World::kTimedOut) != std::string::npos) percept.set_episode_timed_out(true);
+  if (why.find(World::kTeachingEnded) != std::string::npos) percept.set_teaching_ended(true);
 }
 
 }  // namespace fetchworld::sim

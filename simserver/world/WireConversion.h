@@ -13,5 +13,8 @@ wire::Utterance toWire(const Utterance& utterance);
 wire::RewardNotice toWire(const RewardNotice& reward);
 wire::Touch toWire(const Touch& touch);
 wire::WorldEvent toWire(const WorldEvent& event);
+// What an agent, which sees no world events, is told of `event` in `percept`:
+// an episode reset, with its reasons (World::resetEpisode's text).
+void tellAgent(const wire::WorldEvent& event, wire::Percept& percept);
 
 }  // namespace fetchworld::sim
