@@ -305,3 +305,34 @@ TEST_CASE("under another word, knowledge of one word is carried by the analogy t
                                  [](const auto& s) { return s.action == "drop"; });
   CHECK_FALSE(drops);
 }
+
+TEST_CASE("what the body's own motion brings is avoided through every goto, whatever its object") {
+  // Moving is punished (learned of one goto, say): a goto to anything moves
+  // the body (the body schema of action-axioms.scm), so none is tried, nor a
+  // lift out of reach that would need one; without that knowledge gotos are.
+  const AgentConfig config = withCommands({"goto", "lift", "bark", "sit"});
+  auto gotos = [&](bool motion_punished, std::uint64_t seed) {
+    sim::World world(test::roomWith(std::string(test::kBallAt(3, 0, 0.1)) +
+                                    R"(, {"name": "block", "shape": "box", "size": [0.2, 0.2, 0.2],
+                                          "mass": 0.5, "position": [0, 3, 0.1]})"),
+                     1);
+    AgentMind mind(config, seed);
+    if (motion_punished) {
+      const std::string kb = "/tmp/fetchworld-motion-" + std::to_string(getpid()) + ".scm";
+      std::ofstream(kb) << R"((PredictiveImplicationLink (stv 1 0.9)
+  (EvaluationLink (PredicateNode "walking") (ConceptNode "me"))
+  (EvaluationLink (PredicateNode "Punishment")))
+)";
+      mind.load(kb);
+      std::remove(kb.c_str());
+    }
+    const auto sent = act(world, mind, 300, [] { return false; });
+    return std::count_if(sent.begin(), sent.end(),
+                         [](const Sent& s) { return s.command == "goto"; });
+  };
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    CAPTURE(seed);
+    CHECK(gotos(true, seed) == 0);
+    CHECK(gotos(false, seed) > 0);
+  }
+}

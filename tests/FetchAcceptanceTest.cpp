@@ -252,6 +252,37 @@ TEST_CASE("acceptance: sit on command is learned: the word, then sitting",
   }
 }
 
+TEST_CASE("acceptance: stay on command: after the word the body keeps still, whatever is about",
+          "[acceptance][learning]") {
+  // Keeping still for 3 s after "stay" is rewarded, moving punished. What
+  // is learned is that the body's own motion is punished (not a goto to
+  // one object), so no goto to anything is tried after the word: the
+  // criterion within a few episodes of the floor.
+  for (int seed : {1, 2, 7}) {
+    std::vector<teacher::EpisodeRecord> episodes;
+    const std::string kb = trainTaskKb("fetch-room.json", "stay-on-command.json", seed, &episodes);
+    agent::AtomSpace space;
+    agent::loadAtomeseFile(space, kb);
+    std::remove(kb.c_str());
+    bool motion_punished = false;
+    for (agent::Handle h : space.ofType(agent::AtomType::kPredictiveImplicationLink)) {
+      const std::string text = agent::pln::shorthand(space, h);
+      if (text.find("walking me") != std::string::npos &&
+          text.find(", Punishment)") != std::string::npos && space.truthValue(h).strength() > 0.8) {
+        motion_punished = true;
+      }
+    }
+    INFO("seed " << seed);
+    CHECK(motion_punished);
+    CHECK(episodes.size() <= 20);
+    // Of the last ten episodes (the criterion's), at most one punished.
+    int late = 0;
+    for (std::size_t i = episodes.size() >= 10 ? episodes.size() - 10 : 0; i < episodes.size(); ++i)
+      late += episodes[i].punishments;
+    CHECK(late <= 1);
+  }
+}
+
 TEST_CASE("acceptance: punished barking stops while coming when called is learned",
           "[acceptance][learning]") {
   for (int seed : {1, 2, 3}) {

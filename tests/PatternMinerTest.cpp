@@ -463,6 +463,7 @@ TEST_CASE("the miner's data file loads, and its mistakes name the file and field
   const MinerOptions o = MinerOptions::load(FETCHWORLD_AGENT_DATA_DIR "/miner.json");
   CHECK(o.targets == std::vector<std::string>{"Reward", "Punishment", "holding", "near", "by"});
   CHECK(o.context_for.at("by") == std::vector<std::string>{"Reward", "Punishment"});
+  CHECK(o.onset_for.at("walking") == std::vector<std::string>{"Punishment"});
   CHECK(o.actions == std::vector<std::string>{"try"});
   CHECK(o.max_length == 4);
   const std::string ok = R"("targets": ["R"], "actions": ["try"])";
@@ -556,4 +557,54 @@ TEST_CASE("a context_for antecedent is only an action's context, for its targets
                     "m.json: context_for: 'S' is not one of the targets");
   CHECK_THROWS_WITH(MinerOptions::parse("{" + ok + R"(, "context_for": ["by"]})", "m.json"),
                     "m.json: context_for: expected an object of antecedent: [targets]");
+}
+
+TEST_CASE("an onset_for antecedent predicts by its onset, in its context, only its targets") {
+  // After "stay" the body starting to move is punished at once; after
+  // "fetch" it is not, and a bark on the way is rewarded.
+  auto mine = [](bool onset_for) {
+    MinerOptions o = schematic();
+    o.targets = {"Reward", "Punishment", "holding"};
+    o.antecedents = {"try", "Told", "walking"};
+    o.single_case_targets = {"Reward", "Punishment"};
+    if (onset_for) o.onset_for["walking"] = {"Punishment"};
+    auto w = std::make_unique<Timeline>(o);
+    const Handle stay = w->state("Told", "stay"), fetch = w->state("Told", "fetch");
+    const Handle walking = w->state("walking", "me"), go = w->tryOf("goto", "Y");
+    const Handle bark = w->tryOf("bark", "Y");
+    const Handle punishment = w->space.addLink(
+        AtomType::kEvaluationLink, {w->space.addNode(AtomType::kPredicateNode, "Punishment")});
+    for (double t = 10; t < 200; t += 20) {
+      w->begin(stay, t);
+      w->act(go, t + 0.5, 1.0);
+      w->begin(walking, t + 0.6);
+      w->instant(punishment, t + 0.65);
+      w->end(walking, t + 1.5);
+      w->end(stay, t + 2);
+      w->begin(fetch, t + 10);
+      w->act(go, t + 10.5, 1.0);
+      w->begin(walking, t + 10.6);
+      w->act(bark, t + 11.0, 0.1);
+      w->instant(w->reward(), t + 11.15);
+      w->end(walking, t + 11.5);
+      w->end(fetch, t + 12);
+    }
+    return std::vector<bool>{w->pattern({stay, walking}, punishment) != nullptr,
+                             w->pattern({walking}, punishment) != nullptr,
+                             w->pattern({walking}, w->reward()) != nullptr,
+                             w->pattern({walking, bark}, w->reward()) != nullptr};
+  };
+  // By default an onset stands alone and is the context of an action.
+  CHECK(mine(false) == std::vector<bool>{false, true, true, true});
+  // onset_for: its onset in the context of what held (the word), for its targets only.
+  CHECK(mine(true) == std::vector<bool>{true, true, false, false});
+  const std::string ok =
+      R"("targets": ["R"], "actions": ["try"], "antecedents": ["by", "walking", "try"])";
+  CHECK_THROWS_WITH(
+      MinerOptions::parse("{" + ok + R"(, "onset_for": {"walking": ["S"]}})", "m.json"),
+      "m.json: onset_for: 'S' is not one of the targets");
+  CHECK_THROWS_WITH(
+      MinerOptions::parse(
+          "{" + ok + R"(, "context_for": {"by": ["R"]}, "onset_for": {"by": ["R"]}})", "m.json"),
+      "m.json: onset_for: 'by' is in context_for too: it is one or the other");
 }

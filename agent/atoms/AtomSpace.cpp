@@ -113,4 +113,11 @@ std::vector<Handle> AtomSpace::all() const {
   return out;
 }
 
+bool occursIn(const AtomSpace& space, Handle h, Handle node) {
+  if (h == node) return true;
+  if (space.isNode(h)) return false;
+  const auto& out = space.outgoing(h);
+  return std::any_of(out.begin(), out.end(), [&](Handle o) { return occursIn(space, o, node); });
+}
+
 }  // namespace fetchworld::agent

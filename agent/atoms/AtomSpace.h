@@ -146,4 +146,8 @@ struct HandleSequenceHash {
     return h;
   }
 };
+
+// Whether `node` is `h` or occurs anywhere inside it.
+bool occursIn(const AtomSpace& space, Handle h, Handle node);
+
 }  // namespace fetchworld::agent

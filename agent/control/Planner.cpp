@@ -169,7 +169,9 @@ PlanDecision Planner::weak(pln::Schema schema, pln::ProofTree proof, const pln::
 
 void Planner::findAvoided(pln::ChainerOptions& o) {
   avoided_.clear();
+  avoided_actions_.clear();
   if (!avoid_) return;
+  findBodyAvoided(o);
   // The likeliest way to what is to be avoided, then the next without its
   // first action, and so on: each first action is what not to do now.
   for (std::size_t i = 0; i < options_.avoid_paths; ++i) {
@@ -193,9 +195,75 @@ void Planner::findAvoided(pln::ChainerOptions& o) {
   }
 }
 
+bool Planner::bodyState(Handle h) const {
+  // (EvaluationLink (PredicateNode P) (ConceptNode me)): no object, no try.
+  const AtomSpace& space = reads_.space;
+  if (space.type(h) != AtomType::kEvaluationLink) return false;
+  const auto& out = space.outgoing(h);
+  return out.size() == 2 && space.name(out[0]) != action_predicate_ &&
+         out[1] == reads_.predicates.selfNode();
+}
+
+void Planner::findBodyAvoided(pln::ChainerOptions& o) {
+  // A state of the agent's own body (that it moves) that leads to what is
+  // avoided here and now, with whatever else that needs holding now: every
+  // action known to bring it about is avoided on any object.
+  const AtomSpace& space = reads_.space;
+  pln::BackwardChainer chainer(reads_.space, o, &reads_.index);
+  const auto strong = [&](Handle l) {
+    const TruthValue& tv = chainer.tvOf(l);
+    return !tv.isUnknown() && chainer.score(tv) >= options_.min_strength;
+  };
+  const auto holdsNow = [&](Handle h) { return o.context.facts.count(h) > 0; };
+  for (const Handle l : reads_.index.implicationsTo(avoid_)) {
+    const Handle antecedent = space.outgoing(l, 0);
+    std::vector<Handle> parts = {antecedent};
+    if (isConjunction(space.type(antecedent))) parts = space.outgoing(antecedent);
+    const auto body =
+        std::find_if(parts.begin(), parts.end(), [&](Handle h) { return bodyState(h); });
+    if (body == parts.end() || !strong(l)) continue;
+    if (!std::all_of(parts.begin(), parts.end(),
+                     [&](Handle h) { return h == *body || holdsNow(h); })) {
+      continue;
+    }
+    for (const Handle m : reads_.index.implicationsTo(*body)) {
+      const Handle cause = space.outgoing(m, 0);
+      std::vector<Handle> steps = {cause};
+      if (isConjunction(space.type(cause))) steps = space.outgoing(cause);
+      for (const Handle step : steps) {
+        const auto& out = space.outgoing(step);
+        if (space.type(step) != AtomType::kEvaluationLink || out.size() != 2 ||
+            space.name(out[0]) != action_predicate_ ||
+            space.type(out[1]) != AtomType::kExecutionLink || !strong(m)) {
+          continue;
+        }
+        avoidOnAnything(space.name(space.outgoing(out[1], 0)), o);
+      }
+    }
+  }
+}
+
+void Planner::avoidOnAnything(const std::string& action, pln::ChainerOptions& o) {
+  // What an action does to the agent's own body (that it moves) is the same
+  // whatever it is aimed at: a way to what is avoided through such a state
+  // rules the action out on every object, not only on the one it was learned on.
+  if (!avoided_actions_.insert(action).second) return;
+  for (const Handle object : atHand()) {
+    const std::vector<std::string> arguments = {reads_.space.name(object)};
+    const Handle execution = executionLink(reads_.space, reads_.predicates, action, arguments);
+    o.context.unavailable.insert(reads_.predicates.evaluation(action_predicate_, {execution}));
+  }
+  FW_LOG(kDebug, "agent") << "avoiding try " << action << " on anything (through the body)";
+}
+
 bool Planner::avoids(Handle execution) {
-  return !avoided_.empty() &&
-         avoided_.count(reads_.predicates.evaluation(action_predicate_, {execution}));
+  if (avoided_.empty() && avoided_actions_.empty()) return false;
+  const AtomSpace& space = reads_.space;
+  if (!avoided_actions_.empty() && space.type(execution) == AtomType::kExecutionLink &&
+      avoided_actions_.count(space.name(space.outgoing(execution, 0)))) {
+    return true;
+  }
+  return avoided_.count(reads_.predicates.evaluation(action_predicate_, {execution})) > 0;
 }
 
 }  // namespace fetchworld::agent

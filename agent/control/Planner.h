@@ -5,7 +5,9 @@
 // variation to follow, a weak plan to try now and then, or nothing); adopting
 // it is the caller's. Before each planning it finds the first actions of the
 // likeliest ways to what is to be avoided, which are left out of plans and of
-// exploration.
+// exploration; and where what is avoided comes of a state of the body alone
+// (walking me, after "stay"), every action known to bring that state about,
+// on any object.
 
 #include <optional>
 #include <string>
@@ -85,6 +87,10 @@ class Planner {
   // tries, recent disappointments, and kind-level knowledge for the objects at hand.
   pln::Overlay currentContext(double now);
   void findAvoided(pln::ChainerOptions& options);
+  // Whether `h` is a state of the agent's body alone: moving(me), not near(me, X).
+  bool bodyState(Handle h) const;
+  void findBodyAvoided(pln::ChainerOptions& options);
+  void avoidOnAnything(const std::string& action, pln::ChainerOptions& options);
   // A proof of the goal that falls short: tried now and then, or varied.
   PlanDecision weak(pln::Schema schema, pln::ProofTree proof, const pln::ChainerOptions& options,
                     double now);
@@ -100,6 +106,8 @@ class Planner {
   // Tried actions, (EvaluationLink try X), that begin the likeliest ways to
   // `avoid_` from the last planning: left out of plans and exploration.
   std::unordered_set<Handle> avoided_;
+  // Actions avoided on any object: their way to `avoid_` is through the body alone.
+  std::unordered_set<std::string> avoided_actions_;
 };
 
 // The implication a proof of the goal was concluded through, if any.

@@ -9,3 +9,11 @@
   (EvaluationLink (PredicateNode "done") (VariableNode "$X")))
 (EvaluationLink (stv 1 0.9999) (PredicateNode "try") (VariableNode "$X"))
 (EvaluationLink (stv 1 0.9999) (PredicateNode "can") (VariableNode "$X"))
+
+; The body schema: going anywhere moves the body, whatever the place. The
+; planner avoids an action on any object when what is avoided comes through
+; the body's own motion (agent/control/Planner.h: findBodyAvoided).
+(PredictiveImplicationLink (stv 1 0.9)
+  (EvaluationLink (PredicateNode "try")
+    (ExecutionLink (GroundedSchemaNode "goto") (VariableNode "$X")))
+  (EvaluationLink (PredicateNode "walking") (ConceptNode "me")))

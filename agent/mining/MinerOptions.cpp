@@ -20,24 +20,24 @@ void requireListed(const ConfigReader& r, const std::string& key,
   }
 }
 
-// "context_for": {antecedent: [targets]}.
-std::map<std::string, std::vector<std::string>> contextFor(const ConfigReader& r,
-                                                           const MinerOptions& o) {
+// `key`: {antecedent: [targets]} (context_for, onset_for).
+std::map<std::string, std::vector<std::string>> targetsOf(const ConfigReader& r,
+                                                          const std::string& key,
+                                                          const MinerOptions& o) {
   std::map<std::string, std::vector<std::string>> out;
-  if (!r.has("context_for")) return out;
-  const auto& m = r.json().at("context_for");
+  if (!r.has(key)) return out;
+  const auto& m = r.json().at(key);
   const char* expected = "expected an object of antecedent: [targets]";
-  if (!m.is_object()) r.fail("context_for", expected);
+  if (!m.is_object()) r.fail(key, expected);
   for (const auto& [antecedent, targets] : m.items()) {
-    if (!o.antecedents.empty())
-      requireListed(r, "context_for", {antecedent}, o.antecedents, "antecedents");
-    if (!targets.is_array()) r.fail("context_for", expected);
+    if (!o.antecedents.empty()) requireListed(r, key, {antecedent}, o.antecedents, "antecedents");
+    if (!targets.is_array()) r.fail(key, expected);
     auto& list = out[antecedent];
     for (const auto& t : targets) {
-      if (!t.is_string()) r.fail("context_for", expected);
+      if (!t.is_string()) r.fail(key, expected);
       list.push_back(t.get<std::string>());
     }
-    requireListed(r, "context_for", list, o.targets, "targets");
+    requireListed(r, key, list, o.targets, "targets");
   }
   return out;
 }
@@ -54,6 +54,7 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
                "single_case_targets",
                "action_targets",
                "context_for",
+               "onset_for",
                "context_gap",
                "k",
                "lookback",
@@ -95,7 +96,13 @@ MinerOptions MinerOptions::parse(const std::string& json_text, const std::string
   requireListed(r, "single_case_targets", o.single_case_targets, o.targets, "targets");
   o.action_targets = names("action_targets");
   requireListed(r, "action_targets", o.action_targets, o.targets, "targets");
-  o.context_for = contextFor(r, o);
+  o.context_for = targetsOf(r, "context_for", o);
+  o.onset_for = targetsOf(r, "onset_for", o);
+  for (const auto& [antecedent, targets] : o.onset_for) {
+    if (o.context_for.count(antecedent)) {
+      r.fail("onset_for", "'" + antecedent + "' is in context_for too: it is one or the other");
+    }
+  }
   auto positive = [&](const std::string& key, double fallback) {
     const double v = r.number(key, fallback);
     if (!(v > 0)) r.fail(key, "expected a positive number");

@@ -28,6 +28,11 @@ struct MinerOptions {
   // on the agent's own state; and a relation the agent's drop began predicts
   // by its onset only what that drop brought about at once.
   std::map<std::string, std::vector<std::string>> context_for;
+  // Antecedents whose onset predicts only the targets listed, in the context
+  // of what held as it began, as an action's does, and that are the context
+  // of nothing: the body's own motion, whose onset is what the teacher
+  // punishes after "stay" (while where it goes is the goto's, not the motion's).
+  std::map<std::string, std::vector<std::string>> onset_for;
   double context_gap = 1.0;  // seconds before an action within which its context holds
   double k = 1.0;            // seconds, of the time weight k / (diff + k)
   double lookback = 30.0;    // seconds before a target in which events propose candidates

@@ -148,9 +148,17 @@ void PatternMiner::propose(Handle target, double start) {
     return it == context_for.end() ||
            std::find(it->second.begin(), it->second.end(), predicateOf(target)) != it->second.end();
   };
+  const auto& onset_for = options_.onset_for;
   for (const Event* action : recent) {
     if (by_action_only && !isAction(action->atom)) continue;
     if (!isAction(action->atom) && contextual(action->atom) != context_for.end()) continue;
+    const auto onset_targets = onset_for.find(predicateOf(action->atom));
+    const bool acts = isAction(action->atom) || onset_targets != onset_for.end();
+    if (onset_targets != onset_for.end() &&
+        std::find(onset_targets->second.begin(), onset_targets->second.end(),
+                  predicateOf(target)) == onset_targets->second.end()) {
+      continue;
+    }
     // The context: what held as the last event (an action, or a state's onset)
     // began, latest onset kept first.
     std::vector<const Event*> context;
@@ -159,7 +167,7 @@ void PatternMiner::propose(Handle target, double start) {
     for (auto it = around.rbegin(); it != around.rend(); ++it) {
       const Event* e = *it;
       if (e->atom == target || e->atom == action->atom || isAction(e->atom) ||
-          !isAntecedent(e->atom) || !allowed(e->atom)) {
+          !isAntecedent(e->atom) || !allowed(e->atom) || onsetOnly(e->atom)) {
         continue;
       }
       if (!inContext(*e, action->start)) continue;
@@ -175,7 +183,7 @@ void PatternMiner::propose(Handle target, double start) {
     // A state's onset stands alone: with a context it would take the credit
     // of the action that brought it about (the ball landing near the agent
     // as it drops it where the drop is rewarded).
-    if (!isAction(action->atom)) context.clear();
+    if (!acts) context.clear();
     const int n = static_cast<int>(context.size());
     // One such antecedent (a relation) in a context at most: where one thing
     // lies is the context of what is done next, and combinations of them are

@@ -170,7 +170,10 @@ void PatternMiner::cutOffPending(double action_end) {
 void PatternMiner::notePersistence(const Event& action) {
   const double sim = options_.simultaneity;
   for (const Event* s : events_.between(action.start, action.start)) {
-    if (s->atom == action.atom || isAction(s->atom) || !isAntecedent(s->atom)) continue;
+    if (s->atom == action.atom || isAction(s->atom) || !isAntecedent(s->atom) ||
+        onsetOnly(s->atom)) {
+      continue;
+    }
     if (!s->open && s->end == s->start) continue;  // an instant: nothing to keep
     if (!inContext(*s, action.start)) continue;
     Persistence& p = persistence_[{s->atom, action.atom}];

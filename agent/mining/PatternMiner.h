@@ -155,6 +155,8 @@ class PatternMiner {
   bool isTarget(Handle atom) const;
   bool holdsAlready(Handle target, double t) const;
   bool isAntecedent(Handle atom) const;
+  // An antecedent of onset_for: its onset predicts, it is the context of nothing.
+  bool onsetOnly(Handle atom) const { return options_.onset_for.count(predicateOf(atom)) > 0; }
   bool isAction(Handle atom) const;
   // Whether each context element of `p` holds as its action starts at `t`.
   bool contextHolds(const Pattern& p, double t) const;

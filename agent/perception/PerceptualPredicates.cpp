@@ -18,6 +18,7 @@ constexpr SourceName kSources[] = {
     {"carried", PredicateSource::kCarried},
     {"holding", PredicateSource::kHolding},
     {"moving", PredicateSource::kMoving},
+    {"self_moving", PredicateSource::kSelfMoving},
     {"heard", PredicateSource::kHeard},
     {"heard_last", PredicateSource::kHeardLast},
     {"reward", PredicateSource::kReward},
@@ -64,7 +65,9 @@ PredicateSet PredicateSet::parse(const std::string& json_text, const std::string
     }
     // A threshold is part of what the predicate means: each definition states its own.
     if (distances) d.threshold = p.number("distance");
-    if (d.source == PredicateSource::kMoving) d.threshold = p.number("speed");
+    if (d.source == PredicateSource::kMoving || d.source == PredicateSource::kSelfMoving) {
+      d.threshold = p.number("speed");
+    }
     if (d.source == PredicateSource::kNearObjects) {
       d.relation.distance = d.threshold;
       d.relation.attention_seconds = p.number("attention", d.relation.attention_seconds);
@@ -180,6 +183,12 @@ void PredicateEvaluator::update(const wire::Percept& p, const ObjectRecognizer& 
     for (const auto* o : objects.visible()) {
       if (o->velocity.norm() > d->threshold) now.insert(evaluation(d->name, {objectNode(o->name)}));
     }
+    settle(*d, now, t);
+  }
+  if (const auto* d = predicates_.bySource(PredicateSource::kSelfMoving)) {
+    std::unordered_set<Handle> now;
+    if (toEigen(p.self().velocity()).norm() > d->threshold)
+      now.insert(evaluation(d->name, {self_}));
     settle(*d, now, t);
   }
   if (const auto* d = predicates_.bySource(PredicateSource::kHeard)) {

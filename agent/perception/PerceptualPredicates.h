@@ -26,6 +26,7 @@ enum class PredicateSource {
   kCarried,        // persistent: a thing another body carries (CarriedObjects)
   kHolding,        // persistent: the object at the hand while holding
   kMoving,         // persistent: an object faster than `speed`
+  kSelfMoving,     // persistent: the agent's own body faster than `speed`
   kHeard,          // instantaneous: a word heard
   kHeardLast,      // persistent: the word heard last, until another or a new episode
   kReward,         // instantaneous: a reward percept of positive value
@@ -72,6 +73,8 @@ class PredicateEvaluator {
   // (EvaluationLink (PredicateNode name) args...), added to the space.
   Handle evaluation(const std::string& predicate, std::vector<Handle> arguments);
   Handle objectNode(const std::string& name);
+  // The agent itself, as its predicates name it ("me").
+  Handle selfNode() const { return self_; }
 
  private:
   void settle(const PredicateDefinition& predicate, const std::unordered_set<Handle>& now_true,

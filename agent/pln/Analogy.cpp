@@ -104,13 +104,6 @@ std::uint64_t shapeOf(const AtomSpace& space, Handle h) {
   return out;
 }
 
-bool occursIn(const AtomSpace& space, Handle h, Handle node) {
-  if (h == node) return true;
-  if (space.isNode(h)) return false;
-  const auto& out = space.outgoing(h);
-  return std::any_of(out.begin(), out.end(), [&](Handle o) { return occursIn(space, o, node); });
-}
-
 }  // namespace
 
 std::optional<Renaming> parallelRenaming(const AtomSpace& space, Handle a, Handle b) {
