@@ -40,7 +40,7 @@ std::int32_t colourKey(const wire::Colour& k) {
   auto qc = [](float v) { return quantize(static_cast<double>(v) * 1000) & 1023; };
   return (qc(k.r()) * 1024 + qc(k.g())) * 1024 + qc(k.b());
 }
-CornerKey cornerKey(const wire::Vec3& c, std::int32_t colour) {
+CornerKey cornerKey(const Eigen::Vector3d& c, std::int32_t colour) {
   return {quantize(c.x() * 1e4), quantize(c.y() * 1e4), quantize(c.z() * 1e4), colour};
 }
 
@@ -111,23 +111,21 @@ const std::vector<PolygonCluster>& PolygonClusterer::cluster(const wire::Percept
   m.parent.resize(static_cast<std::size_t>(n));
   std::iota(m.parent.begin(), m.parent.end(), 0);
   std::size_t corners = 0;
-  for (const auto& poly : percept.polygons()) {
-    corners += static_cast<std::size_t>(poly.corners_size());
-  }
+  for (const auto& poly : percept.polygons())
+    corners += static_cast<std::size_t>(cornerCount(poly));
   m.table.reset(corners);
-  // One pass over the frame's corners (each a message of its own, wherever the
-  // parser put it): the table, and each polygon's area as a fan of triangles.
+  // One pass over the frame's corners: the table, and each polygon's area as
+  // a fan of triangles.
   m.areas.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const auto& poly = percept.polygons(i);
     const std::int32_t colour = colourKey(poly.colour());
     Eigen::Vector3d a = Eigen::Vector3d::Zero(), previous = Eigen::Vector3d::Zero();
     double area = 0;
-    for (int k = 0; k < poly.corners_size(); ++k) {
-      const wire::Vec3& c = poly.corners(k);
-      const int first = m.table.insert(cornerKey(c, colour), i);
+    for (int k = 0, count = cornerCount(poly); k < count; ++k) {
+      const Eigen::Vector3d p = corner(poly, k);
+      const int first = m.table.insert(cornerKey(p, colour), i);
       if (first != i) m.parent[findRoot(m.parent, i)] = findRoot(m.parent, first);
-      const Eigen::Vector3d p = toEigen(c);
       if (k == 0) a = p;
       if (k >= 2) area += 0.5 * (previous - a).cross(p - a).norm();
       previous = p;

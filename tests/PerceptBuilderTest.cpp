@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "TestWorlds.h"
+#include "common/WireGeometry.h"
 #include "simserver/world/Mesh.h"
 #include "simserver/world/PerceptBuilder.h"
 
@@ -49,7 +50,10 @@ TEST_CASE("polygon vision shows what is in front and in range, and no names") {
   CHECK(ball_polygons < 32);              // back faces are culled
   CHECK(countColoured(p, 0, 0, 1) == 0);  // behind the dog
   for (const auto& poly : p.polygons()) {
-    CHECK(poly.corners_size() >= 3);
+    // Packed (protocol 1.4): x y z of each corner, and no corner messages.
+    CHECK(poly.corners_size() == 0);
+    CHECK(poly.corner_xyz_size() % 3 == 0);
+    CHECK(cornerCount(poly) >= 3);
   }
   CHECK(p.objects_size() == 0);  // polygon vision never names objects
   // The ball's polygons surround its true position.
@@ -57,8 +61,8 @@ TEST_CASE("polygon vision shows what is in front and in range, and no names") {
   int corners = 0;
   for (const auto& poly : p.polygons()) {
     if (std::abs(poly.colour().r() - 0.9f) > 1e-3) continue;
-    for (const auto& c : poly.corners()) {
-      sum += Vector3d(c.x(), c.y(), c.z());
+    for (int k = 0; k < cornerCount(poly); ++k) {
+      sum += corner(poly, k);
       ++corners;
     }
   }

@@ -8,6 +8,8 @@
 #include "agent/events/EventStore.h"
 #include "agent/perception/ObjectRecognizer.h"
 #include "agent/perception/PerceptualPredicates.h"
+#include "common/PolygonClusters.h"
+#include "common/WireGeometry.h"
 #include "simserver/world/PerceptBuilder.h"
 #include "simserver/world/WireConversion.h"
 #include "simserver/world/World.h"
@@ -658,4 +660,33 @@ TEST_CASE("another body carrying a thing: picked up, carried about, put down") {
   const Handle crate_node = nodeAt(world.objectState(crate).position);
   REQUIRE(crate_node);
   CHECK_FALSE(events.latest(predicates.evaluation(carrying->name, {crate_node, ball_node})));
+}
+
+TEST_CASE(
+    "a percept in the form before protocol 1.4, corners as messages, is recognised the same") {
+  // Recordings and older servers send each corner as a Vec3 of its own.
+  DefaultRoom room;
+  const wire::Percept packed = frame(room.world, room.builder, room.dog);
+  wire::Percept old = packed;
+  for (auto& poly : *old.mutable_polygons()) {
+    for (int k = 0; k < cornerCount(poly); ++k) setVec3(poly.add_corners(), corner(poly, k));
+    poly.clear_corner_xyz();
+  }
+  REQUIRE(old.polygons_size() > 0);
+  CHECK(old.polygons(0).corner_xyz_size() == 0);
+  CHECK(old.polygons(0).corners_size() >= 3);
+  const auto a = clusterPolygons(packed), b = clusterPolygons(old);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].polygons == b[i].polygons);
+    CHECK((a[i].centroid - b[i].centroid).norm() == 0);
+    CHECK(a[i].area == Approx(b[i].area));
+  }
+  agent::ObjectRecognizer x(prototypes()), y(prototypes());
+  x.update(packed);
+  y.update(old);
+  REQUIRE(x.visible().size() == y.visible().size());
+  for (std::size_t i = 0; i < x.visible().size(); ++i) {
+    CHECK(x.visible()[i]->name == y.visible()[i]->name);
+  }
 }

@@ -258,7 +258,8 @@ TEST_CASE("a replay pauses, seeks and changes pace, and has no avatar to control
   REQUIRE(refused_hello->has_error());
   CHECK(refused_hello->error().code() == wire::ERROR_VERSION_MISMATCH);
   CHECK_THAT(refused_hello->error().message(),
-             Catch::Contains("server speaks protocol 1.3, client sent 2.0"));
+             Catch::Contains("server speaks protocol 1." + std::to_string(kProtocolMinor) +
+                             ", client sent 2.0"));
   CHECK(replay.stop() == 0);
 
   // A live server refuses ReplayControl, without closing the connection.

@@ -9,6 +9,7 @@
 #include "TestPaths.h"
 #include "common/Client.h"
 #include "common/Framing.h"
+#include "common/Version.h"
 #include "teacher/scripted/ScriptedDemo.h"
 
 using namespace fetchworld;
@@ -161,7 +162,8 @@ TEST_CASE("a protocol major mismatch is refused with a clear error", "[integrati
   const wire::Error err = nextError(c);
   CHECK(err.code() == wire::ERROR_VERSION_MISMATCH);
   CHECK(err.fatal());
-  CHECK_THAT(err.message(), Catch::Contains("server speaks protocol 1.3, client sent 2.0"));
+  CHECK_THAT(err.message(), Catch::Contains("server speaks protocol 1." +
+                                            std::to_string(kProtocolMinor) + ", client sent 2.0"));
   CHECK_THROWS_AS(c.receive(2000ms), ClientError);  // the server closed the connection
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <unordered_map>
 
 #include "common/Log.h"
@@ -193,15 +194,43 @@ void ObjectRecognizer::unswap(const std::vector<Observation>& seen,
   // the two objects better the other way round, by their facets, they are
   // given back: the views of many facets decide over the partial ones.
   constexpr double kMargin = 2;  // facets
-  for (std::size_t a = 0; a < seen.size(); ++a) {
-    for (std::size_t b = a + 1; b < seen.size(); ++b) {
-      if (object_of[a] < 0 || object_of[b] < 0) continue;
+  // How ill each view fits its object: a pair is given back only when the two
+  // together fit worse than the margin, so views that fit (nearly all, once
+  // their kinds are known) are paired only with the few that do not. The
+  // pairs are visited in the same order as every pair would be.
+  const std::size_t n = seen.size();
+  std::vector<double> own(n, 0.0);
+  std::set<std::size_t> ill;  // the views of misfit above 0
+  auto refit = [&](std::size_t i) {
+    own[i] =
+        object_of[i] < 0 ? 0.0 : misfit(objects_[static_cast<std::size_t>(object_of[i])], seen[i]);
+    if (own[i] > 0) {
+      ill.insert(i);
+    } else {
+      ill.erase(i);
+    }
+  };
+  for (std::size_t i = 0; i < n; ++i) refit(i);
+  for (std::size_t a = 0; a < n; ++a) {
+    if (object_of[a] < 0) continue;
+    for (std::size_t b = a + 1; b < n; ++b) {
+      if (own[a] <= 0) {
+        // Only an ill-fitting view can make the pair fit worse than the margin.
+        const auto next = ill.lower_bound(b);
+        if (next == ill.end()) break;
+        b = *next;
+      }
+      if (object_of[b] < 0 || own[a] + own[b] <= kMargin) continue;
       if (!sameColourFeatures(seen[a].features, seen[b].features)) continue;
       const PerceivedObject& A = objects_[static_cast<std::size_t>(object_of[a])];
       const PerceivedObject& B = objects_[static_cast<std::size_t>(object_of[b])];
-      const double kept = misfit(A, seen[a]) + misfit(B, seen[b]);
+      const double kept = own[a] + own[b];
       const double swapped = misfit(B, seen[a]) + misfit(A, seen[b]);
-      if (swapped + kMargin < kept) std::swap(object_of[a], object_of[b]);
+      if (swapped + kMargin < kept) {
+        std::swap(object_of[a], object_of[b]);
+        refit(a);
+        refit(b);
+      }
     }
   }
 }

@@ -9,7 +9,7 @@ import struct
 from ._wire import wire
 
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 3
+PROTOCOL_MINOR = 4
 MAX_FRAME_BYTES = 16 << 20  # what the server may send
 
 

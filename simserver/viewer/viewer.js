@@ -7,7 +7,7 @@
 
 const params = new URLSearchParams(location.search);
 const PROTOCOL_MAJOR = 1;
-const PROTOCOL_MINOR = 3;
+const PROTOCOL_MINOR = 4;
 
 // --- The scene ---------------------------------------------------------------
 const view = document.getElementById('view');

@@ -15,6 +15,19 @@ void set(wire::Colour* out, const Eigen::Vector3f& c) {
   out->set_b(c.z());
 }
 
+// The corners, rotated by `r` (if any) and moved by `offset`, packed (protocol 1.4).
+void addCorners(wire::Polygon& poly, const std::vector<Eigen::Vector3d>& corners,
+                const Eigen::Matrix3d* r, const Eigen::Vector3d& offset) {
+  auto* xyz = poly.mutable_corner_xyz();
+  xyz->Reserve(static_cast<int>(corners.size() * 3));
+  for (const auto& c : corners) {
+    const Eigen::Vector3d w = (r ? *r * c : c) + offset;
+    xyz->Add(static_cast<float>(w.x()));
+    xyz->Add(static_cast<float>(w.y()));
+    xyz->Add(static_cast<float>(w.z()));
+  }
+}
+
 double yawOf(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d r = q.toRotationMatrix();
   return std::atan2(r(1, 0), r(0, 0));
@@ -64,7 +77,7 @@ void PerceptBuilder::addBody(const Mesh& mesh, const BodyState& state,
     if (normal.dot(first - eye) >= 0) continue;  // faces away
     wire::Polygon* poly = out.add_polygons();
     set(poly->mutable_colour(), colour);
-    for (const auto& c : p.corners) setVec3(poly->add_corners(), r * c + state.position);
+    addCorners(*poly, p.corners, &r, state.position);
   }
 }
 
@@ -84,7 +97,7 @@ void PerceptBuilder::addPolygonVision(int viewer, wire::Percept& out) const {
     wire::Polygon* poly = out.add_polygons();
     set(poly->mutable_colour(),
         p.normal.z() > 0.5 ? spec.room.floor_colour : spec.room.wall_colour);
-    for (const auto& c : p.corners) setVec3(poly->add_corners(), c);
+    addCorners(*poly, p.corners, nullptr, Eigen::Vector3d::Zero());
   }
   for (std::size_t i = 0; i < object_meshes_.size(); ++i) {
     const int o = static_cast<int>(i);
