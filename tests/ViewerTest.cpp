@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <thread>
 
@@ -484,7 +485,9 @@ TEST_CASE("a page paced to 30 percepts a second still sees every world event onc
   constexpr int kCount = 30;
   // The world runs thousands of frames a second, the page gets 30 of them:
   // every other percept is dropped, what happened in it carried.
-  std::thread teacher_thread([port = server.port()] {
+  // (A jthread: joined however the test ends, so that a failed check does not
+  // abort the test process and leave its server running.)
+  std::jthread teacher_thread([port = server.port()] {
     Client teacher;
     teacher.connect("127.0.0.1", port);
     teacher.hello(wire::ROLE_TEACHER, "teacher");
@@ -498,7 +501,8 @@ TEST_CASE("a page paced to 30 percepts a second still sees every world event onc
     }
   });
   std::vector<std::string> said;
-  std::uint64_t conflated = 0, last_frame = 0;
+  std::uint64_t conflated = 0;
+  std::optional<std::uint64_t> last_frame;
   bool gaps_accounted = true, ended = false;
   for (int i = 0; i < 2000 && !ended; ++i) {
     const auto m = page.receive();
@@ -507,8 +511,8 @@ TEST_CASE("a page paced to 30 percepts a second still sees every world event onc
     const auto& p = m["percept"];
     const std::uint64_t frame = std::stoull(p.value("frame", std::string("0")));
     const std::uint64_t merged = p.value("framesConflated", std::uint64_t{0});
-    REQUIRE(frame > 0);
-    if (last_frame != 0 && frame != last_frame + 1 + merged) gaps_accounted = false;
+    // (A page that joins before the world's first step is sent frame 0.)
+    if (last_frame && frame != *last_frame + 1 + merged) gaps_accounted = false;
     last_frame = frame;
     conflated += merged;
     for (const auto& e : p.value("events", nlohmann::json::array())) {
