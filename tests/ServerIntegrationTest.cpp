@@ -495,9 +495,12 @@ TEST_CASE("a client that stops reading loses stale percepts but stalls nobody", 
   // The world kept running (a stalled one would not move; a loaded sanitizer
   // build on two cores still steps some 600 frames a second).
   CHECK(latest > before + 100);
-  // Now the slow client reads: frames were skipped and counted.
+  // Now the slow client reads: frames were skipped and counted, after what
+  // the socket's buffers held (thousands of percepts, small since the
+  // corners are packed: a count of 2,000 reads did not always reach them).
   std::uint64_t dropped = 0, last_frame = 0;
-  for (int i = 0; i < 2000 && dropped == 0; ++i) {
+  const auto reading = std::chrono::steady_clock::now();
+  while (dropped == 0 && std::chrono::steady_clock::now() < reading + 20s) {
     const wire::Percept p = nextPercept(slow);
     dropped = p.frames_dropped();
     last_frame = p.frame();
